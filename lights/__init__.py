@@ -1,0 +1,12 @@
+"""Built-in light kinds (course 4.2): one declaration + one GLSL snippet each."""
+
+from __future__ import annotations
+
+from .ambient import Ambient
+from .directional import Directional
+from .positional import Positional
+from .spot import Spot
+
+BUILTIN_LIGHTS = (Ambient, Directional, Positional, Spot)
+
+__all__ = ["Ambient", "Directional", "Positional", "Spot", "BUILTIN_LIGHTS"]

@@ -1,0 +1,44 @@
+from __future__ import annotations
+
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from shadergen.modules import LightModule, Uniform
+from shadergen.params import Param, Value
+
+from ._geometry import INF, check_direction, to_camera_direction
+
+
+class Directional(LightModule):
+    """A light at infinity (w = 0): L is constant, so is the intensity."""
+
+    name = "directional"
+    title = "Directional"
+    summary = "light at infinity (w = 0): parallel rays, constant intensity"
+    function = "directionalLight"
+    params = (
+        Param("direction", "vec3", (0.0, 0.0, 1.0), -INF, INF,
+              "direction towards the light, scene space"),
+        Param("color", "vec3", (1.0, 1.0, 1.0), 0.0, INF, "light colour (linear RGB)"),
+    )
+
+    @classmethod
+    def uniforms(cls) -> tuple[Uniform, ...]:
+        return (
+            Uniform("Direction", "vec3", "unit direction towards the light", "camera"),
+            Uniform("Color", "vec3", "light colour (linear RGB)"),
+        )
+
+    @classmethod
+    def check_params(cls, values: Mapping[str, Value]) -> None:
+        check_direction(cls.name, "direction", values["direction"])  # type: ignore[arg-type]
+
+    @classmethod
+    def uniform_values(cls, values: Mapping[str, Value], view: np.ndarray | None = None
+                       ) -> dict[str, Any]:
+        return {
+            "Direction": to_camera_direction(view, values["direction"]),  # type: ignore[arg-type]
+            "Color": values["color"],
+        }

@@ -1,0 +1,15 @@
+// Spot light: a positional light in a cone around `direction` (course 4.2).
+// cone = (scale, offset) from the CPU, so that t = smoothstep(cos(angle_max),
+// cos(angle_min), dot(-L, direction)) stays defined when the two angles are equal.
+IncidentLight spotLight(vec3 P, vec3 lightPosition, vec3 direction, vec2 cone, vec3 color)
+{
+    vec3 toLight = lightPosition - P;
+    float d2 = dot(toLight, toLight);
+    IncidentLight light;
+    // max: a light at the fragment gives L = 0 (unlit), not normalize(0)
+    light.L = toLight * inversesqrt(max(d2, MIN_LENGTH2));
+    float t = clamp(dot(-light.L, direction) * cone.x + cone.y, 0.0, 1.0);
+    // max: 1/d^2 stays finite at d = 0 (Filament's 1 cm floor)
+    light.radiance = color * (t * t * (3.0 - 2.0 * t) / max(d2, MIN_DISTANCE2));
+    return light;
+}

@@ -1,0 +1,73 @@
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from typing import Any
+
+import numpy as np
+
+from shadergen.errors import UserError
+from shadergen.modules import LightModule, Need, Uniform
+from shadergen.params import Param, Value
+
+from ._geometry import INF, check_direction, to_camera_direction, to_camera_point
+
+#: narrowest cone transition in cosine: makes angle_min = angle_max well defined
+MIN_CONE_WIDTH = 1.0 / 1024.0
+
+
+def cone_scale_offset(angle_min_deg: float, angle_max_deg: float) -> tuple[float, float]:
+    """smoothstep(cos max, cos min, x) as t = x*scale + offset (Filament, CPU side)."""
+    cos_min = math.cos(math.radians(angle_min_deg))
+    cos_max = math.cos(math.radians(angle_max_deg))
+    scale = 1.0 / max(MIN_CONE_WIDTH, cos_min - cos_max)
+    return (scale, -cos_max * scale)
+
+
+class Spot(LightModule):
+    """A positional light limited to a cone: full light inside angle_min, none past angle_max."""
+
+    name = "spot"
+    title = "Spot"
+    summary = "positional light in a cone: smoothstep(cos angle_max, cos angle_min, dot(-L, dir))"
+    function = "spotLight"
+    needs = frozenset({Need.POSITION})
+    params = (
+        Param("position", "vec3", (0.0, 3.0, 0.0), -INF, INF, "light position, scene space"),
+        Param("direction", "vec3", (0.0, -1.0, 0.0), -INF, INF,
+              "direction the spot points to, scene space"),
+        Param("angle_min", "float", 20.0, 0.0, 90.0, "half-angle of full light", "°",
+              open_low=True),
+        Param("angle_max", "float", 30.0, 0.0, 90.0, "half-angle past which there is no light",
+              "°", open_low=True),
+        Param("color", "vec3", (1.0, 1.0, 1.0), 0.0, INF,
+              "light colour (linear RGB) at unit distance"),
+    )
+
+    @classmethod
+    def uniforms(cls) -> tuple[Uniform, ...]:
+        return (
+            Uniform("Position", "vec3", "light position", "camera"),
+            Uniform("Direction", "vec3", "unit direction the spot points to", "camera"),
+            Uniform("Cone", "vec2",
+                    "(scale, offset): scale = 1 / max(1/1024, cos(angle_min) - cos(angle_max)), "
+                    "offset = -cos(angle_max) * scale"),
+            Uniform("Color", "vec3", "light colour (linear RGB) at unit distance"),
+        )
+
+    @classmethod
+    def check_params(cls, values: Mapping[str, Value]) -> None:
+        check_direction(cls.name, "direction", values["direction"])  # type: ignore[arg-type]
+        lo, hi = values["angle_min"], values["angle_max"]
+        if lo > hi:  # type: ignore[operator]
+            raise UserError(f"spot.angle_min ({lo:g}°) must be <= angle_max ({hi:g}°)")
+
+    @classmethod
+    def uniform_values(cls, values: Mapping[str, Value], view: np.ndarray | None = None
+                       ) -> dict[str, Any]:
+        return {
+            "Position": to_camera_point(view, values["position"]),  # type: ignore[arg-type]
+            "Direction": to_camera_direction(view, values["direction"]),  # type: ignore[arg-type]
+            "Cone": cone_scale_offset(values["angle_min"], values["angle_max"]),  # type: ignore[arg-type]
+            "Color": values["color"],
+        }

@@ -1,0 +1,10 @@
+// Phong specular: S = (Rv*L)^ns, Rv the view vector mirrored about N (course 4.3).
+// Rv rather than Rl: it does not depend on the light.
+float phong(vec3 N, vec3 L, vec3 V, float ns)
+{
+    vec3 Rv = reflect(-V, N);
+    float dotRvL = clamp(dot(Rv, L), 0.0, 1.0);
+    // step: no highlight from a light behind the surface
+    // max: pow(0, 0) is undefined (GLSL spec); ns -> 0 tends to S = 1
+    return step(0.0, dot(N, L)) * pow(dotRvL, max(ns, MIN_EXPONENT));
+}

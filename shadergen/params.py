@@ -1,0 +1,105 @@
+"""Parameters: declared once by a module, read by validation, uniforms, manifest and docs."""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Mapping
+from dataclasses import dataclass
+from typing import Union
+
+from .errors import UserError
+
+Value = Union[float, tuple[float, ...]]
+
+#: number of float components of each GLSL type a parameter may have
+COMPONENTS: dict[str, int] = {"float": 1, "vec2": 2, "vec3": 3, "vec4": 4}
+
+#: (low, high) of a non-negative quantity such as a colour or an intensity
+INF_PARAM_RANGE = (0.0, math.inf)
+
+
+@dataclass(frozen=True)
+class Param:
+    """One user-facing parameter of a light or BRDF module.
+
+    ``low``/``high`` bound every component; ``open_low`` makes the lower bound
+    exclusive (angles in (0°, 90°]).
+    """
+
+    name: str
+    glsl_type: str
+    default: Value
+    low: float
+    high: float
+    meaning: str
+    unit: str = ""
+    open_low: bool = False
+
+    @property
+    def components(self) -> int:
+        return COMPONENTS[self.glsl_type]
+
+    def range_text(self) -> str:
+        low = "(" if self.open_low else "["
+        high = "inf" if math.isinf(self.high) else _num(self.high)
+        return f"{low}{_num(self.low)}, {high}]"
+
+    def check(self, owner: str, value: object) -> Value:
+        """Return ``value`` as a float or a tuple of floats, or raise UserError."""
+        label = f"{owner}.{self.name}"
+        numbers = _as_numbers(label, value, self.components, self.glsl_type)
+        for x in numbers:
+            below = x <= self.low if self.open_low else x < self.low
+            if below or x > self.high:
+                unit = self.unit if self.unit else ""
+                raise UserError(
+                    f"{label} = {_show(value)}{unit} is outside {self.range_text()}{unit}"
+                )
+        return numbers[0] if self.components == 1 else tuple(numbers)
+
+
+def _num(x: float) -> str:
+    return f"{x:g}"
+
+
+def _show(value: object) -> str:
+    if isinstance(value, (list, tuple)):
+        return "[" + ", ".join(_show(v) for v in value) + "]"
+    if isinstance(value, float):
+        return _num(value)
+    return repr(value) if isinstance(value, str) else str(value)
+
+
+def _as_numbers(label: str, value: object, n: int, glsl_type: str) -> list[float]:
+    items: list[object]
+    if n == 1:
+        items = [value]
+    elif isinstance(value, (list, tuple)):
+        items = list(value)
+        if len(items) != n:
+            raise UserError(f"{label} = {_show(value)} must have {n} numbers ({glsl_type})")
+    else:
+        raise UserError(f"{label} = {_show(value)} must be a list of {n} numbers ({glsl_type})")
+    numbers: list[float] = []
+    for item in items:
+        if isinstance(item, bool) or not isinstance(item, (int, float)):
+            kind = "a number" if n == 1 else f"{n} numbers"
+            raise UserError(f"{label} = {_show(value)} must be {kind}")
+        x = float(item)
+        if not math.isfinite(x):
+            raise UserError(f"{label} = {_show(value)} must be finite")
+        numbers.append(x)
+    return numbers
+
+
+def resolve(owner: str, params: tuple[Param, ...], given: Mapping[str, object]) -> dict[str, Value]:
+    """Defaults overlaid with ``given``, each value checked; unknown names refused."""
+    from .errors import unknown_name
+
+    known = {p.name: p for p in params}
+    for name in given:
+        if name not in known:
+            if not known:
+                raise UserError(f"{owner} takes no parameters, got '{name}'")
+            raise unknown_name(f"parameter of {owner}", name, known)
+    return {p.name: p.check(owner, given.get(p.name, p.default)) for p in params}
