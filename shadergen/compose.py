@@ -79,8 +79,7 @@ class PairSpec:
     @property
     def name(self) -> str:
         m = self.material
-        terms = [m.diffuse[0] if m.diffuse else "nodiffuse",
-                 m.specular[0] if m.specular else "nospecular"]
+        terms = [_term_name(m.diffuse, "diffuse"), _term_name(m.specular, "specular")]
         if m.quantizer:
             terms.append(m.quantizer)
         if m.kd_source != "uniform":
@@ -88,6 +87,18 @@ class PairSpec:
         lights = "+".join(f"{kind}{count}" for kind, count in self.lights)
         precision = "" if self.precision == "highp" else f"-{self.precision}"
         return f"{'+'.join(terms)}__{lights}__{self.target}{precision}"
+
+
+def _term_name(term: tuple[str, tuple[tuple[str, str], ...]] | None, role: str) -> str:
+    """``cook_torrance`` or, with non-default formula variants, ``cook_torrance-exact``."""
+    if term is None:
+        return f"no{role}"
+    name, options = term
+    table = DEFAULT_REGISTRY.diffuse if role == "diffuse" else DEFAULT_REGISTRY.specular
+    module = table.get(name)
+    defaults = dict(module.resolve_options(None)) if module is not None else {}
+    extra = [option for axis, option in options if defaults.get(axis) != option]
+    return "-".join([name, *extra])
 
 
 @dataclass(frozen=True)

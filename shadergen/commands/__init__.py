@@ -1,0 +1,1 @@
+"""CLI sub-commands: each module defines ``register(subparsers)`` and sets ``run``."""

@@ -1,0 +1,108 @@
+"""``shadergen generate``: write NAME.vert, NAME.frag and NAME.json."""
+
+from __future__ import annotations
+
+import argparse
+
+from .. import scene_file
+from ..compose import ShaderPair, compose
+from ..errors import UserError
+from ..files import write_all
+from ..registry import DEFAULT_REGISTRY
+from ._common import add_target_flags, key_values
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("generate", help="write the GLSL pair(s) of a material and light set",
+                       description="Write NAME.vert, NAME.frag and NAME.json (the interface "
+                       "manifest) for a scene file or for the material and lights given as "
+                       "flags.")
+    p.add_argument("scene", nargs="?", help="scene file (TOML); one pair per distinct material")
+    p.add_argument("-o", "--output", default=".", metavar="DIR", help="output folder")
+    p.add_argument("--name", help="base name of the files (default: from the structure)")
+    p.add_argument("--diffuse", default=None, help="lambert, minnaert, oren_nayar or none")
+    p.add_argument("--specular", default=None, help="phong, blinn_phong, cook_torrance or none")
+    p.add_argument("--toon", action="store_true", help="toon steps on D and S")
+    p.add_argument("--kd-source", default=None, help="uniform, texture or vertex")
+    p.add_argument("--light", action="append", metavar="KIND[=COUNT]",
+                   help="add COUNT (default 1) lights of KIND; repeatable")
+    p.add_argument("--param", action="append", metavar="NAME=VALUE",
+                   help="a material parameter or colour (ns=64, kd=0.8,0.2,0.2); repeatable")
+    p.add_argument("--variant", action="append", metavar="AXIS=OPTION",
+                   help="a formula variant (form=course, fresnel=exact); repeatable")
+    add_target_flags(p, default=None)
+    p.set_defaults(run=run)
+
+
+def _light_counts(items: list[str]) -> dict[str, int]:
+    counts: dict[str, int] = {}
+    for item in items:
+        kind, sep, count_text = item.partition("=")
+        DEFAULT_REGISTRY.light(kind)
+        count = 1
+        if sep:
+            try:
+                count = int(count_text)
+            except ValueError:
+                raise UserError(f"--light {item}: COUNT '{count_text}' must be a whole "
+                                "number") from None
+            if count < 1:
+                raise UserError(f"--light {item}: COUNT must be at least 1")
+        counts[kind] = counts.get(kind, 0) + count
+    return counts
+
+
+def _from_flags(args: argparse.Namespace) -> list[tuple[str | None, ShaderPair]]:
+    if not args.light:
+        raise UserError("no lights: give --light KIND[=COUNT] (ambient, directional, "
+                        "positional, spot) or a scene file")
+    table: dict[str, object] = {"diffuse": args.diffuse or "lambert",
+                                "specular": args.specular, "toon": args.toon}
+    if args.kd_source:
+        table["kd_source"] = args.kd_source
+    for name, value in key_values(args.param, "--param").items():
+        if name in ("diffuse", "specular", "toon", "variants"):
+            raise UserError(f"--param {name}: use --{name} instead")
+        table[name] = value
+    variants = key_values(args.variant, "--variant")
+    if variants:
+        table["variants"] = variants
+    mat = scene_file.material_from_table(table, "--param")
+    pair = compose(mat, _light_counts(args.light), args.target or "glsl330", args.precision)
+    return [(args.name, pair)]
+
+
+def _from_scene(args: argparse.Namespace) -> list[tuple[str | None, ShaderPair]]:
+    for flag in ("diffuse", "specular", "kd_source", "light", "param", "variant"):
+        if getattr(args, flag):
+            raise UserError(f"--{flag.replace('_', '-')} cannot be combined with a scene "
+                            "file: set it in the scene")
+    if args.toon:
+        raise UserError("--toon cannot be combined with a scene file: set it in the scene")
+    scene = scene_file.load(args.scene)
+    if not scene.objects:
+        raise UserError(f"{args.scene}: no [[objects]]: nothing to generate")
+    target = args.target or scene.target
+    pairs: dict[str, ShaderPair] = {}
+    for obj in scene.objects:
+        pair = compose(obj.material, scene.lights, target, args.precision)
+        pairs.setdefault(pair.key, pair)
+    if args.name and len(pairs) > 1:
+        raise UserError(f"--name {args.name}: the scene has {len(pairs)} distinct materials; "
+                        "leave --name out to use the structural names")
+    return [(args.name, pair) for pair in pairs.values()]
+
+
+def run(args: argparse.Namespace) -> int:
+    pairs = _from_scene(args) if args.scene else _from_flags(args)
+    files: dict[str, str] = {}
+    for name, pair in pairs:
+        base = name or pair.name
+        if "/" in base or base.startswith("."):
+            raise UserError(f"--name {base!r} must be a plain file name")
+        files[f"{base}.vert"] = pair.vertex
+        files[f"{base}.frag"] = pair.fragment
+        files[f"{base}.json"] = pair.manifest_json()
+    for path in write_all(args.output, files):
+        print(path)
+    return 0

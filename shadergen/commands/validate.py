@@ -1,0 +1,48 @@
+"""``shadergen validate``: glslang on files, or on the whole variant matrix."""
+
+from __future__ import annotations
+
+import argparse
+
+from ..errors import UserError, ValidationFailure
+from ..glslang import validate_files
+from ..matrix import validate_all
+from ..targets import get_target
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("validate", help="check GLSL files, or every variant, with glslang",
+                       description="Run glslangValidator on .vert/.frag files, or with --all "
+                       "compose and check every diffuse x specular x toon choice x non-empty "
+                       "light subset (1 and 3 lights of each kind) x target.")
+    p.add_argument("files", nargs="*", metavar="FILE")
+    p.add_argument("--all", action="store_true", help="the whole variant matrix")
+    p.add_argument("--jobs", type=int, default=None, help="worker processes (default: cores)")
+    p.add_argument("--target", action="append", help="with --all: only this target; repeatable")
+    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    p.set_defaults(run=run)
+
+
+def run(args: argparse.Namespace) -> int:
+    if args.all == bool(args.files):
+        raise UserError("give FILE... or --all (not both)")
+    if args.all:
+        for t in args.target or []:
+            get_target(t)
+        if args.jobs is not None and args.jobs < 1:
+            raise UserError(f"--jobs {args.jobs} must be at least 1")
+        summary = validate_all(jobs=args.jobs, progress=not args.no_progress,
+                               targets=args.target)
+        print(summary.line())
+        if summary.failures:
+            details = "\n".join(f"{name}:\n{msg}" for name, msg in summary.failures[:20])
+            raise ValidationFailure(f"{len(summary.failures)} sources failed\n{details}")
+        return 0
+    results = validate_files(args.files)
+    failed = [r for r in results if not r.ok]
+    for r in results:
+        print(f"{'ok  ' if r.ok else 'FAIL'} {r.path}")
+    print(f"{len(results)} files: {len(results) - len(failed)} valid, {len(failed)} failed")
+    if failed:
+        raise ValidationFailure("\n".join(f"{r.path}:\n{r.messages}" for r in failed))
+    return 0

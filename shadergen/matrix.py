@@ -1,0 +1,135 @@
+"""The variant matrix: every material structure × light subset × count × target.
+
+Diffuse choices are 'none' plus every diffuse model in each of its formula
+variants, the same for specular; toon on and off; every non-empty subset of
+the light kinds with 1 and with 3 lights of each kind present; every target.
+Pairs that would light nothing (no BRDF and no ambient light) are refused by
+the composer and counted apart.
+"""
+
+from __future__ import annotations
+
+import itertools
+import os
+import tempfile
+import time
+from collections.abc import Iterator, Sequence
+from concurrent.futures import ProcessPoolExecutor
+from dataclasses import dataclass, field
+from pathlib import Path
+
+from .compose import PairSpec, compose
+from .errors import UserError
+from .glslang import validate_files
+from .material import MaterialStructure
+from .registry import DEFAULT_REGISTRY, Registry
+from .targets import TARGETS
+
+TermChoice = tuple[str, tuple[tuple[str, str], ...]] | None
+
+
+def term_choices(table: dict, with_variants: bool = True) -> list[TermChoice]:
+    choices: list[TermChoice] = [None]
+    for name, module in table.items():
+        axes = list(module.options.items())
+        if not with_variants or not axes:
+            choices.append((name, module.resolve_options(None)))
+            continue
+        for combo in itertools.product(*[opts for _, opts in axes]):
+            choices.append((name, tuple((axis, o) for (axis, _), o in zip(axes, combo))))
+    return choices
+
+
+def light_subsets(registry: Registry, counts: Sequence[int] = (1, 3)
+                  ) -> list[tuple[tuple[str, int], ...]]:
+    kinds = list(registry.lights)
+    out = []
+    for r in range(1, len(kinds) + 1):
+        for subset in itertools.combinations(kinds, r):
+            for n in counts:
+                out.append(tuple((k, n) for k in subset))
+    return out
+
+
+def specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] | None = None,
+          with_variants: bool = True, counts: Sequence[int] = (1, 3)) -> Iterator[PairSpec]:
+    quantizers: list[str | None] = [None, *registry.quantizers]
+    for diffuse in term_choices(registry.diffuse, with_variants):
+        for specular in term_choices(registry.specular, with_variants):
+            for quantizer in quantizers:
+                structure = MaterialStructure(diffuse, specular, quantizer, "uniform")
+                for lights in light_subsets(registry, counts):
+                    for target in targets or list(TARGETS):
+                        yield PairSpec(structure, lights, target, "highp")
+
+
+@dataclass
+class Summary:
+    pairs: int = 0
+    sources: int = 0
+    valid: int = 0
+    refused: int = 0
+    failures: list[tuple[str, str]] = field(default_factory=list)
+    seconds: float = 0.0
+
+    def add(self, other: Summary) -> None:
+        self.pairs += other.pairs
+        self.sources += other.sources
+        self.valid += other.valid
+        self.refused += other.refused
+        self.failures += other.failures
+
+    def line(self) -> str:
+        return (f"validate --all: {self.pairs} pairs, {self.sources} sources checked by glslang: "
+                f"{self.valid} valid, {len(self.failures)} failed, "
+                f"{self.refused} refused as unlit (no BRDF, no ambient) in {self.seconds:.1f} s")
+
+
+def check_chunk(chunk: Sequence[PairSpec]) -> Summary:
+    """Compose and validate a chunk of specs (runs in a worker process)."""
+    summary = Summary()
+    with tempfile.TemporaryDirectory(prefix="shadergen-matrix-") as tmp:
+        paths: list[Path] = []
+        owners: list[str] = []
+        for spec in chunk:
+            summary.pairs += 1
+            try:
+                pair = compose(spec.material, dict(spec.lights), spec.target, spec.precision)
+            except UserError:
+                summary.refused += 1
+                continue
+            for ext, source in (("vert", pair.vertex), ("frag", pair.fragment)):
+                path = Path(tmp) / f"{pair.name}.{ext}"
+                path.write_text(source, encoding="utf-8")
+                paths.append(path)
+                owners.append(pair.name)
+        ok_pairs = set(owners)
+        for owner, result in zip(owners, validate_files(paths)):
+            summary.sources += 1
+            if not result.ok:
+                summary.failures.append((Path(result.path).name, result.messages))
+                ok_pairs.discard(owner)
+        summary.valid += len(ok_pairs)
+    return summary
+
+
+def validate_all(jobs: int | None = None, progress: bool = True,
+                 targets: Sequence[str] | None = None, chunk_size: int = 40) -> Summary:
+    """The whole matrix through glslang, in parallel over the cores."""
+    from tqdm import tqdm
+
+    start = time.perf_counter()
+    all_specs = list(specs(targets=targets))
+    chunks = [all_specs[i:i + chunk_size] for i in range(0, len(all_specs), chunk_size)]
+    total = Summary()
+    jobs = jobs or os.cpu_count() or 1
+    # disable=None: no bar when stderr is not a terminal (CI logs stay short)
+    bar = tqdm(total=len(all_specs), unit="pair", disable=None if progress else True,
+               desc="validate", mininterval=1.0)
+    with ProcessPoolExecutor(max_workers=jobs) as pool:
+        for part in pool.map(check_chunk, chunks):
+            total.add(part)
+            bar.update(part.pairs)
+    bar.close()
+    total.seconds = time.perf_counter() - start
+    return total

@@ -1,0 +1,1 @@
+"""The moderngl runtime: headless context, meshes, material binding, scenes."""

@@ -1,0 +1,28 @@
+"""A GL context: headless EGL (Mesa llvmpipe runs it with no GPU), or the user's own."""
+
+from __future__ import annotations
+
+from functools import lru_cache
+
+import moderngl
+
+from ..errors import UserError
+
+EGL_HELP = ("no OpenGL context could be made through EGL: install Mesa's EGL and DRI "
+            "drivers (Debian/Ubuntu: apt-get install libegl1 libegl-mesa0 libgl1-mesa-dri; "
+            "Fedora: dnf install mesa-libEGL mesa-dri-drivers)")
+
+
+def create_headless(require: int = 330) -> moderngl.Context:
+    """A standalone context through EGL; a clear error naming the packages if none."""
+    try:
+        ctx = moderngl.create_context(standalone=True, backend="egl", require=require)
+    except Exception as exc:  # moderngl raises plain Exception for a missing EGL/driver
+        raise UserError(f"{EGL_HELP} ({exc})") from None
+    return ctx
+
+
+@lru_cache(maxsize=1)
+def shared_headless() -> moderngl.Context:
+    """One headless context per process, for tools and tests that do not bring one."""
+    return create_headless()

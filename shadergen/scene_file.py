@@ -1,0 +1,256 @@
+"""Scene files (TOML, read with tomllib): camera, lights, objects with materials.
+
+Every key is checked: a typo is an error naming the key and the closest valid
+one, never silently ignored. The schema is documented in the README.
+
+    name = "demo"                       # optional, names the output files
+    target = "glsl330"                  # optional
+
+    [camera]                            # optional
+    position = [0, 1, 5]
+    look_at = [0, 0, 0]
+    up = [0, 1, 0]
+    fov = 45                            # vertical, degrees
+    near = 0.1
+    far = 100
+
+    [[lights]]
+    kind = "spot"                       # ambient, directional, positional, spot
+    position = [0, 3, 0]                # the kind's own parameters
+    angle_min = 15
+
+    [[objects]]
+    name = "ball"                       # optional
+    mesh = "sphere"                     # sphere, cube, plane, torus, or a file path
+    translate = [0, 0, 0]               # optional transform: translate, rotate
+    rotate = [0, 30, 0]                 # (degrees about x, y, z), scale (number
+    scale = 1.0                         # or 3 numbers)
+
+    [objects.material]
+    diffuse = "oren_nayar"              # or "none"
+    specular = "blinn_phong"            # or "none"
+    toon = false
+    kd = [0.8, 0.3, 0.2]
+    texture = "bricks.png"              # optional: Kd from an image
+    sigma2 = 0.3                        # any parameter of the chosen models
+    ns = 64
+    variants = { form = "trigfree" }    # formula variants, by axis
+"""
+
+from __future__ import annotations
+
+import math
+import tomllib
+from collections.abc import Mapping
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+from .errors import UserError, unknown_name
+from .lightset import Light, LightSet, light
+from .material import COLOUR_PARAMS, KD_SOURCES, Material, material
+from .params import Param
+from .registry import DEFAULT_REGISTRY, Registry
+from .targets import DEFAULT_TARGET, get_target
+
+PRIMITIVES = ("sphere", "cube", "plane", "torus")
+
+MATERIAL_KEYS = ("diffuse", "specular", "toon", "ka", "kd", "ks", "texture", "kd_source",
+                 "variants")
+
+
+@dataclass(frozen=True)
+class Camera:
+    position: tuple[float, float, float] = (0.0, 0.0, 5.0)
+    look_at: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    up: tuple[float, float, float] = (0.0, 1.0, 0.0)
+    fov: float = 45.0
+    near: float = 0.1
+    far: float = 100.0
+
+
+CAMERA_PARAMS = (
+    Param("position", "vec3", Camera.position, -math.inf, math.inf, "eye position"),
+    Param("look_at", "vec3", Camera.look_at, -math.inf, math.inf, "point looked at"),
+    Param("up", "vec3", Camera.up, -math.inf, math.inf, "up direction"),
+    Param("fov", "float", Camera.fov, 0.0, 179.0, "vertical field of view", "°", open_low=True),
+    Param("near", "float", Camera.near, 0.0, math.inf, "near plane", open_low=True),
+    Param("far", "float", Camera.far, 0.0, math.inf, "far plane", open_low=True),
+)
+
+TRANSFORM_PARAMS = {
+    "translate": Param("translate", "vec3", (0.0, 0.0, 0.0), -math.inf, math.inf, "offset"),
+    "rotate": Param("rotate", "vec3", (0.0, 0.0, 0.0), -math.inf, math.inf,
+                    "rotation about x, y, z", "°"),
+}
+
+
+@dataclass(frozen=True)
+class SceneObject:
+    name: str
+    mesh: str  # a primitive name or a file path (resolved against the scene's folder)
+    translate: tuple[float, float, float]
+    rotate: tuple[float, float, float]
+    scale: tuple[float, float, float]
+    material: Material
+
+
+@dataclass(frozen=True)
+class SceneDescription:
+    name: str
+    target: str
+    camera: Camera
+    lights: LightSet
+    objects: tuple[SceneObject, ...]
+    folder: Path = field(default_factory=Path.cwd)
+
+
+def load(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> SceneDescription:
+    p = Path(path)
+    try:
+        text = p.read_text(encoding="utf-8")
+    except FileNotFoundError:
+        raise UserError(f"scene file not found: {path}") from None
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UserError(f"cannot read scene file {path}: {exc}") from None
+    try:
+        data = tomllib.loads(text)
+    except tomllib.TOMLDecodeError as exc:
+        raise UserError(f"{path}: malformed TOML: {exc}") from None
+    return parse(data, name=p.stem, folder=p.parent.resolve(), where=str(path),
+                 registry=registry)
+
+
+def parse(data: Mapping[str, Any], name: str = "scene", folder: Path | None = None,
+          where: str = "scene", registry: Registry = DEFAULT_REGISTRY) -> SceneDescription:
+    _only(data, ("name", "target", "camera", "lights", "objects"), where)
+    scene_name = _string(data.get("name", name), f"{where}: name")
+    target = _string(data.get("target", DEFAULT_TARGET), f"{where}: target")
+    get_target(target)
+    camera = _camera(data.get("camera", {}), f"{where}: camera")
+    lights_data = _list_of_tables(data.get("lights", []), f"{where}: lights")
+    if not lights_data:
+        raise UserError(f"{where}: no [[lights]]: add at least one light")
+    lights = LightSet(tuple(_light(t, f"{where}: lights[{i}]", registry)
+                            for i, t in enumerate(lights_data)), registry)
+    objects_data = _list_of_tables(data.get("objects", []), f"{where}: objects")
+    objects = tuple(_object(t, i, f"{where}: objects[{i}]", registry)
+                    for i, t in enumerate(objects_data))
+    return SceneDescription(scene_name, target, camera, lights, objects, folder or Path.cwd())
+
+
+def _only(table: Mapping[str, Any], allowed: tuple[str, ...] | list[str], where: str) -> None:
+    if not isinstance(table, Mapping):
+        raise UserError(f"{where} must be a table")
+    for key in table:
+        if key not in allowed:
+            raise unknown_name(f"key in {where}", key, allowed)
+
+
+def _string(value: object, where: str) -> str:
+    if not isinstance(value, str):
+        raise UserError(f"{where} = {value!r} must be a string")
+    return value
+
+
+def _list_of_tables(value: object, where: str) -> list[Mapping[str, Any]]:
+    if not isinstance(value, list) or not all(isinstance(v, Mapping) for v in value):
+        raise UserError(f"{where} must be an array of tables ([[...]])")
+    return value
+
+
+def _camera(table: Mapping[str, Any], where: str) -> Camera:
+    _only(table, [p.name for p in CAMERA_PARAMS], where)
+    values = {p.name: p.check("camera", table.get(p.name, p.default)) for p in CAMERA_PARAMS}
+    if values["near"] >= values["far"]:
+        raise UserError(f"camera.near ({values['near']:g}) must be < far ({values['far']:g})")
+    return Camera(**values)
+
+
+def _light(table: Mapping[str, Any], where: str, registry: Registry) -> Light:
+    if "kind" not in table:
+        raise UserError(f"{where} has no kind; choose from: {', '.join(registry.lights)}")
+    kind = _string(table["kind"], f"{where}.kind")
+    params = {k: v for k, v in table.items() if k != "kind"}
+    return light(kind, registry=registry, **params)
+
+
+def _object(table: Mapping[str, Any], index: int, where: str, registry: Registry) -> SceneObject:
+    _only(table, ("name", "mesh", "translate", "rotate", "scale", "material"), where)
+    name = _string(table.get("name", f"object{index}"), f"{where}.name")
+    mesh = _string(table.get("mesh", "sphere"), f"{where}.mesh")
+    translate = TRANSFORM_PARAMS["translate"].check(name, table.get("translate", (0, 0, 0)))
+    rotate = TRANSFORM_PARAMS["rotate"].check(name, table.get("rotate", (0, 0, 0)))
+    scale_value = table.get("scale", 1.0)
+    if isinstance(scale_value, (int, float)) and not isinstance(scale_value, bool):
+        scale_value = (scale_value,) * 3
+    scale = Param("scale", "vec3", (1.0, 1.0, 1.0), 0.0, math.inf, "scale",
+                  open_low=True).check(name, scale_value)
+    mat = material_from_table(table.get("material", {}), f"{where}.material", registry)
+    return SceneObject(name, mesh, translate, rotate, scale, mat)  # type: ignore[arg-type]
+
+
+def material_from_table(table: Mapping[str, Any], where: str = "material",
+                        registry: Registry = DEFAULT_REGISTRY) -> Material:
+    """A material from a scene table (or CLI flags): parameters are routed by name
+    to the diffuse, specular or toon model that declares them."""
+    if not isinstance(table, Mapping):
+        raise UserError(f"{where} must be a table")
+    diffuse = _model(table.get("diffuse", "lambert"), f"{where}.diffuse")
+    specular = _model(table.get("specular", None), f"{where}.specular")
+    toon = table.get("toon", False)
+    if not isinstance(toon, bool):
+        raise UserError(f"{where}.toon = {toon!r} must be true or false")
+    modules = []
+    if diffuse:
+        modules.append(("diffuse", registry.brdf("diffuse", diffuse)))
+    if specular:
+        modules.append(("specular", registry.brdf("specular", specular)))
+    if toon:
+        modules.append(("toon", registry.quantizer("toon")))
+    routed: dict[str, dict[str, object]] = {"diffuse": {}, "specular": {}, "toon": {}}
+    accepted = list(MATERIAL_KEYS)
+    for role, mod in modules:
+        accepted += [p.name for p in mod.params]
+    for key, value in table.items():
+        if key in MATERIAL_KEYS:
+            continue
+        owner = next((role for role, mod in modules if key in mod.params_by_name()), None)
+        if owner is None:
+            raise unknown_name(f"key in {where}", key, accepted)
+        routed[owner][key] = value
+    options: dict[str, dict[str, str]] = {"diffuse": {}, "specular": {}}
+    variants = table.get("variants", {})
+    if not isinstance(variants, Mapping):
+        raise UserError(f"{where}.variants must be a table, e.g. {{ form = \"course\" }}")
+    for axis, option in variants.items():
+        owner = next((role for role, mod in modules if axis in mod.options), None)
+        if owner is None:
+            axes = [a for _, mod in modules for a in mod.options]
+            raise unknown_name(f"variant axis in {where}", axis, axes or ["(none)"])
+        options[owner][axis] = _string(option, f"{where}.variants.{axis}")
+    kd_source = _string(table.get("kd_source", "uniform"), f"{where}.kd_source")
+    if kd_source not in KD_SOURCES:
+        raise unknown_name(f"{where}.kd_source", kd_source, KD_SOURCES)
+    texture = table.get("texture")
+    if texture is not None:
+        texture = _string(texture, f"{where}.texture")
+    return material(
+        diffuse, specular, toon=toon,
+        ka=table.get("ka"), kd=table.get("kd"), ks=table.get("ks"),
+        kd_source=kd_source, texture=texture,
+        diffuse_params=routed["diffuse"], specular_params=routed["specular"],
+        toon_params=routed["toon"],
+        diffuse_options=options["diffuse"] or None, specular_options=options["specular"] or None,
+        registry=registry,
+    )
+
+
+def _model(value: object, where: str) -> str | None:
+    if value is None or value == "none" or value is False:
+        return None
+    return _string(value, where)
+
+
+__all__ = ["Camera", "SceneDescription", "SceneObject", "load", "parse", "material_from_table",
+           "COLOUR_PARAMS", "PRIMITIVES"]
