@@ -336,6 +336,8 @@ class _Composer:
             if self.quantizer:
                 out += [self._quantizer_uniform(p) for p in self._quantizer_params()]
         for mod, count in self.lights:
+            if not (mod.ambient or self.lit):
+                continue  # a light no BRDF consumes is left out whole
             out += [Variable(f"u{mod.prefix()}{u.name}", u.glsl_type, u.meaning, u.space,
                              array=count, source=f"lights.{mod.name}[i]")
                     for u in mod.uniforms()]

@@ -24,9 +24,18 @@ class Registry:
     specular: dict[str, type[BrdfModule]] = field(default_factory=dict)
     quantizers: dict[str, type[QuantizerModule]] = field(default_factory=dict)
 
-    def register(self, module: type[Module]) -> type[Module]:
-        """Add a module class (usable as a decorator); its declaration is checked."""
+    def register(self, module: type[Module], check_glsl: bool = True) -> type[Module]:
+        """Add a module class (usable as a decorator). Its declaration is checked, and
+        its snippets are compiled by glslang unless ``check_glsl`` is false (the
+        built-ins are checked by ``validate --all`` instead)."""
+        if not isinstance(module, type) or not issubclass(module, Module):
+            raise UserError(f"{module!r} is not a LightModule, BrdfModule or QuantizerModule "
+                            "subclass")
         _check_declaration(module)
+        if check_glsl:
+            from .snippet_check import check_module
+
+            check_module(module)
         if issubclass(module, LightModule):
             table: dict = self.lights
         elif issubclass(module, BrdfModule):
@@ -112,7 +121,7 @@ def _builtin() -> Registry:
 
     registry = Registry()
     for module in (*BUILTIN_LIGHTS, *BUILTIN_DIFFUSE, *BUILTIN_SPECULAR, *BUILTIN_QUANTIZERS):
-        registry.register(module)
+        registry.register(module, check_glsl=False)
     return registry
 
 
@@ -121,5 +130,7 @@ DEFAULT_REGISTRY = _builtin()
 
 
 def register(module: type[Module]) -> type[Module]:
-    """Register a user module in the default registry (also a class decorator)."""
+    """Register a user module in the default registry (also a class decorator).
+
+    Registering a name again replaces the earlier module of that name."""
     return DEFAULT_REGISTRY.register(module)

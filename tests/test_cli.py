@@ -1,0 +1,193 @@
+"""The command line as a user runs it: real processes, real files."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+from pathlib import Path
+
+import pytest
+
+from shadergen.registry import DEFAULT_REGISTRY
+from shadergen.targets import TARGETS
+
+
+def shadergen(*args: str, cwd: Path | None = None) -> subprocess.CompletedProcess[str]:
+    return subprocess.run([sys.executable, "-m", "shadergen", *args], capture_output=True,
+                          text=True, cwd=cwd)
+
+
+MODULE_FLAGS = (
+    [["--diffuse", d] for d in DEFAULT_REGISTRY.diffuse]
+    + [["--diffuse", "none", "--specular", sp] for sp in DEFAULT_REGISTRY.specular]
+    + [["--specular", "phong", "--toon"]]
+)
+
+
+@pytest.mark.parametrize("target", sorted(TARGETS))
+@pytest.mark.parametrize("flags", MODULE_FLAGS, ids=lambda f: "-".join(f).replace("--", ""))
+def test_generate_from_flags_every_module_and_target(tmp_path, flags, target):
+    done = shadergen("generate", *flags, "--light", "spot=2", "--light", "ambient",
+                     "--target", target, "-o", str(tmp_path))
+    assert done.returncode == 0, done.stderr
+    written = [Path(line) for line in done.stdout.split()]
+    assert sorted(p.suffix for p in written) == [".frag", ".json", ".vert"]
+    assert all(p.is_file() for p in written)
+    check = shadergen("validate", *[str(p) for p in written if p.suffix != ".json"])
+    assert check.returncode == 0, check.stdout + check.stderr
+    manifest = json.loads(next(p for p in written if p.suffix == ".json").read_text())
+    assert manifest["target"] == target and manifest["lights"] == {"ambient": 1, "spot": 2}
+
+
+SCENE = """
+name = "two"
+target = "es300"
+
+[[lights]]
+kind = "directional"
+direction = [1, 1, 1]
+
+[[lights]]
+kind = "spot"
+angle_min = 10
+angle_max = 12
+
+[[objects]]
+mesh = "sphere"
+[objects.material]
+diffuse = "oren_nayar"
+sigma2 = 0.5
+specular = "cook_torrance"
+roughness = 0.2
+variants = { fresnel = "exact" }
+
+[[objects]]
+mesh = "cube"
+[objects.material]
+diffuse = "lambert"
+toon = true
+diffuse_step1 = 0.3
+
+[[objects]]
+mesh = "torus"
+[objects.material]
+diffuse = "lambert"
+toon = true
+kd = [0.1, 0.9, 0.2]
+"""
+
+
+def test_generate_from_scene_file(tmp_path):
+    scene = tmp_path / "two.toml"
+    scene.write_text(SCENE)
+    done = shadergen("generate", str(scene), "-o", str(tmp_path / "out"))
+    assert done.returncode == 0, done.stderr
+    written = sorted(Path(line).name for line in done.stdout.split())
+    # two distinct material structures (the last two objects share one)
+    assert written == sorted([
+        "lambert+nospecular+toon__directional1+spot1__es300.frag",
+        "lambert+nospecular+toon__directional1+spot1__es300.json",
+        "lambert+nospecular+toon__directional1+spot1__es300.vert",
+        "oren_nayar+cook_torrance-exact__directional1+spot1__es300.frag",
+        "oren_nayar+cook_torrance-exact__directional1+spot1__es300.json",
+        "oren_nayar+cook_torrance-exact__directional1+spot1__es300.vert",
+    ])
+    frag = (tmp_path / "out" / "oren_nayar+cook_torrance-exact__directional1+spot1__es300.frag")
+    assert "#version 300 es" in frag.read_text()
+    assert "Fresnel, the exact dielectric equation" in frag.read_text()
+
+
+def test_list_shows_every_module_parameter_variant_and_target():
+    done = shadergen("list")
+    assert done.returncode == 0
+    out = done.stdout
+    tables = (DEFAULT_REGISTRY.lights, DEFAULT_REGISTRY.diffuse, DEFAULT_REGISTRY.specular,
+              DEFAULT_REGISTRY.quantizers)
+    for table in tables:
+        for name, module in table.items():
+            assert f"  {name} " in out
+            for p in module.params:
+                assert p.name in out and p.range_text() in out
+            for axis, options in module.options.items():
+                assert f"variant {axis}: {' | '.join(options)}" in out
+    for target in TARGETS:
+        assert f"  {target} " in out
+
+
+BAD_INPUT = [
+    (["generate", "--diffuse", "lamber", "--light", "spot"], "did you mean 'lambert'"),
+    (["generate", "--light", "spott"], "unknown light 'spott' (did you mean 'spot'?)"),
+    (["generate", "--light", "spot=x"], "COUNT 'x'"),
+    (["generate", "--light", "spot", "--target", "es200"], "unknown target 'es200'"),
+    (["generate", "--specular", "phong", "--param", "ns=-1", "--light", "spot"],
+     "phong.ns = -1 is outside [0, 1e+06]"),
+    (["generate", "--param", "sigma2=2", "--diffuse", "oren_nayar", "--light", "spot"],
+     "oren_nayar.sigma2 = 2 is outside [0, 1]"),
+    (["generate", "--param", "kd=1,2", "--light", "spot"], "material.kd = [1, 2] must have 3"),
+    (["generate", "--variant", "form=fast", "--diffuse", "oren_nayar", "--light", "spot"],
+     "unknown oren_nayar form 'fast'"),
+    (["generate", "--diffuse", "none", "--light", "directional"], "nothing would be lit"),
+    (["generate"], "no lights"),
+    (["generate", "missing.toml"], "scene file not found: missing.toml"),
+    (["validate"], "give FILE... or --all"),
+    (["validate", "nothere.frag"], "no such file: nothere.frag"),
+    (["frobnicate"], "invalid choice: 'frobnicate'"),
+]
+
+
+@pytest.mark.parametrize("args,message", BAD_INPUT, ids=lambda v: str(v)[:40])
+def test_bad_input_is_one_line_and_status_2(tmp_path, args, message):
+    done = shadergen(*args, "-o", str(tmp_path / "out")) if args[0] == "generate" \
+        else shadergen(*args)
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1, done.stderr
+    assert message in lines[0]
+    assert "Traceback" not in done.stderr
+    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
+
+
+@pytest.mark.parametrize("text,message", [
+    ("[[lights]]\nkind = 'spot'\nangle_min = 40\nangle_max = 30\n",
+     "spot.angle_min (40°) must be <= angle_max (30°)"),
+    ("[[lights]]\nkind = 'spot'\nangel_min = 40\n", "did you mean 'angle_min'"),
+    ("[[lights]]\nkind = 'spot'\n[[objects]]\nmesh = 'sphere'\nmaterial = { difuse = 'x' }\n",
+     "did you mean 'diffuse'"),
+    ("[[lights]]\nkind = 'spot'\ncolor = [1, 1]\n", "spot.color = [1, 1] must have 3 numbers"),
+    ("[[lights]]\nkind = 'spot'\ncolor = [1, nan, 1]\n", "must be finite"),
+    ("[[lights]\nkind = 'spot'\n", "malformed TOML"),
+    ("[camera]\nfov = 45\n", "no [[lights]]"),
+])
+def test_bad_scene_file(tmp_path, text, message):
+    scene = tmp_path / "bad.toml"
+    scene.write_text(text)
+    done = shadergen("generate", str(scene), "-o", str(tmp_path / "out"))
+    assert done.returncode == 2
+    assert len(done.stderr.strip().splitlines()) == 1, done.stderr
+    assert message in done.stderr
+    assert not (tmp_path / "out").exists()
+
+
+def test_validate_reports_glslang_errors_with_status_1(tmp_path):
+    bad = tmp_path / "bad.frag"
+    bad.write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(x); }\n")
+    good = tmp_path / "good.vert"
+    good.write_text("#version 330 core\nvoid main() { gl_Position = vec4(0.0); }\n")
+    done = shadergen("validate", str(bad), str(good))
+    assert done.returncode == 1
+    assert "FAIL" in done.stdout and "ok" in done.stdout
+    assert "'x' : undeclared identifier" in done.stderr
+
+
+def test_debug_shows_the_traceback():
+    done = shadergen("--debug", "generate", "--light", "nope")
+    assert done.returncode != 0 and "Traceback" in done.stderr
+
+
+def test_validate_all_passes_and_counts():
+    done = shadergen("validate", "--all", "--no-progress")
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    line = done.stdout.strip().splitlines()[-1]
+    assert line.startswith("validate --all: 13500 pairs, 26720 sources checked by glslang: "
+                           "13360 valid, 0 failed, 140 refused as unlit"), line

@@ -1,0 +1,112 @@
+"""A user's own module: a class and a snippet file outside the package."""
+
+from __future__ import annotations
+
+import textwrap
+from pathlib import Path
+
+import pytest
+
+import shadergen as s
+from shadergen.errors import UserError
+from shadergen.params import Param
+
+
+def _module(tmp_path: Path, name: str, glsl: str, **attrs):
+    folder = tmp_path / name
+    folder.mkdir()
+    (folder / f"{name}.glsl").write_text(textwrap.dedent(glsl))
+    base = attrs.pop("base", s.BrdfModule)
+    return type(name.title(), (base,), {"snippet_dir": folder, "name": name,
+                                        "title": name.title(), **attrs})
+
+
+WRAP = """
+    // Wrap lighting: light reaches past the terminator by `wrap`.
+    float wrapDiffuse(vec3 N, vec3 L, float wrap)
+    {
+        return clamp((dot(N, L) + wrap) / (1.0 + wrap), 0.0, 1.0);
+    }
+"""
+
+# a tangent-space term: needs the tangent attribute, which no built-in uses
+ANISO = """
+    // Anisotropic sheen along the tangent (Kajiya-Kay style).
+    float kajiyaKay(vec3 N, vec3 T, vec3 L, vec3 H, float exponent)
+    {
+        float TdotH = dot(T, H);
+        float sinTH = sqrt(max(1.0 - TdotH * TdotH, 0.0));
+        return step(0.0, dot(N, L)) * pow(sinTH, max(exponent, MIN_EXPONENT));
+    }
+"""
+
+
+def test_user_brdf_composes_without_touching_the_composer(tmp_path, gl):
+    wrap = _module(tmp_path, "wrap", WRAP, role="diffuse", function="wrapDiffuse",
+                   needs=frozenset({s.Need.N, s.Need.L}),
+                   params=(Param("wrap", "float", 0.5, 0.0, 1.0, "how far light wraps"),))
+    registry = s.Registry()
+    registry.register(wrap)
+    for light_module in s.DEFAULT_REGISTRY.lights.values():
+        registry.register(light_module, check_glsl=False)
+    mat = s.material("wrap", registry=registry, diffuse_params={"wrap": 0.25})
+    pair = s.compose(mat, {"directional": 1}, registry=registry)
+    assert "// --- Wrap diffuse (wrap.glsl)" in pair.fragment
+    assert "float D = wrapDiffuse(N, light.L, uWrapWrap);" in pair.fragment
+    assert mat.uniform_values()["uWrapWrap"] == 0.25
+    program = gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+    assert "uWrapWrap" in program
+    program.release()
+
+
+def test_tangent_need_brings_the_tangent_attribute(tmp_path, gl):
+    aniso = _module(tmp_path, "kajiya", ANISO, role="specular", function="kajiyaKay",
+                    needs=frozenset({s.Need.N, s.Need.TANGENT, s.Need.L, s.Need.H}),
+                    params=(Param("exponent", "float", 40.0, 0.0, 1e4, "sharpness"),))
+    registry = s.Registry()
+    registry.register(aniso)
+    registry.register(s.DEFAULT_REGISTRY.lights["positional"], check_glsl=False)
+    pair = s.compose(s.material(None, "kajiya", registry=registry), {"positional": 1},
+                     registry=registry)
+    assert [a.name for a in pair.attributes] == ["aPosition", "aNormal", "aTangent"]
+    assert "vec3 T = safeNormalize(vTangent);" in pair.fragment
+    program = gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+    assert {"aTangent", "aNormal", "uKajiyaExponent"} <= set(program)
+    program.release()
+
+
+def test_snippet_error_is_reported_at_the_snippets_own_line(tmp_path):
+    broken = _module(tmp_path, "broken", """
+        // line 2 of the file
+        float broken(vec3 N, vec3 L)
+        {
+            return dot(N, L) + undefinedThing;
+        }
+    """, role="diffuse", function="broken", needs=frozenset({s.Need.N, s.Need.L}))
+    with pytest.raises(UserError, match=r"broken\.glsl:5: 'undefinedThing' : undeclared"):
+        s.Registry().register(broken)
+
+
+def test_declared_function_must_exist(tmp_path):
+    wrong = _module(tmp_path, "wrongname", WRAP, role="diffuse", function="notThere",
+                    needs=frozenset({s.Need.N, s.Need.L}))
+    with pytest.raises(UserError, match="does not define 'float notThere"):
+        s.Registry().register(wrong)
+
+
+@pytest.mark.parametrize("name", ["a; uniform float x", "main", "gl_Thing", "x__y", "9lives",
+                                  "vec3", "with space"])
+def test_names_that_become_glsl_identifiers_are_checked(tmp_path, name):
+    module = type("Evil", (s.BrdfModule,), {
+        "snippet_dir": tmp_path, "name": name, "title": "Evil", "role": "diffuse",
+        "function": "evil", "needs": frozenset({s.Need.N, s.Need.L})})
+    with pytest.raises(UserError, match="not a valid GLSL identifier"):
+        s.Registry().register(module)
+
+
+def test_missing_snippet_file(tmp_path):
+    module = type("Ghost", (s.BrdfModule,), {
+        "snippet_dir": tmp_path, "name": "ghost", "title": "Ghost", "role": "diffuse",
+        "function": "ghost", "needs": frozenset({s.Need.N, s.Need.L})})
+    with pytest.raises(UserError, match="ghost.glsl does not exist"):
+        s.Registry().register(module)
