@@ -27,6 +27,7 @@ class ValidationFailure(RuntimeError):
 def unknown_name(what: str, given: str, choices: Iterable[str]) -> UserError:
     """`unknown diffuse 'lamber' (did you mean 'lambert'?); choose from: …`."""
     options = sorted(choices)
-    close = difflib.get_close_matches(given, options, n=1)
+    close = difflib.get_close_matches(given, options, n=1) if isinstance(given, str) else []
     hint = f" (did you mean '{close[0]}'?)" if close else ""
-    return UserError(f"unknown {what} '{given}'{hint}; choose from: {', '.join(options)}")
+    # repr: what the user wrote, quoted, with any newline or control character escaped
+    return UserError(f"unknown {what} {given!r}{hint}; choose from: {', '.join(options)}")

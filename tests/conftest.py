@@ -9,3 +9,11 @@ def gl():
     from shadergen.runtime.context import shared_headless
 
     return shared_headless()
+
+
+# Hypothesis: one seeded profile, so a failure found in CI reproduces here as is.
+from hypothesis import HealthCheck, settings  # noqa: E402
+
+settings.register_profile("ci", derandomize=True, max_examples=200, deadline=None,
+                          suppress_health_check=[HealthCheck.too_slow], print_blob=True)
+settings.load_profile("ci")
