@@ -24,10 +24,11 @@ class ValidationFailure(RuntimeError):
     """glslang rejected a source (CLI exit status 1)."""
 
 
-def unknown_name(what: str, given: str, choices: Iterable[str]) -> UserError:
+def unknown_name(what: str, given: str, choices: Iterable[str], where: str = "") -> UserError:
     """`unknown diffuse 'lamber' (did you mean 'lambert'?); choose from: …`."""
     options = sorted(choices)
     close = difflib.get_close_matches(given, options, n=1) if isinstance(given, str) else []
     hint = f" (did you mean '{close[0]}'?)" if close else ""
     # repr: what the user wrote, quoted, with any newline or control character escaped
-    return UserError(f"unknown {what} {given!r}{hint}; choose from: {', '.join(options)}")
+    prefix = f"{where}: " if where else ""
+    return UserError(f"{prefix}unknown {what} {given!r}{hint}; choose from: {', '.join(options)}")

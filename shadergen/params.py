@@ -101,5 +101,5 @@ def resolve(owner: str, params: tuple[Param, ...], given: Mapping[str, object]) 
         if name not in known:
             if not known:
                 raise UserError(f"{owner} takes no parameters, got '{name}'")
-            raise unknown_name(f"parameter of {owner}", name, known)
+            raise unknown_name(f"{owner} parameter", name, known)
     return {p.name: p.check(owner, given.get(p.name, p.default)) for p in params}

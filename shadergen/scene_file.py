@@ -5,6 +5,7 @@ one, never silently ignored. The schema is documented in the README.
 
     name = "demo"                       # optional, names the output files
     target = "glsl330"                  # optional
+    background = [0.02, 0.02, 0.03]     # optional, linear RGB behind the objects
 
     [camera]                            # optional
     position = [0, 1, 5]
@@ -39,6 +40,7 @@ one, never silently ignored. The schema is documented in the README.
 
 from __future__ import annotations
 
+import difflib
 import math
 import tomllib
 from collections.abc import Mapping
@@ -78,6 +80,9 @@ CAMERA_PARAMS = (
     Param("far", "float", Camera.far, 0.0, math.inf, "far plane", open_low=True),
 )
 
+BACKGROUND = Param("background", "vec3", (0.0, 0.0, 0.0), 0.0, math.inf,
+                   "colour behind the objects (linear RGB)")
+
 TRANSFORM_PARAMS = {
     "translate": Param("translate", "vec3", (0.0, 0.0, 0.0), -math.inf, math.inf, "offset"),
     "rotate": Param("rotate", "vec3", (0.0, 0.0, 0.0), -math.inf, math.inf,
@@ -103,6 +108,7 @@ class SceneDescription:
     lights: LightSet
     objects: tuple[SceneObject, ...]
     folder: Path = field(default_factory=Path.cwd)
+    background: tuple[float, float, float] = (0.0, 0.0, 0.0)
 
 
 def load(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> SceneDescription:
@@ -123,10 +129,11 @@ def load(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> SceneDescri
 
 def parse(data: Mapping[str, Any], name: str = "scene", folder: Path | None = None,
           where: str = "scene", registry: Registry = DEFAULT_REGISTRY) -> SceneDescription:
-    _only(data, ("name", "target", "camera", "lights", "objects"), where)
+    _only(data, ("name", "target", "background", "camera", "lights", "objects"), where)
     scene_name = _string(data.get("name", name), f"{where}: name")
     target = _string(data.get("target", DEFAULT_TARGET), f"{where}: target")
     get_target(target)
+    background = BACKGROUND.check("scene", data.get("background", BACKGROUND.default))
     camera = _camera(data.get("camera", {}), f"{where}: camera")
     lights_data = _list_of_tables(data.get("lights", []), f"{where}: lights")
     if not lights_data:
@@ -136,7 +143,8 @@ def parse(data: Mapping[str, Any], name: str = "scene", folder: Path | None = No
     objects_data = _list_of_tables(data.get("objects", []), f"{where}: objects")
     objects = tuple(_object(t, i, f"{where}: objects[{i}]", registry)
                     for i, t in enumerate(objects_data))
-    return SceneDescription(scene_name, target, camera, lights, objects, folder or Path.cwd())
+    return SceneDescription(scene_name, target, camera, lights, objects, folder or Path.cwd(),
+                            background)  # type: ignore[arg-type]
 
 
 def _only(table: Mapping[str, Any], allowed: tuple[str, ...] | list[str], where: str) -> None:
@@ -144,7 +152,7 @@ def _only(table: Mapping[str, Any], allowed: tuple[str, ...] | list[str], where:
         raise UserError(f"{where} must be a table")
     for key in table:
         if key not in allowed:
-            raise unknown_name(f"key in {where}", key, allowed)
+            raise unknown_name("key", key, allowed, where)
 
 
 def _string(value: object, where: str) -> str:
@@ -172,7 +180,10 @@ def _light(table: Mapping[str, Any], where: str, registry: Registry) -> Light:
         raise UserError(f"{where} has no kind; choose from: {', '.join(registry.lights)}")
     kind = _string(table["kind"], f"{where}.kind")
     params = {k: v for k, v in table.items() if k != "kind"}
-    return light(kind, registry=registry, **params)
+    try:
+        return light(kind, registry=registry, **params)
+    except UserError as exc:
+        raise UserError(f"{where}: {exc}") from None
 
 
 def _object(table: Mapping[str, Any], index: int, where: str, registry: Registry) -> SceneObject:
@@ -217,7 +228,11 @@ def material_from_table(table: Mapping[str, Any], where: str = "material",
             continue
         owner = next((role for role, mod in modules if key in mod.params_by_name()), None)
         if owner is None:
-            raise unknown_name(f"key in {where}", key, accepted)
+            chosen = " or ".join(mod.name for _, mod in modules) or "any model"
+            close = difflib.get_close_matches(key, accepted, n=1)
+            hint = f" (did you mean '{close[0]}'?)" if close else ""
+            raise UserError(f"{where}: {key!r} is neither a material key nor a parameter of "
+                            f"{chosen}{hint}; choose from: {', '.join(sorted(accepted))}")
         routed[owner][key] = value
     options: dict[str, dict[str, str]] = {"diffuse": {}, "specular": {}}
     variants = table.get("variants", {})
@@ -227,7 +242,7 @@ def material_from_table(table: Mapping[str, Any], where: str = "material",
         owner = next((role for role, mod in modules if axis in mod.options), None)
         if owner is None:
             axes = [a for _, mod in modules for a in mod.options]
-            raise unknown_name(f"variant axis in {where}", axis, axes or ["(none)"])
+            raise unknown_name("variant axis", axis, axes or ["(none)"], where)
         options[owner][axis] = _string(option, f"{where}.variants.{axis}")
     kd_source = _string(table.get("kd_source", "uniform"), f"{where}.kd_source")
     if kd_source not in KD_SOURCES:

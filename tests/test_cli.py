@@ -115,24 +115,13 @@ def test_list_shows_every_module_parameter_variant_and_target():
         assert f"  {target} " in out
 
 
+# The full catalogue of bad inputs runs in-process in test_troubleshooting.py; these
+# few go through a real process: the installed entry point, its exit status, no traceback.
 BAD_INPUT = [
     (["generate", "--diffuse", "lamber", "--light", "spot"], "did you mean 'lambert'"),
-    (["generate", "--light", "spott"], "unknown light 'spott' (did you mean 'spot'?)"),
-    (["generate", "--light", "spot=x"], "COUNT 'x'"),
-    (["generate", "--light", "spot", "--target", "es200"], "unknown target 'es200'"),
     (["generate", "--specular", "phong", "--param", "ns=-1", "--light", "spot"],
      "phong.ns = -1 is outside [0, 1e+06]"),
-    (["generate", "--param", "sigma2=2", "--diffuse", "oren_nayar", "--light", "spot"],
-     "oren_nayar.sigma2 = 2 is outside [0, 1]"),
-    (["generate", "--param", "kd=1,2", "--light", "spot"], "material.kd = [1, 2] must have 3"),
-    (["generate", "--variant", "form=fast", "--diffuse", "oren_nayar", "--light", "spot"],
-     "unknown oren_nayar form 'fast'"),
-    (["generate", "--diffuse", "none", "--light", "directional"], "nothing would be lit"),
-    (["generate"], "no lights"),
-    (["generate", "missing.toml"], "scene file not found: missing.toml"),
-    (["validate"], "give FILE... or --all"),
     (["validate", "nothere.frag"], "no such file: nothere.frag"),
-    (["frobnicate"], "invalid choice: 'frobnicate'"),
 ]
 
 
@@ -144,28 +133,6 @@ def test_bad_input_is_one_line_and_status_2(tmp_path, args, message):
     lines = done.stderr.strip().splitlines()
     assert len(lines) == 1, done.stderr
     assert message in lines[0]
-    assert "Traceback" not in done.stderr
-    assert not (tmp_path / "out").exists() or not any((tmp_path / "out").iterdir())
-
-
-@pytest.mark.parametrize("text,message", [
-    ("[[lights]]\nkind = 'spot'\nangle_min = 40\nangle_max = 30\n",
-     "spot.angle_min (40°) must be <= angle_max (30°)"),
-    ("[[lights]]\nkind = 'spot'\nangel_min = 40\n", "did you mean 'angle_min'"),
-    ("[[lights]]\nkind = 'spot'\n[[objects]]\nmesh = 'sphere'\nmaterial = { difuse = 'x' }\n",
-     "did you mean 'diffuse'"),
-    ("[[lights]]\nkind = 'spot'\ncolor = [1, 1]\n", "spot.color = [1, 1] must have 3 numbers"),
-    ("[[lights]]\nkind = 'spot'\ncolor = [1, nan, 1]\n", "must be finite"),
-    ("[[lights]\nkind = 'spot'\n", "malformed TOML"),
-    ("[camera]\nfov = 45\n", "no [[lights]]"),
-])
-def test_bad_scene_file(tmp_path, text, message):
-    scene = tmp_path / "bad.toml"
-    scene.write_text(text)
-    done = shadergen("generate", str(scene), "-o", str(tmp_path / "out"))
-    assert done.returncode == 2
-    assert len(done.stderr.strip().splitlines()) == 1, done.stderr
-    assert message in done.stderr
     assert not (tmp_path / "out").exists()
 
 
