@@ -35,3 +35,22 @@ def test_every_declaration_is_active(gl, target):
         checked += 1
     assert not problems, "\n".join(problems[:20])
     assert checked == 2672  # 90 material structures x 30 light sets, less 28 unlit
+
+
+@pytest.mark.parametrize("target", sorted(TARGETS))
+@pytest.mark.parametrize("kd_source", ["texture", "vertex"])
+def test_kd_sources_are_active_too(gl, target, kd_source):
+    import shadergen as s
+
+    for diffuse in s.DEFAULT_REGISTRY.diffuse:
+        for lights in ({"directional": 1}, {"ambient": 1, "spot": 3}, {"ambient": 2}):
+            mat = s.material(diffuse, "blinn_phong", kd_source=kd_source)
+            pair = compose(mat, lights, target)
+            program = gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+            active = set(program)
+            program.release()
+            declared = {v.name for v in pair.uniforms} | {v.name for v in pair.attributes}
+            assert declared == active, pair.name
+            lit = lights != {"ambient": 2}
+            wanted = {"texture": {"aTexcoord", "uKdMap"}, "vertex": {"aColor"}}[kd_source]
+            assert (wanted <= declared) == lit, pair.name
