@@ -26,3 +26,12 @@ def create_headless(require: int = 330) -> moderngl.Context:
 def shared_headless() -> moderngl.Context:
     """One headless context per process, for tools and tests that do not bring one."""
     return create_headless()
+
+
+def attach_current() -> moderngl.Context:
+    """A moderngl context over the GL context current on this thread (the user's own
+    window, e.g. glfw's); it needs OpenGL 3.3 core."""
+    try:
+        return moderngl.create_context(require=330)
+    except Exception as exc:  # moderngl raises plain Exception when no context is current
+        raise UserError(f"no usable OpenGL 3.3 context is current ({exc})") from None

@@ -1,0 +1,35 @@
+"""A runtime :class:`Scene` from a scene description (a TOML file, or the showcase)."""
+
+from __future__ import annotations
+
+import moderngl
+
+from ..scene_file import SceneDescription
+from ..targets import DEFAULT_TARGET, get_target
+from .loading import mesh_from_name
+from .mesh import Mesh
+from .scene import Scene
+from .transforms import model_matrix
+
+
+def runtime_target(target: str) -> str:
+    """The dialect to draw with: the scene's own if it is desktop GLSL, else glsl330
+    (a desktop context does not run ``#version 100`` sources; ES files still come
+    out of ``shadergen generate``)."""
+    return DEFAULT_TARGET if get_target(target).es else target
+
+
+def build_scene(ctx: moderngl.Context, description: SceneDescription) -> Scene:
+    """Meshes are made once per name: objects naming the same mesh share it (and its
+    buffers), each with its own material and vertex arrays."""
+    scene = Scene(ctx, description.lights, description.camera,
+                  target=runtime_target(description.target),
+                  background=description.background, folder=description.folder)
+    meshes: dict[str, Mesh] = {}
+    for obj in description.objects:
+        mesh = meshes.get(obj.mesh)
+        if mesh is None:
+            mesh = meshes[obj.mesh] = mesh_from_name(obj.mesh, description.folder)
+        scene.add(mesh, obj.material, model_matrix(obj.translate, obj.rotate, obj.scale),
+                  obj.name)
+    return scene

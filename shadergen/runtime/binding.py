@@ -1,0 +1,120 @@
+"""The course's Material role: a composed program, its uniforms, its texture.
+
+``select(mesh, matP, matVM)`` makes the material current: it fetches the
+program from the shared cache, writes the matrices, material values and the
+lights' camera-space values, binds the texture, and asks the mesh for the
+vertex array that links the buffers this program reads. ``deselect()`` undoes
+it. With moderngl a draw names its program and vertex array, so "current" is
+the binding's state: selecting twice without deselecting is refused.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Mapping
+from pathlib import Path
+from typing import Any
+
+import moderngl
+import numpy as np
+
+from ..compose import ShaderPair, compose
+from ..lightset import LightSet
+from ..material import Material
+from ..targets import DEFAULT_TARGET
+from .mesh import Mesh
+from .resources import Resources
+from .transforms import gl_bytes, normal_matrix
+
+TEXTURE_UNIT = 0  # uKdMap reads unit 0 (the manifest says so)
+
+
+class MaterialBinding:
+    """One material under one light set, drawn through ``resources``' programs."""
+
+    def __init__(self, resources: Resources, material: Material, lights: LightSet, *,
+                 target: str = DEFAULT_TARGET, folder: Path | None = None) -> None:
+        self.resources = resources
+        self.target = target
+        #: where a relative texture path is looked for (a scene file's folder)
+        self.folder = folder
+        self._material = material
+        self._lights = lights
+        self._light_values: Mapping[str, list[Any]] = lights.uniform_values(None)
+        self._pair: ShaderPair | None = None
+        self._selected: Mesh | None = None
+
+    # -- what is drawn ----------------------------------------------------------------
+
+    @property
+    def material(self) -> Material:
+        return self._material
+
+    @material.setter
+    def material(self, material: Material) -> None:
+        """A new material; the program changes only if its structure does."""
+        if material.structure != self._material.structure:
+            self._pair = None
+        self._material = material
+
+    @property
+    def lights(self) -> LightSet:
+        return self._lights
+
+    def set_lights(self, lights: LightSet, values: Mapping[str, list[Any]]) -> None:
+        """This frame's lights and their uniform values already in camera space
+        (``lights.uniform_values(matV)``, computed once per frame by the scene)."""
+        if lights.counts != self._lights.counts:
+            self._pair = None
+        self._lights = lights
+        self._light_values = values
+
+    @property
+    def pair(self) -> ShaderPair:
+        if self._pair is None:
+            self._pair = compose(self._material, self._lights, self.target)
+        return self._pair
+
+    @property
+    def program(self) -> moderngl.Program:
+        return self.resources.program(self.pair)
+
+    # -- the course's select / deselect -----------------------------------------------
+
+    def select(self, mesh: Mesh, matP: np.ndarray, matVM: np.ndarray) -> moderngl.VertexArray:
+        """Make this material current for ``mesh``; returns the vertex array to draw."""
+        if self._selected is not None:
+            raise RuntimeError(f"material already selected for mesh {self._selected.name}: "
+                               "call deselect() first")
+        prog = self.program
+        prog["uMatP"].write(gl_bytes(matP))
+        prog["uMatVM"].write(gl_bytes(matVM))
+        if "uMatN" in prog:
+            prog["uMatN"].write(gl_bytes(normal_matrix(matVM)))
+        _write_uniforms(prog, self._material.uniform_values())
+        _write_uniforms(prog, self._light_values)
+        if "uKdMap" in prog:
+            prog["uKdMap"].value = TEXTURE_UNIT
+            self._texture().use(TEXTURE_UNIT)
+        vao = mesh.vertex_array(prog)
+        self._selected = mesh
+        return vao
+
+    def deselect(self) -> None:
+        """Undo :meth:`select` (moderngl leaves no program or buffer bound between draws)."""
+        self._selected = None
+
+    def _texture(self) -> moderngl.Texture:
+        path = self._material.texture
+        if path is None:  # kd_source = "texture" with no image: a bug of the caller
+            raise ValueError("the material reads Kd from a texture but names no image")
+        p = Path(path)
+        if not p.is_absolute() and self.folder is not None:
+            p = self.folder / p
+        return self.resources.texture(p)
+
+
+def _write_uniforms(prog: moderngl.Program, values: Mapping[str, Any]) -> None:
+    """Write each value the program has; a program declares only what it uses."""
+    for name, value in values.items():
+        if name in prog:
+            prog[name].write(np.asarray(value, dtype=np.float32).tobytes())

@@ -1,0 +1,103 @@
+"""Meshes from OBJ, PLY and glTF files through trimesh (the ``meshes`` extra).
+
+A file that holds several parts (a glTF scene, an OBJ with groups) becomes one
+mesh with every part placed by its node transform. Normals the file gives are
+kept, missing ones are computed (area-weighted); texcoords and vertex colours
+are kept when every part has them. Vertex colours in files are sRGB bytes and
+become linear RGB, like every colour the shaders read.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+
+from ..errors import UserError
+from .geometry import smooth_normals
+from .mesh import Mesh
+
+MESH_SUFFIXES = (".obj", ".ply", ".gltf", ".glb", ".stl", ".off")
+
+
+def _trimesh() -> Any:
+    try:
+        import trimesh
+    except ImportError:
+        raise UserError("loading mesh files needs trimesh: pip install 'shadergen[meshes]'"
+                        ) from None
+    return trimesh
+
+
+def srgb_to_linear(c: np.ndarray) -> np.ndarray:
+    """The sRGB decoding function (IEC 61966-2-1), for values in [0, 1]."""
+    return np.where(c <= 0.04045, c / 12.92, ((c + 0.055) / 1.055) ** 2.4)
+
+
+def load_mesh(path: str | Path) -> Mesh:
+    """One :class:`Mesh` from a mesh file."""
+    p = Path(path)
+    if not p.is_file():
+        raise UserError(f"mesh file not found: {path}")
+    trimesh = _trimesh()
+    try:
+        loaded = trimesh.load(str(p), process=False)
+    except Exception as exc:  # trimesh raises many kinds for a malformed or unknown file
+        raise UserError(f"cannot read mesh file {path}: {exc}") from None
+    parts = loaded.dump() if isinstance(loaded, trimesh.Scene) else [loaded]
+    parts = [m for m in parts if isinstance(m, trimesh.Trimesh) and len(m.faces)]
+    if not parts:
+        raise UserError(f"{path} holds no triangles")
+    return _concatenate(parts, p.stem)
+
+
+def _normals(m: Any) -> np.ndarray:
+    # _cache: trimesh keeps the file's normals there, and would otherwise compute its
+    # own (angle-weighted) on access; ours are area-weighted, as the issue asks
+    if "vertex_normals" in m._cache:
+        return np.asarray(m.vertex_normals, dtype=np.float64)
+    return smooth_normals(np.asarray(m.vertices), np.asarray(m.faces))
+
+
+def _texcoords(m: Any) -> np.ndarray | None:
+    uv = getattr(m.visual, "uv", None)
+    return None if uv is None or len(uv) != len(m.vertices) else np.asarray(uv)[:, :2]
+
+
+def _colors(m: Any) -> np.ndarray | None:
+    if getattr(m.visual, "kind", None) != "vertex":
+        return None
+    return srgb_to_linear(np.asarray(m.visual.vertex_colors)[:, :3] / 255.0)
+
+
+def _all_or_none(arrays: list[np.ndarray | None]) -> np.ndarray | None:
+    """Concatenated when every part has the attribute, else None."""
+    if any(a is None for a in arrays):
+        return None
+    return np.concatenate(arrays)  # type: ignore[arg-type]
+
+
+def _concatenate(parts: list[Any], name: str) -> Mesh:
+    offsets = np.cumsum([0] + [len(m.vertices) for m in parts[:-1]])
+    return Mesh(np.concatenate([np.asarray(m.vertices) for m in parts]),
+                np.concatenate([np.asarray(m.faces) + o for m, o in zip(parts, offsets)]),
+                normals=np.concatenate([_normals(m) for m in parts]),
+                texcoords=_all_or_none([_texcoords(m) for m in parts]),
+                colors=_all_or_none([_colors(m) for m in parts]), name=name)
+
+
+def mesh_from_name(name: str, folder: Path | None = None) -> Mesh:
+    """A primitive (``sphere``, ``cube``, ``plane``, ``torus``) or a mesh file, a
+    relative path being looked for in ``folder`` (a scene file's folder)."""
+    from .primitives import PRIMITIVES, primitive
+
+    if name in PRIMITIVES:
+        return primitive(name)
+    p = Path(name)
+    if p.suffix.lower() not in MESH_SUFFIXES:
+        raise UserError(f"mesh '{name}' is neither a primitive ({', '.join(PRIMITIVES)}) "
+                        f"nor a mesh file ({', '.join(MESH_SUFFIXES)})")
+    if not p.is_absolute() and folder is not None:
+        p = folder / p
+    return load_mesh(p)

@@ -1,0 +1,74 @@
+"""GPU objects shared by the materials of one context: programs and textures.
+
+A program is compiled once per composer key (material structure × light
+counts × target): changing a parameter value or moving a light never
+recompiles, it only writes uniforms. :attr:`Resources.compilations` counts the
+programs actually built, so tests and the viewer can show it.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import moderngl
+import numpy as np
+
+from ..compose import ShaderPair
+from ..errors import UserError
+
+GL_SRGB8_ALPHA8 = 0x8C43  # sampling decodes sRGB to linear, as Kd is linear RGB
+
+
+class Resources:
+    def __init__(self, ctx: moderngl.Context) -> None:
+        self.ctx = ctx
+        self._programs: dict[str, moderngl.Program] = {}
+        self._textures: dict[Path, moderngl.Texture] = {}
+        self.compilations = 0
+
+    def program(self, pair: ShaderPair) -> moderngl.Program:
+        """The linked program of ``pair``, compiled on the first request for its key."""
+        prog = self._programs.get(pair.key)
+        if prog is None:
+            prog = self.ctx.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+            self.compilations += 1
+            self._programs[pair.key] = prog
+        return prog
+
+    @property
+    def program_count(self) -> int:
+        return len(self._programs)
+
+    def texture(self, path: str | Path) -> moderngl.Texture:
+        """An image file as an sRGB texture with mipmaps, loaded once per path.
+
+        Rows are flipped so that texcoord (0, 0) is the image's bottom-left corner,
+        the OpenGL convention that OBJ and glTF loaders (trimesh) follow."""
+        key = Path(path).resolve()
+        tex = self._textures.get(key)
+        if tex is None:
+            from PIL import Image, UnidentifiedImageError
+
+            try:
+                with Image.open(key) as img:
+                    rgba = np.asarray(img.convert("RGBA"))[::-1]
+            except FileNotFoundError:
+                raise UserError(f"texture not found: {path}") from None
+            except (OSError, UnidentifiedImageError) as exc:
+                raise UserError(f"cannot read texture {path}: {exc}") from None
+            tex = self.ctx.texture((rgba.shape[1], rgba.shape[0]), 4,
+                                   np.ascontiguousarray(rgba).tobytes(),
+                                   internal_format=GL_SRGB8_ALPHA8)
+            tex.build_mipmaps()
+            tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
+            tex.repeat_x = tex.repeat_y = True
+            self._textures[key] = tex
+        return tex
+
+    def release(self) -> None:
+        for prog in self._programs.values():
+            prog.release()
+        for tex in self._textures.values():
+            tex.release()
+        self._programs.clear()
+        self._textures.clear()

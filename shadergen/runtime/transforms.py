@@ -1,0 +1,77 @@
+"""4x4 matrices in row-major math (``M @ v``), float64, as the course writes them.
+
+GL wants column-major: :func:`gl_bytes` writes ``M.T`` as float32, which is
+what ``glUniformMatrix*`` with ``transpose = false`` reads.
+"""
+
+from __future__ import annotations
+
+import math
+from collections.abc import Sequence
+
+import numpy as np
+
+Vec3 = Sequence[float]
+
+
+def translate(t: Vec3) -> np.ndarray:
+    m = np.eye(4)
+    m[:3, 3] = t
+    return m
+
+
+def scale(s: Vec3) -> np.ndarray:
+    return np.diag([float(s[0]), float(s[1]), float(s[2]), 1.0])
+
+
+def rotate_xyz(degrees: Vec3) -> np.ndarray:
+    """Rotation about x, then y, then z (degrees): Rz · Ry · Rx."""
+    ax, ay, az = (math.radians(float(a)) for a in degrees)
+    cx, sx, cy, sy, cz, sz = (math.cos(ax), math.sin(ax), math.cos(ay), math.sin(ay),
+                              math.cos(az), math.sin(az))
+    rx = np.array([[1, 0, 0, 0], [0, cx, -sx, 0], [0, sx, cx, 0], [0, 0, 0, 1]])
+    ry = np.array([[cy, 0, sy, 0], [0, 1, 0, 0], [-sy, 0, cy, 0], [0, 0, 0, 1]])
+    rz = np.array([[cz, -sz, 0, 0], [sz, cz, 0, 0], [0, 0, 1, 0], [0, 0, 0, 1]])
+    return rz @ ry @ rx
+
+
+def model_matrix(translation: Vec3 = (0, 0, 0), rotation: Vec3 = (0, 0, 0),
+                 scaling: Vec3 = (1, 1, 1)) -> np.ndarray:
+    """matM = T · R · S: scale first, then rotate, then move."""
+    return translate(translation) @ rotate_xyz(rotation) @ scale(scaling)
+
+
+def look_at(eye: Vec3, target: Vec3, up: Vec3) -> np.ndarray:
+    """matV: scene space to camera space, the camera at the origin looking down -z."""
+    e, t, u = (np.asarray(v, dtype=np.float64) for v in (eye, target, up))
+    f = t - e
+    f /= np.linalg.norm(f)
+    s = np.cross(f, u)
+    s /= np.linalg.norm(s)
+    u2 = np.cross(s, f)
+    m = np.eye(4)
+    m[0, :3], m[1, :3], m[2, :3] = s, u2, -f
+    m[:3, 3] = -m[:3, :3] @ e
+    return m
+
+
+def perspective(fov_y_degrees: float, aspect: float, near: float, far: float) -> np.ndarray:
+    """matP: the OpenGL perspective projection (gluPerspective)."""
+    f = 1.0 / math.tan(math.radians(fov_y_degrees) / 2.0)
+    m = np.zeros((4, 4))
+    m[0, 0] = f / aspect
+    m[1, 1] = f
+    m[2, 2] = (far + near) / (near - far)
+    m[2, 3] = 2.0 * far * near / (near - far)
+    m[3, 2] = -1.0
+    return m
+
+
+def normal_matrix(mat_vm: np.ndarray) -> np.ndarray:
+    """matN: the inverse transpose of the upper-left 3x3 of matVM (course 4.2)."""
+    return np.linalg.inv(np.asarray(mat_vm, dtype=np.float64)[:3, :3]).T
+
+
+def gl_bytes(m: np.ndarray) -> bytes:
+    """Column-major float32 bytes of a row-major matrix, for a mat3/mat4 uniform."""
+    return np.ascontiguousarray(np.asarray(m, dtype=np.float64).T, dtype=np.float32).tobytes()

@@ -1,0 +1,174 @@
+"""An interactive glfw window over a scene: orbit and zoom, live BRDF edits.
+
+Mouse: drag with the left button to orbit around the camera's look-at point,
+scroll to zoom. Keys: Tab / Shift+Tab select the next / previous object, B /
+Shift+B cycle its BRDF, Left / Right pick a parameter, Up / Down change it (a
+uniform write: no recompilation), R resets the camera, Esc or Q quits. The
+title shows the selection and the frame time.
+"""
+
+from __future__ import annotations
+
+import math
+import time
+from dataclasses import replace
+from typing import Any
+
+import numpy as np
+
+from ..errors import UserError
+from ..scene_file import Camera, SceneDescription
+from .assemble import build_scene
+from .context import attach_current
+from .controls import Controls
+
+HELP = ("drag: orbit   scroll: zoom   Tab: next object   B: cycle BRDF   "
+        "Left/Right: pick parameter   Up/Down: change it   R: reset view   Esc/Q: quit")
+
+
+class Orbit:
+    """The camera on a sphere around its look-at point: yaw, pitch, distance."""
+
+    def __init__(self, camera: Camera) -> None:
+        self.home = camera
+        self.reset()
+
+    def reset(self) -> None:
+        offset = np.subtract(self.home.position, self.home.look_at)
+        self.distance = float(np.linalg.norm(offset))
+        self.yaw = math.atan2(offset[0], offset[2])
+        self.pitch = math.asin(max(-1.0, min(1.0, offset[1] / self.distance)))
+
+    def rotate(self, dx: float, dy: float) -> None:
+        self.yaw -= dx * 0.01
+        limit = math.radians(89.0)  # short of the pole, where "up" is undefined
+        self.pitch = max(-limit, min(limit, self.pitch + dy * 0.01))
+
+    def zoom(self, steps: float) -> None:
+        near = self.home.near * 1.5
+        self.distance = max(near, self.distance * 0.9 ** steps)
+
+    def camera(self) -> Camera:
+        cp = math.cos(self.pitch)
+        offset = self.distance * np.array([cp * math.sin(self.yaw), math.sin(self.pitch),
+                                           cp * math.cos(self.yaw)])
+        position = tuple(float(x) for x in np.add(self.home.look_at, offset))
+        far = max(self.home.far, self.distance * 4.0)
+        return replace(self.home, position=position, up=(0.0, 1.0, 0.0), far=far)
+
+
+def _glfw() -> Any:
+    import glfw
+
+    return glfw
+
+
+class Viewer:
+    def __init__(self, description: SceneDescription, size: tuple[int, int],
+                 samples: int = 4) -> None:
+        glfw = _glfw()
+        if not glfw.init():
+            raise UserError("cannot open a window: no display (set DISPLAY, or run under "
+                            "xvfb-run); `shadergen render` needs none")
+        self.glfw = glfw
+        glfw.window_hint(glfw.CONTEXT_VERSION_MAJOR, 3)
+        glfw.window_hint(glfw.CONTEXT_VERSION_MINOR, 3)
+        glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
+        glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, True)
+        glfw.window_hint(glfw.SAMPLES, samples)
+        self.name = description.name
+        self.window = glfw.create_window(size[0], size[1], f"shadergen view: {self.name}",
+                                         None, None)
+        if not self.window:
+            glfw.terminate()
+            raise UserError("cannot open an OpenGL 3.3 core window on this display")
+        glfw.make_context_current(self.window)
+        glfw.swap_interval(0)
+        self.ctx = attach_current()
+        self.scene = build_scene(self.ctx, description)
+        self.controls = Controls(self.scene)
+        self.orbit = Orbit(description.camera)
+        self._drag: tuple[float, float] | None = None
+        self._frame_ms = 0.0
+        glfw.set_key_callback(self.window, self._on_key)
+        glfw.set_mouse_button_callback(self.window, self._on_button)
+        glfw.set_cursor_pos_callback(self.window, self._on_cursor)
+        glfw.set_scroll_callback(self.window, self._on_scroll)
+
+    # -- input --------------------------------------------------------------------------
+
+    def _on_key(self, window: Any, key: int, scancode: int, action: int, mods: int) -> None:
+        g = self.glfw
+        if action not in (g.PRESS, g.REPEAT):
+            return
+        back = -1 if mods & g.MOD_SHIFT else 1
+        if key in (g.KEY_ESCAPE, g.KEY_Q):
+            g.set_window_should_close(window, True)
+        elif key == g.KEY_TAB:
+            self.controls.next_object(back)
+        elif key == g.KEY_B:
+            self.controls.cycle_brdf(back)
+        elif key in (g.KEY_LEFT, g.KEY_RIGHT):
+            self.controls.select_param(1 if key == g.KEY_RIGHT else -1)
+        elif key in (g.KEY_UP, g.KEY_DOWN):
+            self.controls.adjust(1 if key == g.KEY_UP else -1)
+        elif key == g.KEY_R:
+            self.orbit.reset()
+
+    def _on_button(self, window: Any, button: int, action: int, mods: int) -> None:
+        if button == self.glfw.MOUSE_BUTTON_LEFT:
+            self._drag = self.glfw.get_cursor_pos(window) if action == self.glfw.PRESS else None
+
+    def _on_cursor(self, window: Any, x: float, y: float) -> None:
+        if self._drag is not None:
+            self.orbit.rotate(x - self._drag[0], y - self._drag[1])
+            self._drag = (x, y)
+
+    def _on_scroll(self, window: Any, dx: float, dy: float) -> None:
+        self.orbit.zoom(dy)
+
+    # -- frames -------------------------------------------------------------------------
+
+    def frame(self) -> None:
+        """Draw one frame into the window's back buffer."""
+        start = time.perf_counter()
+        w, h = self.glfw.get_framebuffer_size(self.window)
+        self.ctx.screen.use()
+        self.ctx.viewport = (0, 0, w, h)
+        self.scene.camera = self.orbit.camera()
+        self.scene.draw(w / max(h, 1))
+        self.ctx.finish()
+        ms = (time.perf_counter() - start) * 1000.0
+        # a running average: the title stays readable while frames vary
+        self._frame_ms = ms if self._frame_ms == 0.0 else 0.9 * self._frame_ms + 0.1 * ms
+        self.glfw.set_window_title(
+            self.window, f"shadergen view: {self.name} | {self.controls.status()} | "
+            f"{self._frame_ms:.1f} ms/frame, {self.scene.compilations} programs")
+
+    def read_framebuffer(self) -> np.ndarray:
+        """The back buffer just drawn, 8-bit RGB, (height, width, 3), top row first."""
+        w, h = self.glfw.get_framebuffer_size(self.window)
+        data = self.ctx.screen.read(viewport=(0, 0, w, h), components=3)
+        return np.frombuffer(data, dtype=np.uint8).reshape(h, w, 3)[::-1].copy()
+
+    def run(self, frames: int | None = None) -> np.ndarray | None:
+        """Until the window closes, or for ``frames`` frames; returns the last frame
+        read back when ``frames`` is given."""
+        g = self.glfw
+        last = None
+        count = 0
+        while not g.window_should_close(self.window):
+            self.frame()
+            count += 1
+            if frames is not None and count >= frames:
+                last = self.read_framebuffer()
+                g.swap_buffers(self.window)
+                break
+            g.swap_buffers(self.window)
+            g.poll_events()
+        return last
+
+    def close(self) -> None:
+        self.scene.resources.release()
+        self.glfw.destroy_window(self.window)
+        self.glfw.terminate()
