@@ -32,8 +32,8 @@ class Row:
 
 ROWS = (
     Row("Lambert", {"diffuse": "lambert"}, "kd",
-        tuple((0.85 * k, 0.35 * k, 0.25 * k) for k in (0.2, 0.4, 0.6, 0.8, 1.0)),
-        "Kd x {:.1f}"),
+        tuple((0.85 * k, 0.35 * k, 0.25 * k) for k in (0.3, 0.45, 0.6, 0.8, 1.0)),
+        "Kd x {:g}"),
     Row("Minnaert", {"diffuse": "minnaert", "kd": [0.75, 0.55, 0.25]}, "m",
         (0.0, 0.25, 0.5, 1.0, 2.0), "m {:g}"),
     Row("Oren-Nayar", {"diffuse": "oren_nayar", "kd": [0.4, 0.75, 0.35]}, "sigma2",
@@ -44,7 +44,7 @@ ROWS = (
                         "kd": [0.45, 0.3, 0.75], "ks": [0.8, 0.8, 0.8]}, "ns",
         (16.0, 64.0, 256.0, 1024.0, 4096.0), "ns {:g}"),
     Row("Cook-Torrance", {"diffuse": "lambert", "specular": "cook_torrance",
-                          "kd": [0.75, 0.3, 0.55], "ks": [1.0, 1.0, 1.0], "f0": 0.5},
+                          "kd": [0.75, 0.3, 0.55], "ks": [1.0, 1.0, 1.0], "f0": 0.25},
         "roughness", (0.1, 0.3, 0.5, 0.7, 0.9), "roughness {:g}"),
     Row("Toon", {"diffuse": "lambert", "specular": "blinn_phong", "toon": True, "ns": 64,
                  "kd": [0.9, 0.65, 0.2], "ks": [0.6, 0.6, 0.6], "diffuse_level1": 0.5,

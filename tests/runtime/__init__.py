@@ -1,0 +1,1 @@
+"""Runtime tests: real GL on Mesa llvmpipe (EGL, headless), real files, real windows (Xvfb)."""
