@@ -19,9 +19,11 @@ def write_all(folder: str | Path, files: Mapping[str, str | bytes]) -> list[Path
     except OSError as exc:
         raise UserError(f"cannot create output folder {folder}: {exc.strerror}") from None
     temps: list[tuple[Path, Path]] = []
+    mode = _file_mode()
     try:
         for name, content in files.items():
             fd, tmp = tempfile.mkstemp(prefix=".shadergen-", dir=out)
+            os.fchmod(fd, mode)  # mkstemp makes 0600; a written file gets the usual 0666 & ~umask
             with os.fdopen(fd, "wb") as fh:
                 fh.write(content.encode("utf-8") if isinstance(content, str) else content)
             temps.append((Path(tmp), out / name))
@@ -32,3 +34,10 @@ def write_all(folder: str | Path, files: Mapping[str, str | bytes]) -> list[Path
             tmp.unlink(missing_ok=True)
         raise UserError(f"cannot write into {folder}: {exc.strerror}") from None
     return [final for _, final in temps]
+
+
+def _file_mode() -> int:
+    """0666 less the process's umask: the mode open() would give a new file."""
+    umask = os.umask(0)
+    os.umask(umask)
+    return 0o666 & ~umask
