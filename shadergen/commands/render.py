@@ -22,9 +22,6 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("-o", "--output", metavar="PNG",
                    help="output file (default: NAME.png, NAME from the scene)")
     add_view_flags(p)
-    p.add_argument("--gamma", action="store_true",
-                   help="sRGB-encode the linear output (gamma-correct); default: linear "
-                   "values clamped to [0, 1], as the course's gl_FragColor")
     p.set_defaults(run=run)
 
 
@@ -35,6 +32,9 @@ def add_view_flags(p: argparse.ArgumentParser) -> None:
                    f"{DEFAULT_SCENE_SIZE[1]}; the showcase 960x1200)")
     p.add_argument("--samples", type=int, default=4, metavar="N",
                    help="multisampling samples per pixel, 0 for none (default 4)")
+    p.add_argument("--gamma", action="store_true",
+                   help="sRGB-encode the linear output (gamma-correct); default: linear "
+                   "values clamped to [0, 1], as the course's gl_FragColor")
 
 
 def parse_size(text: str) -> tuple[int, int]:

@@ -38,7 +38,7 @@ def run(args: argparse.Namespace) -> int:
     description, default_size, _ = load(args.scene)
     if not description.objects:
         raise UserError(f"{args.scene}: no [[objects]]: nothing to view")
-    viewer = Viewer(description, args.size or default_size, args.samples)
+    viewer = Viewer(description, args.size or default_size, args.samples, args.gamma)
     try:
         if args.frames is None:
             print(HELP)

@@ -22,6 +22,8 @@ from .assemble import build_scene
 from .context import attach_current
 from .controls import Controls
 
+GL_FRAMEBUFFER_SRGB = 0x8DB9  # writes to an sRGB-capable framebuffer get sRGB-encoded
+
 HELP = ("drag: orbit   scroll: zoom   Tab: next object   B: cycle BRDF   "
         "Left/Right: pick parameter   Up/Down: change it   R: reset view   Esc/Q: quit")
 
@@ -65,7 +67,7 @@ def _glfw() -> Any:
 
 class Viewer:
     def __init__(self, description: SceneDescription, size: tuple[int, int],
-                 samples: int = 4) -> None:
+                 samples: int = 4, gamma: bool = False) -> None:
         glfw = _glfw()
         if not glfw.init():
             raise UserError("cannot open a window: no display (set DISPLAY, or run under "
@@ -76,6 +78,7 @@ class Viewer:
         glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
         glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, True)
         glfw.window_hint(glfw.SAMPLES, samples)
+        glfw.window_hint(glfw.SRGB_CAPABLE, gamma)
         self.name = description.name
         self.window = glfw.create_window(size[0], size[1], f"shadergen view: {self.name}",
                                          None, None)
@@ -85,6 +88,8 @@ class Viewer:
         glfw.make_context_current(self.window)
         glfw.swap_interval(0)
         self.ctx = attach_current()
+        if gamma:  # the same sRGB curve as `render --gamma`, applied by GL on write
+            self.ctx.enable_direct(GL_FRAMEBUFFER_SRGB)
         self.scene = build_scene(self.ctx, description)
         self.controls = Controls(self.scene)
         self.orbit = Orbit(description.camera)

@@ -5,7 +5,6 @@ from __future__ import annotations
 import os
 import subprocess
 import sys
-import textwrap
 from pathlib import Path
 
 import numpy as np
@@ -33,6 +32,9 @@ def test_render_without_arguments_writes_the_showcase(tmp_path):
     assert done.returncode == 0, done.stderr
     out = tmp_path / "showcase.png"
     assert done.stdout.split() == [str(out.relative_to(tmp_path))]
+    umask = os.umask(0)
+    os.umask(umask)
+    assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # as open() makes files, not 0600
     img = read_png(out)
     assert img.shape == (showcase.DEFAULT_SIZE[1], showcase.DEFAULT_SIZE[0], 3)
     # every sphere of the grid is lit: no black sphere at any row or column. "Lit" is
@@ -89,35 +91,43 @@ def test_render_bad_input_is_one_line_and_status_2(tmp_path, args, message):
     assert not list(tmp_path.iterdir())  # nothing written
 
 
-def test_view_runs_under_xvfb_and_matches_the_offscreen_render(tmp_path, xvfb_display):
-    (tmp_path / "ball.toml").write_text(textwrap.dedent("""\
-        [camera]
-        position = [0, 0, 3]
-        [[lights]]
-        kind = "directional"
-        direction = [1, 1, 1]
-        [[objects]]
-        mesh = "sphere"
-        [objects.material]
-        kd = [0.8, 0.5, 0.2]
-    """))
+BALL = """\
+[camera]
+position = [0, 0, 3]
+[[lights]]
+kind = "directional"
+direction = [1, 1, 1]
+[[objects]]
+mesh = "sphere"
+[objects.material]
+kd = [0.8, 0.5, 0.2]
+"""
+
+
+@pytest.mark.parametrize("gamma", [[], ["--gamma"]], ids=["linear", "gamma"])
+def test_view_runs_under_xvfb_and_matches_the_offscreen_render(tmp_path, xvfb_display, gamma):
+    (tmp_path / "ball.toml").write_text(BALL)
     env = {**os.environ, "DISPLAY": xvfb_display}
-    size = ["--size", "65x65", "--samples", "0"]
-    done = shadergen("view", str(tmp_path / "ball.toml"), *size, "--frames", "3",
+    flags = ["--size", "65x65", "--samples", "0", *gamma]
+    done = shadergen("view", str(tmp_path / "ball.toml"), *flags, "--frames", "3",
                      "--screenshot", str(tmp_path / "window.png"), env=env)
     assert done.returncode == 0, done.stderr
     window = read_png(tmp_path / "window.png").astype(int)
     assert window.shape == (65, 65, 3)
-    # the window's centre pixel is the Lambert formula Kd Kl N.L, N.L = 1/sqrt 3
-    # (8-bit framebuffer: within one level of rounding, see tests/runtime/helpers.py)
-    assert window[32, 32] / 255.0 == pytest.approx(np.array([0.8, 0.5, 0.2]) / np.sqrt(3),
-                                                   abs=1 / 255)
-    done = shadergen("render", str(tmp_path / "ball.toml"), *size, "-o",
+    if not gamma:
+        # the window's centre pixel is the Lambert formula Kd Kl N.L, N.L = 1/sqrt 3
+        # (8-bit framebuffer: within one level of rounding, see tests/runtime/helpers.py)
+        expected = np.array([0.8, 0.5, 0.2]) / np.sqrt(3)
+        assert window[32, 32] / 255.0 == pytest.approx(expected, abs=1 / 255)
+    done = shadergen("render", str(tmp_path / "ball.toml"), *flags, "-o",
                      str(tmp_path / "offscreen.png"))
     assert done.returncode == 0, done.stderr
-    # same shaders, same rasteriser: the window (UNORM8) and the float framebuffer
-    # rounded to 8 bits differ by at most one level of rounding
-    assert np.abs(window - read_png(tmp_path / "offscreen.png").astype(int)).max() <= 1
+    # same shaders, same rasteriser: the window (UNORM8, sRGB-encoded by GL with
+    # --gamma) and the float framebuffer encoded and rounded on the CPU differ by at
+    # most one level of rounding
+    offscreen = read_png(tmp_path / "offscreen.png").astype(int)
+    assert np.abs(window - offscreen).max() <= 1
+    assert window.max() > 100
 
 
 def test_view_without_a_display_says_so(tmp_path):
