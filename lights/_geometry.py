@@ -31,3 +31,16 @@ def to_camera_direction(view: np.ndarray | None, d: Sequence[float]) -> tuple[fl
 def check_direction(owner: str, name: str, d: Sequence[float]) -> None:
     if float(np.dot(d, d)) == 0.0:
         raise UserError(f"{owner}.{name} = [0, 0, 0] has no direction")
+
+
+def unit_or_zero(v: np.ndarray) -> np.ndarray:
+    """Rows of ``v`` scaled to unit length in float64; a zero row stays zero (the
+    value ``safeNormalize`` gives, and the limit the references use for it)."""
+    v = np.asarray(v, dtype=np.float64)
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    return np.divide(v, n, out=np.zeros_like(v), where=n > 0)
+
+
+def rows(value: Sequence[float], n: int) -> np.ndarray:
+    """A vec3 parameter broadcast to ``n`` float64 rows."""
+    return np.broadcast_to(np.asarray(value, dtype=np.float64), (n, 3))

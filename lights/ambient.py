@@ -1,11 +1,14 @@
 from __future__ import annotations
 
+from collections.abc import Mapping
 from typing import ClassVar
 
-from shadergen.modules import LightModule
-from shadergen.params import Param
+import numpy as np
 
-from ._geometry import INF
+from shadergen.modules import LightModule
+from shadergen.params import Param, Value
+
+from ._geometry import INF, rows
 
 
 class Ambient(LightModule):
@@ -19,3 +22,9 @@ class Ambient(LightModule):
     params = (
         Param("color", "vec3", (0.2, 0.2, 0.2), 0.0, INF, "ambient light colour (linear RGB)"),
     )
+
+    @classmethod
+    def reference(cls, P: np.ndarray, values: Mapping[str, Value],
+                  view: np.ndarray | None = None) -> np.ndarray:
+        """float64 reference: the ambient colour at each of the ``len(P)`` fragments."""
+        return rows(values["color"], len(P)).copy()  # type: ignore[arg-type]

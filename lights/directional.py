@@ -8,7 +8,7 @@ import numpy as np
 from shadergen.modules import LightModule, Uniform
 from shadergen.params import Param, Value
 
-from ._geometry import INF, check_direction, to_camera_direction
+from ._geometry import INF, check_direction, rows, to_camera_direction
 
 
 class Directional(LightModule):
@@ -42,3 +42,12 @@ class Directional(LightModule):
             "Direction": to_camera_direction(view, values["direction"]),  # type: ignore[arg-type]
             "Color": values["color"],
         }
+
+    @classmethod
+    def reference(cls, P: np.ndarray, values: Mapping[str, Value],
+                  view: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """float64 reference (L, radiance) at camera-space fragments ``P`` (n, 3):
+        L is the unit direction moved by ``view``, the radiance the colour."""
+        n = len(P)
+        L = rows(to_camera_direction(view, values["direction"]), n)  # type: ignore[arg-type]
+        return L.copy(), rows(values["color"], n).copy()  # type: ignore[arg-type]

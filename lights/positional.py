@@ -8,7 +8,10 @@ import numpy as np
 from shadergen.modules import LightModule, Need, Uniform
 from shadergen.params import Param, Value
 
-from ._geometry import INF, to_camera_point
+from ._geometry import INF, rows, to_camera_point, unit_or_zero
+
+#: the light's smallest distance, 1 cm (Filament): radiance = colour / max(d, r0)^2
+MIN_DISTANCE = 0.01
 
 
 class Positional(LightModule):
@@ -39,3 +42,24 @@ class Positional(LightModule):
             "Position": to_camera_point(view, values["position"]),  # type: ignore[arg-type]
             "Color": values["color"],
         }
+
+    @classmethod
+    def reference(cls, P: np.ndarray, values: Mapping[str, Value],
+                  view: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """float64 reference (L, radiance) at camera-space fragments ``P`` (n, 3).
+
+        radiance = colour / max(d, 1 cm)^2: the 1 cm floor is part of the model
+        (a light is never nearer than its own size), not a numerical guard. A light
+        exactly at the fragment has no direction: L = 0, so no BRDF receives it.
+        """
+        return point_light(P, to_camera_point(view, values["position"]),  # type: ignore[arg-type]
+                           values["color"])  # type: ignore[arg-type]
+
+
+def point_light(P: np.ndarray, position: tuple[float, float, float], color: Value
+                ) -> tuple[np.ndarray, np.ndarray]:
+    """L and colour / max(d, 1 cm)^2 of a point light at camera-space ``position``."""
+    to_light = np.asarray(position, dtype=np.float64) - np.asarray(P, dtype=np.float64)
+    d2 = np.einsum("ij,ij->i", to_light, to_light)
+    falloff = 1.0 / np.maximum(d2, MIN_DISTANCE * MIN_DISTANCE)
+    return unit_or_zero(to_light), rows(color, len(P)) * falloff[:, None]  # type: ignore[arg-type]

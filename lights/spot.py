@@ -11,6 +11,7 @@ from shadergen.modules import LightModule, Need, Uniform
 from shadergen.params import Param, Value
 
 from ._geometry import INF, check_direction, to_camera_direction, to_camera_point
+from .positional import point_light
 
 #: narrowest cone transition in cosine: makes angle_min = angle_max well defined
 MIN_CONE_WIDTH = 1.0 / 1024.0
@@ -71,3 +72,19 @@ class Spot(LightModule):
             "Cone": cone_scale_offset(values["angle_min"], values["angle_max"]),  # type: ignore[arg-type]
             "Color": values["color"],
         }
+
+    @classmethod
+    def reference(cls, P: np.ndarray, values: Mapping[str, Value],
+                  view: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+        """float64 reference (L, radiance) at camera-space fragments ``P`` (n, 3):
+        the point light's, times smoothstep(cos angle_max, cos angle_min, -L . dir)
+        written from the angles, with the cone never narrower than 1/1024 in cosine
+        (so angle_min = angle_max is a steep ramp, not a 0/0)."""
+        L, radiance = point_light(P, to_camera_point(view, values["position"]),  # type: ignore[arg-type]
+                                  values["color"])
+        direction = np.asarray(to_camera_direction(view, values["direction"]))  # type: ignore[arg-type]
+        cos_min = math.cos(math.radians(values["angle_min"]))  # type: ignore[arg-type]
+        cos_max = math.cos(math.radians(values["angle_max"]))  # type: ignore[arg-type]
+        width = max(MIN_CONE_WIDTH, cos_min - cos_max)
+        t = np.clip((-(L @ direction) - cos_max) / width, 0.0, 1.0)
+        return L, radiance * (t * t * (3.0 - 2.0 * t))[:, None]

@@ -1,7 +1,13 @@
 from __future__ import annotations
 
+from collections.abc import Mapping
+
+import numpy as np
+
 from shadergen.modules import BrdfModule, Need
 from shadergen.params import Param
+
+from ._reference import column, dot, half_vector, power
 
 
 class BlinnPhong(BrdfModule):
@@ -21,3 +27,26 @@ class BlinnPhong(BrdfModule):
     needs = frozenset({Need.N, Need.L, Need.H})
     options = {"normalization": ("none", "approx", "exact")}
     params = (Param("ns", "float", 32.0, 0.0, 1e6, "shininess exponent"),)
+
+    @classmethod
+    def normalization(cls, ns: np.ndarray, option: str) -> np.ndarray:
+        """The factor each ``normalization`` option multiplies by, in float64."""
+        if option == "none":
+            return np.ones_like(ns)
+        if option == "approx":
+            return (ns + 8.0) / (8.0 * np.pi)
+        return (ns + 2.0) * (ns + 4.0) / (8.0 * np.pi * (np.exp2(-0.5 * ns) + ns))
+
+    @classmethod
+    def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,
+                  options: Mapping[str, str] | None = None, precision: str = "highp",
+                  ns: np.ndarray | float = 32.0) -> np.ndarray:
+        """float64 reference: S = norm(ns) (N.H)^ns, N.H clamped to [0, 1], with the
+        option's own normalization factor; no highlight unless N.L > 0, none at
+        V = -L (no half vector)."""
+        option = dict(cls.resolve_options(options))["normalization"]
+        H = half_vector(L, V)
+        x = np.clip(dot(N, H), 0.0, 1.0)
+        n = column(ns, len(x))
+        s = cls.normalization(n, option) * power(x, n)
+        return np.where(dot(N, L) > 0.0, s, 0.0)

@@ -1,7 +1,13 @@
 from __future__ import annotations
 
+from collections.abc import Mapping
+
+import numpy as np
+
 from shadergen.modules import BrdfModule, Need
 from shadergen.params import Param
+
+from ._reference import column, dot, half_vector
 
 
 class CookTorrance(BrdfModule):
@@ -26,3 +32,58 @@ class CookTorrance(BrdfModule):
         Param("roughness", "float", 0.4, 0.0, 1.0, "perceptual roughness (alpha = roughness^2)"),
         Param("f0", "float", 0.04, 0.0, 1.0, "reflectance at normal incidence"),
     )
+
+    @classmethod
+    def alpha_floor(cls, precision: str) -> float:
+        """The smallest GGX alpha of the model (Filament's floors, fp32 and fp16)."""
+        from shadergen.compose import GUARDS
+
+        return float(GUARDS["MIN_GGX_ALPHA"][0 if precision == "highp" else 1])
+
+    @classmethod
+    def fresnel(cls, c: np.ndarray, f0: np.ndarray, option: str) -> np.ndarray:
+        """F(V.H) in float64: Schlick's polynomial, or the exact dielectric Fresnel
+        equation (Cook & Torrance 1982) for eta = (1 + sqrt F0) / (1 - sqrt F0)."""
+        if option == "schlick":
+            return f0 + (1.0 - f0) * (1.0 - c) ** 5
+        r = np.sqrt(f0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            eta = (1.0 + r) / (1.0 - r)
+            g = np.sqrt(eta * eta + c * c - 1.0)
+            t = (c * (g + c) - 1.0) / (c * (g - c) + 1.0)
+            f = 0.5 * (g - c) ** 2 / (g + c) ** 2 * (1.0 + t * t)
+        # F0 = 1 (eta = inf) reflects everything; F0 = 0 (eta = 1) nothing
+        return np.where(r >= 1.0, 1.0, np.where(r <= 0.0, 0.0, f))
+
+    @classmethod
+    def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,
+                  options: Mapping[str, str] | None = None, precision: str = "highp",
+                  roughness: np.ndarray | float = 0.4, f0: np.ndarray | float = 0.04
+                  ) -> np.ndarray:
+        """float64 reference for both distributions (they write the same GGX):
+        S = pi D Vis F N.L with alpha = max(roughness^2, the model's floor), the
+        height-correlated Smith visibility and the option's Fresnel.
+
+        N.V is clamped to [0, 1] (a view below the horizon counts as grazing). The
+        microfacet characteristic functions (Walter et al. 2007) make S = 0 unless
+        N.H > 0 and V.H > 0: so V = -L (no half vector) reflects nothing. At N.L = 0
+        S = 0: the light brings no irradiance (the limit along N.L -> 0 at fixed N.V).
+        """
+        fresnel = dict(cls.resolve_options(options))["fresnel"]
+        n = len(N)
+        alpha = np.maximum(column(roughness, n) ** 2, cls.alpha_floor(precision))
+        a2 = alpha * alpha
+        H = half_vector(L, V)
+        nol = np.clip(dot(N, L), 0.0, 1.0)
+        nov = np.clip(dot(N, V), 0.0, 1.0)
+        noh, voh = dot(N, H), dot(V, H)
+        nxh = np.cross(N, H)
+        # 1 - NoH^2 as |N x H|^2: exact in float64 too
+        d = a2 / (np.pi * (np.einsum("ij,ij->i", nxh, nxh) + noh * noh * a2) ** 2)
+        lam_v = nol * np.sqrt(nov * nov * (1.0 - a2) + a2)
+        lam_l = nov * np.sqrt(nol * nol * (1.0 - a2) + a2)
+        lit = (nol > 0.0) & (noh > 0.0) & (voh > 0.0)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            vis = np.where(lit, 0.5 / (lam_v + lam_l), 0.0)
+        f = cls.fresnel(np.clip(voh, 0.0, 1.0), column(f0, n), fresnel)
+        return np.where(lit, np.pi * d * vis * f * nol, 0.0)

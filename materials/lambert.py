@@ -1,6 +1,12 @@
 from __future__ import annotations
 
+from collections.abc import Mapping
+
+import numpy as np
+
 from shadergen.modules import BrdfModule, Need
+
+from ._reference import dot
 
 
 class Lambert(BrdfModule):
@@ -12,3 +18,10 @@ class Lambert(BrdfModule):
     role = "diffuse"
     function = "lambert"
     needs = frozenset({Need.N, Need.L})
+
+    @classmethod
+    def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,
+                  options: Mapping[str, str] | None = None, precision: str = "highp"
+                  ) -> np.ndarray:
+        """float64 reference: D = clamp(N.L, 0, 1) for unit rows N, L (n, 3)."""
+        return np.clip(dot(N, L), 0.0, 1.0)

@@ -1,7 +1,13 @@
 from __future__ import annotations
 
+from collections.abc import Mapping
+
+import numpy as np
+
 from shadergen.modules import BrdfModule, Need
 from shadergen.params import Param
+
+from ._reference import column, dot, unit_or_zero
 
 
 class OrenNayar(BrdfModule):
@@ -20,3 +26,28 @@ class OrenNayar(BrdfModule):
     needs = frozenset({Need.N, Need.L, Need.V})
     options = {"form": ("trigfree", "course")}
     params = (Param("sigma2", "float", 0.3, 0.0, 1.0, "roughness sigma^2 (0: Lambert)"),)
+
+    @classmethod
+    def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,
+                  options: Mapping[str, str] | None = None, precision: str = "highp",
+                  sigma2: np.ndarray | float = 0.3) -> np.ndarray:
+        """float64 reference for both forms: the course's formula itself, with acos,
+        the TBN projections, sin and tan evaluated in float64. Where the course's
+        expression has no value it takes its limit: D = 0 when N.L <= 0 (the clamp
+        multiplies a bounded term: N.L tan(beta) <= sin(theta_L)), and gamma = 0 when
+        a projection vanishes (V or L along N, where tan(beta) = 0)."""
+        nl, nv = dot(N, L), dot(N, V)
+        s2 = column(sigma2, len(nl))
+        a = 1.0 - 0.5 * s2 / (s2 + 0.57)
+        b = 0.45 * s2 / (s2 + 0.09)
+        angle_l = np.arccos(np.clip(nl, -1.0, 1.0))
+        angle_v = np.arccos(np.clip(nv, -1.0, 1.0))
+        l_tb = unit_or_zero(L - N * nl[:, None])
+        v_tb = unit_or_zero(V - N * nv[:, None])
+        alpha = np.maximum(angle_l, angle_v)
+        beta = np.minimum(angle_l, angle_v)
+        lit = nl > 0.0
+        # tan is evaluated only where N.L > 0, where beta < pi/2
+        c = np.sin(alpha) * np.tan(np.where(lit, beta, 0.0))
+        gamma = np.maximum(0.0, dot(v_tb, l_tb))
+        return np.where(lit, np.clip(nl, 0.0, 1.0) * (a + b * gamma * c), 0.0)

@@ -1,7 +1,13 @@
 from __future__ import annotations
 
+from collections.abc import Mapping
+
+import numpy as np
+
 from shadergen.modules import BrdfModule, Need
 from shadergen.params import Param
+
+from ._reference import column, dot, power
 
 
 class Phong(BrdfModule):
@@ -14,3 +20,15 @@ class Phong(BrdfModule):
     function = "phong"
     needs = frozenset({Need.N, Need.L, Need.V})
     params = (Param("ns", "float", 32.0, 0.0, 1e6, "shininess exponent"),)
+
+    @classmethod
+    def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,
+                  options: Mapping[str, str] | None = None, precision: str = "highp",
+                  ns: np.ndarray | float = 32.0) -> np.ndarray:
+        """float64 reference: S = (Rv.L)^ns, Rv = reflect(-V, N), Rv.L clamped to
+        [0, 1]; no highlight unless N.L > 0 (a light behind or exactly at the
+        horizon, or a zero normal, gives none)."""
+        nv = dot(N, V)
+        rv = -V + 2.0 * nv[:, None] * N
+        x = np.clip(dot(rv, L), 0.0, 1.0)
+        return np.where(dot(N, L) > 0.0, power(x, column(ns, len(x))), 0.0)

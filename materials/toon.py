@@ -1,5 +1,7 @@
 from __future__ import annotations
 
+import numpy as np
+
 from shadergen.modules import QuantizerModule
 from shadergen.params import Param
 
@@ -22,3 +24,12 @@ class Toon(QuantizerModule):
         Param("diffuse_level2", "float", 0.2, 0.0, 1.0, "D added past the second threshold"),
         Param("specular_step", "float", 0.4, 0.0, 1.0, "S threshold of the highlight"),
     )
+
+    @classmethod
+    def reference(cls, D: np.ndarray, S: np.ndarray, *, diffuse_step1: float = 0.5,
+                  diffuse_level1: float = 0.4, diffuse_step2: float = 0.7,
+                  diffuse_level2: float = 0.2, specular_step: float = 0.4
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        """float64 reference: the steps applied to D and S (step(t, x) = 1 for x >= t)."""
+        d = diffuse_level1 * (D >= diffuse_step1) + diffuse_level2 * (D >= diffuse_step2)
+        return d.astype(np.float64), (S >= specular_step).astype(np.float64)

@@ -1,0 +1,42 @@
+"""float64 helpers shared by the BRDF references (vectors are rows of (n, 3) arrays).
+
+The references compute each model's exact formula; where the formula has no
+value (0/0, pow(0, 0), normalize(0)), they state the limit they use, once, here
+or in the model's ``reference`` docstring.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+
+def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    return np.einsum("ij,ij->i", np.asarray(a, np.float64), np.asarray(b, np.float64))
+
+
+def unit_or_zero(v: np.ndarray) -> np.ndarray:
+    """Rows scaled to unit length; a zero row stays zero (no direction, so no light)."""
+    v = np.asarray(v, dtype=np.float64)
+    n = np.linalg.norm(v, axis=-1, keepdims=True)
+    return np.divide(v, n, out=np.zeros_like(v), where=n > 0)
+
+
+def half_vector(L: np.ndarray, V: np.ndarray) -> np.ndarray:
+    """normalize(L + V); 0 when V = -L (no half vector: no reflection towards V)."""
+    return unit_or_zero(np.asarray(L, np.float64) + np.asarray(V, np.float64))
+
+
+def power(x: np.ndarray, y: np.ndarray | float) -> np.ndarray:
+    """x^y for x in [0, 1]: the exact power where x > 0, and 0 where x = 0 (the
+    limit x -> 0 for y > 0; at y = 0 the edge of the lobe stays dark too)."""
+    x = np.asarray(x, dtype=np.float64)
+    y = np.broadcast_to(np.asarray(y, dtype=np.float64), x.shape)
+    out = np.zeros_like(x)
+    pos = x > 0
+    out[pos] = np.power(x[pos], y[pos])
+    return out
+
+
+def column(value: np.ndarray | float, n: int) -> np.ndarray:
+    """A parameter (scalar or one value per sample) as n float64 values."""
+    return np.broadcast_to(np.asarray(value, dtype=np.float64), (n,))

@@ -1,0 +1,120 @@
+"""The float64 reference of a whole composed pair, from each module's ``reference``.
+
+The harness knows no model: it asks each light module for (L, radiance) and
+each BRDF module for D or S, and sums them as the fragment template does:
+colour = sum over lights of radiance (Kd D + Ks S), plus Ka x ambient.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+
+from shadergen.materials._reference import unit_or_zero
+from shadergen.material import Material, Term
+
+from .budget import Precision
+from .inputs import Group
+
+
+@dataclass
+class LightTerms:
+    """One incident light at every sample: its radiance and the material's D and S."""
+
+    radiance: np.ndarray  # (n, 3)
+    L: np.ndarray  # (n, 3)
+    D: np.ndarray | None  # (n,) before any toon step
+    S: np.ndarray | None
+
+
+@dataclass
+class Terms:
+    """Everything the reference colour is made of, at exact (or perturbed) inputs."""
+
+    P: np.ndarray
+    N: np.ndarray
+    V: np.ndarray
+    ambient: np.ndarray  # (n, 3): Ka x the ambient colours
+    lights: list[LightTerms]
+
+
+def term_value(term: Term, N: np.ndarray, L: np.ndarray, V: np.ndarray,
+               precision: str) -> np.ndarray:
+    return term.module.reference(N, L, V, options=dict(term.options), precision=precision,
+                                 **term.params)  # type: ignore[attr-defined]
+
+
+def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
+          dN: np.ndarray | None = None, dV: np.ndarray | None = None,
+          dL: np.ndarray | None = None) -> Terms:
+    """The reference's parts for ``group``; ``d*`` perturb the camera-space position,
+    the unit normal, view and light vectors (what the tolerance explores)."""
+    P = group.camera_positions()
+    if dP is not None:
+        P = P + dP
+    N = unit_or_zero(group.camera_normals())
+    if dN is not None:
+        N = N + dN
+    V = -unit_or_zero(P)
+    if dV is not None:
+        V = V + dV
+    m = group.material
+    n = len(P)
+    ka = np.asarray(m.colours["ka"], dtype=np.float64)
+    ambient = np.zeros((n, 3))
+    lights: list[LightTerms] = []
+    for light in group.lights:
+        ref = light.module.reference  # type: ignore[attr-defined]
+        if light.module.ambient:
+            ambient += ka * ref(P, light.params)
+            continue
+        L, radiance = ref(P, light.params)
+        if dL is not None:
+            L = L + dL
+        D = term_value(m.diffuse, N, L, V, precision) if m.diffuse else None
+        S = term_value(m.specular, N, L, V, precision) if m.specular else None
+        lights.append(LightTerms(radiance, L, D, S))
+    return Terms(P, N, V, ambient, lights)
+
+
+def lit(material: Material) -> bool:
+    return material.diffuse is not None or material.specular is not None
+
+
+def colour(group: Group, t: Terms, p: Precision) -> np.ndarray:
+    """Assemble the fragment colour from its parts, as fragment.glsl.j2 does."""
+    m = group.material
+    kd = np.asarray(m.colours["kd"], dtype=np.float64)
+    ks = np.asarray(m.colours["ks"], dtype=np.float64)
+    out = t.ambient.copy()
+    for lt in t.lights:
+        D, S = lt.D, lt.S
+        if m.quantizer is not None:
+            D, S = quantize(m, D, S)
+        shade = np.zeros_like(out)
+        if D is not None:
+            shade += kd * D[:, None]
+        if S is not None:
+            shade += ks * S[:, None]
+        if m.diffuse is not None or m.specular is not None:
+            out += lt.radiance * shade
+    if p.name == "mediump":
+        # the template saturates mediump outputs at 65504 (Filament's saturateMediump)
+        out = np.minimum(out, p.max)
+    return out
+
+
+def quantize(m: Material, D: np.ndarray | None, S: np.ndarray | None
+             ) -> tuple[np.ndarray | None, np.ndarray | None]:
+    q = m.quantizer
+    assert q is not None
+    zeros = np.zeros_like(D if D is not None else S)
+    qd, qs = q.reference(D if D is not None else zeros, S if S is not None else zeros,  # type: ignore[attr-defined]
+                         **m.quantizer_params)
+    return (qd if D is not None else None), (qs if S is not None else None)
+
+
+def reference(group: Group, p: Precision) -> np.ndarray:
+    """The float64 colour at every sample of ``group``."""
+    return colour(group, terms(group, p.name), p)

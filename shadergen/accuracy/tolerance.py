@@ -1,0 +1,125 @@
+"""The tolerance of every sample, derived from the precision rules in ``budget.py``.
+
+tol = (what the inputs' rounding can do to the exact result)
+    + (what each model's own arithmetic adds) + (the final sums and products).
+
+The first part is measured on the float64 reference itself: the exact
+normal, view and light vectors and the position are moved by their error
+budget along each axis, both ways, and the largest change of the colour,
+times sqrt(3) (the largest axis step of a gradient is at least |gradient| / sqrt(3)),
+bounds what a rounding of that size can do. Where an input sits on a
+discontinuity (a grazing light and a step(0, N.L), a toon edge), that change is
+the jump itself: the GPU may land on either side, and the tolerance says so.
+"""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+
+from . import budget
+from .budget import Precision
+from .inputs import Group
+from .reference import Terms, colour, quantize, terms
+
+
+def _lengths(v: np.ndarray) -> np.ndarray:
+    return np.linalg.norm(v, axis=1)
+
+
+def _radii(group: Group, base: Terms, p: Precision) -> dict[str, np.ndarray]:
+    u = p.u
+    n = len(group)
+    mv = group.model_view
+    # matVM (p, 1): three products and three sums per row
+    r_p = 3.0 * u * (np.linalg.norm(mv[:3, :3], 2) * _lengths(group.positions)
+                     + np.linalg.norm(mv[:3, 3]))
+    r_l = np.zeros(n)
+    for light in group.lights:
+        if light.module.ambient:
+            continue
+        r = np.full(n, p.vector)
+        if "position" in light.params:
+            r = r + u * budget.subtraction_condition(light.params, base.P)
+        r_l = np.maximum(r_l, r)
+    return {"N": p.vector * _lengths(base.N), "V": p.vector * _lengths(base.V),
+            "L": r_l, "P": r_p}
+
+
+def tolerance(group: Group, p: Precision) -> tuple[np.ndarray, np.ndarray]:
+    """(reference colour, tolerance), both (n, 3) float64."""
+    base = terms(group, p.name)
+    ref = colour(group, base, p)
+    n = len(group)
+    tol = np.zeros((n, 3))
+    nl = len(base.lights)
+    dev_d = [np.zeros(n) for _ in range(nl)]
+    dev_s = [np.zeros(n) for _ in range(nl)]
+    for name, radius in _radii(group, base, p).items():
+        if not np.any(radius):
+            continue
+        worst = np.zeros((n, 3))
+        for axis in range(3):
+            for sign in (1.0, -1.0):
+                d = np.zeros((n, 3))
+                d[:, axis] = sign * radius
+                t = terms(group, p.name, **{f"d{name}": d})
+                worst = np.maximum(worst, np.abs(colour(group, t, p) - ref))
+                for i, (a, b) in enumerate(zip(t.lights, base.lights)):
+                    if a.D is not None and b.D is not None:
+                        dev_d[i] = np.maximum(dev_d[i], np.abs(a.D - b.D))
+                    if a.S is not None and b.S is not None:
+                        dev_s[i] = np.maximum(dev_s[i], np.abs(a.S - b.S))
+        tol += math.sqrt(3.0) * worst
+    m = group.material
+    kd = np.asarray(m.colours["kd"], dtype=np.float64)
+    ks = np.asarray(m.colours["ks"], dtype=np.float64)
+    incident = [light for light in group.lights if not light.module.ambient]
+    for i, (light, lt) in enumerate(zip(incident, base.lights)):
+        e_d = _own(m.diffuse, base, lt.L, lt.D, p)
+        e_s = _own(m.specular, base, lt.L, lt.S, p)
+        D, S = lt.D, lt.S
+        if m.quantizer is not None:
+            D, S = quantize(m, D, S)
+            e_d, e_s = _toon_error(m, lt.D, lt.S, e_d + math.sqrt(3.0) * dev_d[i],
+                                   e_s + math.sqrt(3.0) * dev_s[i])
+        shade_err = np.zeros((n, 3))
+        shade = np.zeros((n, 3))
+        if D is not None:
+            shade_err += kd * e_d[:, None]
+            shade += kd * D[:, None]
+        if S is not None:
+            shade_err += ks * e_s[:, None]
+            shade += ks * S[:, None]
+        rad_err = budget.light_own_error(light.kind, light.params, base.P, lt.radiance, p)
+        tol += np.abs(lt.radiance) * shade_err + rad_err * np.abs(shade)
+        # a D or S below the smallest normal number may be flushed to 0 (GLSL allows it)
+        tol += p.tiny * np.abs(lt.radiance) * (np.abs(kd) + np.abs(ks))
+    # Kd D + Ks S, times the radiance, summed over lights, plus Ka x ambient; the
+    # float32 rounding of every colour uniform: 6u per light on the colour
+    tol += 6.0 * p.u * max(1, nl) * np.abs(ref) + p.tiny
+    return ref, tol
+
+
+def _own(term, base: Terms, L: np.ndarray, value: np.ndarray | None,  # type: ignore[no-untyped-def]
+         p: Precision) -> np.ndarray:
+    if term is None or value is None:
+        return np.zeros(len(base.P))
+    return budget.own_error(term.module.name, dict(term.options), base.N, L, base.V,
+                            term.params, value, p)
+
+
+def _toon_error(m, D, S, err_d, err_s):  # type: ignore[no-untyped-def]
+    """A step's output is exact unless its input is within its error of the edge:
+    then it may be either level."""
+    q = m.quantizer_params
+    e_d = np.zeros_like(err_d)
+    if D is not None:
+        for step, level in (("diffuse_step1", "diffuse_level1"),
+                            ("diffuse_step2", "diffuse_level2")):
+            e_d = e_d + q[level] * (np.abs(D - q[step]) <= err_d)
+    e_s = np.zeros_like(err_s)
+    if S is not None:
+        e_s = (np.abs(S - q["specular_step"]) <= err_s).astype(np.float64)
+    return e_d, e_s
