@@ -86,14 +86,14 @@ class MaterialBinding:
             raise RuntimeError(f"material already selected for mesh {self._selected.name}: "
                                "call deselect() first")
         prog = self.program
-        prog["uMatP"].write(gl_bytes(matP))
-        prog["uMatVM"].write(gl_bytes(matVM))
+        _write(prog, "uMatP", gl_bytes(matP))
+        _write(prog, "uMatVM", gl_bytes(matVM))
         if "uMatN" in prog:
-            prog["uMatN"].write(gl_bytes(normal_matrix(matVM)))
+            _write(prog, "uMatN", gl_bytes(normal_matrix(matVM)))
         _write_uniforms(prog, self._material.uniform_values())
         _write_uniforms(prog, self._light_values)
         if "uKdMap" in prog:
-            prog["uKdMap"].value = TEXTURE_UNIT
+            _write(prog, "uKdMap", np.int32(TEXTURE_UNIT).tobytes())
             self._texture().use(TEXTURE_UNIT)
         vao = mesh.vertex_array(prog)
         self._selected = mesh
@@ -113,8 +113,15 @@ class MaterialBinding:
         return self.resources.texture(p)
 
 
+def _write(prog: moderngl.Program, name: str, data: bytes) -> None:
+    member = prog[name]
+    if not isinstance(member, moderngl.Uniform):  # an attribute or block of that name
+        raise TypeError(f"{name} is a {type(member).__name__} of the program, not a uniform")
+    member.write(data)
+
+
 def _write_uniforms(prog: moderngl.Program, values: Mapping[str, Any]) -> None:
     """Write each value the program has; a program declares only what it uses."""
     for name, value in values.items():
         if name in prog:
-            prog[name].write(np.asarray(value, dtype=np.float32).tobytes())
+            _write(prog, name, np.asarray(value, dtype=np.float32).tobytes())

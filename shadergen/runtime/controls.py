@@ -11,7 +11,7 @@ import math
 from dataclasses import dataclass
 
 from ..material import Material, material
-from ..params import Param
+from ..params import Param, Value
 from .scene import Scene, SceneObject
 
 #: what "cycle BRDF" steps through: (title, diffuse, specular, toon)
@@ -48,13 +48,14 @@ def describe(mat: Material) -> str:
 
 
 def tunables(mat: Material) -> list[Tunable]:
-    out = []
+    """The float parameters of the material's terms, in declaration order."""
+    pairs: list[tuple[Param, Value]] = []
     for term in (mat.diffuse, mat.specular):
         if term is not None:
-            out += [Tunable(p, float(term.params[p.name])) for p in term.module.params]
+            pairs += [(p, term.params[p.name]) for p in term.module.params]
     if mat.quantizer is not None:
-        out += [Tunable(p, float(mat.quantizer_params[p.name])) for p in mat.quantizer.params]
-    return out
+        pairs += [(p, mat.quantizer_params[p.name]) for p in mat.quantizer.params]
+    return [Tunable(p, v) for p, v in pairs if isinstance(v, float)]
 
 
 class Controls:

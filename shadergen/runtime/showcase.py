@@ -81,9 +81,11 @@ def table() -> dict[str, Any]:
     for r, row in enumerate(ROWS):
         for c, value in enumerate(row.values):
             value = list(value) if isinstance(value, tuple) else value
+            mat: dict[str, Any] = dict(row.material)
+            mat[row.param] = value
             objects.append({"name": f"{row.title} {row.caption.format(_first(value))}",
                             "mesh": "sphere", "translate": list(_centre(r, c)),
-                            "material": {**row.material, row.param: value}})
+                            "material": mat})
     return {"name": "showcase", "background": [0.012, 0.012, 0.016], "camera": _camera(),
             "lights": list(LIGHTS), "objects": objects}
 
@@ -120,13 +122,15 @@ def annotate(rgb8: np.ndarray) -> np.ndarray:
     r = float(radius_px[1, 0] - radius_px[0, 0])  # a unit sphere's radius on screen
     title_font = ImageFont.load_default(size=max(8, round(r * 0.42)))
     caption_font = ImageFont.load_default(size=max(6, round(r * 0.3)))
-    style = {"fill": (235, 235, 235), "stroke_width": max(1, round(r / 40)),
-             "stroke_fill": (0, 0, 0)}
+    stroke = max(1, round(r / 40))  # a dark outline keeps text readable over anything
+    white, black = (235, 235, 235), (0, 0, 0)
     for ri, row in enumerate(ROWS):
         centres = _project(np.array([_centre(ri, c) for c in range(COLUMNS)]), (w, h))
         x0, y0 = centres[0]
-        draw.text((x0 - 1.25 * r, y0), row.title, font=title_font, anchor="rm", **style)
+        draw.text((x0 - 1.25 * r, y0), row.title, font=title_font, anchor="rm", fill=white,
+                  stroke_width=stroke, stroke_fill=black)
         for (x, y), value in zip(centres, row.values):
             text = row.caption.format(_first(list(value) if isinstance(value, tuple) else value))
-            draw.text((x, y + 1.08 * r), text, font=caption_font, anchor="mt", **style)
+            draw.text((x, y + 1.08 * r), text, font=caption_font, anchor="mt", fill=white,
+                      stroke_width=stroke, stroke_fill=black)
     return np.asarray(img)

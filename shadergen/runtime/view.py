@@ -54,9 +54,9 @@ class Orbit:
         cp = math.cos(self.pitch)
         offset = self.distance * np.array([cp * math.sin(self.yaw), math.sin(self.pitch),
                                            cp * math.cos(self.yaw)])
-        position = tuple(float(x) for x in np.add(self.home.look_at, offset))
+        x, y, z = (float(v) for v in np.add(self.home.look_at, offset))
         far = max(self.home.far, self.distance * 4.0)
-        return replace(self.home, position=position, up=(0.0, 1.0, 0.0), far=far)
+        return replace(self.home, position=(x, y, z), up=(0.0, 1.0, 0.0), far=far)
 
 
 def _glfw() -> Any:

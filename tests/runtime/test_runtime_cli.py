@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 import os
 import subprocess
 import sys
@@ -19,7 +20,7 @@ EXAMPLES = Path(__file__).resolve().parents[2] / "examples"
 def shadergen(*args: str, cwd: Path | None = None, env: dict[str, str] | None = None,
               ) -> subprocess.CompletedProcess[str]:
     return subprocess.run([sys.executable, "-m", "shadergen", *args], capture_output=True,
-                          text=True, cwd=cwd, env=env, timeout=300)
+                          text=True, cwd=cwd, env=env, timeout=300, check=False)
 
 
 def read_png(path: Path) -> np.ndarray:
@@ -51,7 +52,7 @@ def test_render_without_arguments_writes_the_showcase(tmp_path):
     means = [img[int(y) - 20:int(y) + 20].reshape(-1, 3).mean(axis=0)
              for y in showcase._project(np.array([showcase._centre(r, 2) for r in
                                                   range(len(showcase.ROWS))]), (w, h))[:, 1]]
-    assert all(np.abs(a - b).max() > 3 for a, b in zip(means, means[1:]))
+    assert all(np.abs(a - b).max() > 3 for a, b in itertools.pairwise(means))
 
 
 def test_render_flags_size_samples_gamma(tmp_path):

@@ -45,7 +45,7 @@ def test_tangents_follow_u_and_need_texcoords():
     assert np.abs(np.sum(t * sphere.normals, axis=1)).max() < 1e-6  # orthogonal to N
     bare = Mesh(quad.positions, quad.indices)
     with pytest.raises(UserError, match="no texture coordinates"):
-        bare.tangents
+        _ = bare.tangents
 
 
 def test_mesh_input_is_checked():
