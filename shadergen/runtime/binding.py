@@ -39,6 +39,7 @@ class MaterialBinding:
         self.folder = folder
         self._material = material
         self._lights = lights
+        # until a scene calls set_lights: the scene-space values, as if matV were identity
         self._light_values: Mapping[str, list[Any]] = lights.uniform_values(None)
         self._pair: ShaderPair | None = None
         self._selected: Mesh | None = None

@@ -38,11 +38,10 @@ class Mesh:
         self.name = name
         self.positions = _vertex_array(positions, 3, "positions", name)
         n = len(self.positions)
-        self.indices = np.ascontiguousarray(indices, dtype=np.uint32).reshape(-1, 3) \
-            if np.size(indices) else np.zeros((0, 3), np.uint32)
         if np.size(indices) % 3:
             raise UserError(f"mesh {name}: {np.size(indices)} indices is not a whole number "
                             "of triangles")
+        self.indices = np.ascontiguousarray(indices, dtype=np.uint32).reshape(-1, 3)
         if len(self.indices) and int(self.indices.max()) >= n:
             raise UserError(f"mesh {name}: index {int(self.indices.max())} is past its "
                             f"{n} vertices")

@@ -27,29 +27,36 @@ class Row:
     material: dict[str, Any]  # the scene-file table shared by the row
     param: str  # the key swept along the row
     values: tuple[Any, ...]
-    caption: str  # how a value is written under its sphere
+    labels: tuple[str, ...]  # what is written under each sphere
 
+
+def _sweep(title: str, material: dict[str, Any], param: str, values: tuple[float, ...],
+           label: str) -> Row:
+    return Row(title, material, param, values, tuple(label.format(v) for v in values))
+
+
+ALBEDO = (0.3, 0.45, 0.6, 0.8, 1.0)
 
 ROWS = (
     Row("Lambert", {"diffuse": "lambert"}, "kd",
-        tuple((0.85 * k, 0.35 * k, 0.25 * k) for k in (0.3, 0.45, 0.6, 0.8, 1.0)),
-        "Kd x {:g}"),
-    Row("Minnaert", {"diffuse": "minnaert", "kd": [0.75, 0.55, 0.25]}, "m",
-        (0.0, 0.25, 0.5, 1.0, 2.0), "m {:g}"),
-    Row("Oren-Nayar", {"diffuse": "oren_nayar", "kd": [0.4, 0.75, 0.35]}, "sigma2",
-        (0.0, 0.25, 0.5, 0.75, 1.0), "sigma2 {:g}"),
-    Row("Phong", {"diffuse": "lambert", "specular": "phong", "kd": [0.2, 0.45, 0.75],
-                  "ks": [0.8, 0.8, 0.8]}, "ns", (4.0, 16.0, 64.0, 256.0, 1024.0), "ns {:g}"),
-    Row("Blinn-Phong", {"diffuse": "lambert", "specular": "blinn_phong",
-                        "kd": [0.45, 0.3, 0.75], "ks": [0.8, 0.8, 0.8]}, "ns",
-        (16.0, 64.0, 256.0, 1024.0, 4096.0), "ns {:g}"),
-    Row("Cook-Torrance", {"diffuse": "lambert", "specular": "cook_torrance",
-                          "kd": [0.75, 0.3, 0.55], "ks": [1.0, 1.0, 1.0], "f0": 0.25},
-        "roughness", (0.1, 0.3, 0.5, 0.7, 0.9), "roughness {:g}"),
-    Row("Toon", {"diffuse": "lambert", "specular": "blinn_phong", "toon": True, "ns": 64,
-                 "kd": [0.9, 0.65, 0.2], "ks": [0.6, 0.6, 0.6], "diffuse_level1": 0.5,
-                 "diffuse_level2": 0.5, "diffuse_step2": 0.9},
-        "diffuse_step1", (0.05, 0.2, 0.4, 0.6, 0.8), "step1 {:g}"),
+        tuple([0.85 * k, 0.35 * k, 0.25 * k] for k in ALBEDO),
+        tuple(f"Kd x {k:g}" for k in ALBEDO)),
+    _sweep("Minnaert", {"diffuse": "minnaert", "kd": [0.75, 0.55, 0.25]}, "m",
+           (0.0, 0.25, 0.5, 1.0, 2.0), "m {:g}"),
+    _sweep("Oren-Nayar", {"diffuse": "oren_nayar", "kd": [0.4, 0.75, 0.35]}, "sigma2",
+           (0.0, 0.25, 0.5, 0.75, 1.0), "sigma2 {:g}"),
+    _sweep("Phong", {"diffuse": "lambert", "specular": "phong", "kd": [0.2, 0.45, 0.75],
+                     "ks": [0.8, 0.8, 0.8]}, "ns", (4.0, 16.0, 64.0, 256.0, 1024.0), "ns {:g}"),
+    _sweep("Blinn-Phong", {"diffuse": "lambert", "specular": "blinn_phong",
+                           "kd": [0.45, 0.3, 0.75], "ks": [0.8, 0.8, 0.8]}, "ns",
+           (16.0, 64.0, 256.0, 1024.0, 4096.0), "ns {:g}"),
+    _sweep("Cook-Torrance", {"diffuse": "lambert", "specular": "cook_torrance",
+                             "kd": [0.75, 0.3, 0.55], "ks": [1.0, 1.0, 1.0], "f0": 0.25},
+           "roughness", (0.1, 0.3, 0.5, 0.7, 0.9), "roughness {:g}"),
+    _sweep("Toon", {"diffuse": "lambert", "specular": "blinn_phong", "toon": True, "ns": 64,
+                    "kd": [0.9, 0.65, 0.2], "ks": [0.6, 0.6, 0.6], "diffuse_level1": 0.5,
+                    "diffuse_level2": 0.5, "diffuse_step2": 0.9},
+           "diffuse_step1", (0.05, 0.2, 0.4, 0.6, 0.8), "step1 {:g}"),
 )
 
 LIGHTS = (
@@ -79,26 +86,17 @@ def table() -> dict[str, Any]:
     """The showcase as a scene-file table (what a TOML file would hold)."""
     objects = []
     for r, row in enumerate(ROWS):
-        for c, value in enumerate(row.values):
-            value = list(value) if isinstance(value, tuple) else value
+        for c, (value, label) in enumerate(zip(row.values, row.labels)):
             mat: dict[str, Any] = dict(row.material)
             mat[row.param] = value
-            objects.append({"name": f"{row.title} {row.caption.format(_first(value))}",
-                            "mesh": "sphere", "translate": list(_centre(r, c)),
-                            "material": mat})
+            objects.append({"name": f"{row.title} {label}", "mesh": "sphere",
+                            "translate": list(_centre(r, c)), "material": mat})
     return {"name": "showcase", "background": [0.012, 0.012, 0.016], "camera": _camera(),
             "lights": list(LIGHTS), "objects": objects}
 
 
 def description() -> SceneDescription:
     return parse(table(), name="showcase", where="showcase")
-
-
-def _first(value: Any) -> float:
-    """The number a caption shows: a colour's scale relative to the row's last colour."""
-    if isinstance(value, list):
-        return value[0] / ROWS[0].values[-1][0]
-    return float(value)
 
 
 def _project(points: np.ndarray, size: tuple[int, int]) -> np.ndarray:
@@ -129,8 +127,7 @@ def annotate(rgb8: np.ndarray) -> np.ndarray:
         x0, y0 = centres[0]
         draw.text((x0 - 1.25 * r, y0), row.title, font=title_font, anchor="rm", fill=white,
                   stroke_width=stroke, stroke_fill=black)
-        for (x, y), value in zip(centres, row.values):
-            text = row.caption.format(_first(list(value) if isinstance(value, tuple) else value))
-            draw.text((x, y + 1.08 * r), text, font=caption_font, anchor="mt", fill=white,
+        for (x, y), label in zip(centres, row.labels):
+            draw.text((x, y + 1.08 * r), label, font=caption_font, anchor="mt", fill=white,
                       stroke_width=stroke, stroke_fill=black)
     return np.asarray(img)
