@@ -16,7 +16,7 @@ from ..scene_file import SceneDescription, parse
 from .transforms import look_at, perspective
 
 COLUMNS = 5
-SPACING_X = 2.5  # sphere radius 1: a quarter radius apart
+SPACING_X = 2.5  # sphere radius 1: half a radius between neighbours
 SPACING_Y = 2.75  # room for a caption under each sphere
 DEFAULT_SIZE = (960, 1200)
 
