@@ -72,6 +72,8 @@ def _show(value: object) -> str:
 
 def _as_numbers(label: str, value: object, n: int, glsl_type: str) -> list[float]:
     items: list[object]
+    if hasattr(value, "tolist") and hasattr(value, "shape"):  # a numpy array or scalar
+        value = value.tolist()  # type: ignore[union-attr]
     if n == 1:
         items = [value]
     elif isinstance(value, (list, tuple)):

@@ -94,3 +94,11 @@ def test_random_scene_documents_give_a_user_error_or_a_scene(data):
         parse(data)
     except UserError as exc:
         assert "\n" not in str(exc)
+
+
+def test_numpy_values_are_accepted_like_lists():
+    import numpy as np
+
+    a = s.light("spot", direction=np.array([0.0, -1.0, 0.2]), angle_min=np.float32(12.5))
+    b = s.light("spot", direction=[0.0, -1.0, 0.2], angle_min=12.5)
+    assert a.params == b.params
