@@ -1,4 +1,5 @@
-"""docs/runtime.md stays true: its complete example is the example file, its code runs."""
+"""The runtime docs stay true: the README's complete scene example is the example file,
+docs/runtime.md's code runs and names every flag."""
 
 from __future__ import annotations
 
@@ -7,10 +8,11 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 DOC = (ROOT / "docs" / "runtime.md").read_text()
+README = (ROOT / "README.md").read_text()
 
 
 def test_the_complete_scene_example_is_examples_course_toml():
-    blocks = re.findall(r"```toml\n(.*?)```", DOC, re.S)
+    blocks = re.findall(r"```toml\n(.*?)```", README, re.S)
     assert blocks == [(ROOT / "examples" / "course.toml").read_text()]
 
 
