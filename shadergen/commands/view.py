@@ -38,7 +38,8 @@ def run(args: argparse.Namespace) -> int:
     description, default_size, _ = load(args.scene)
     if not description.objects:
         raise UserError(f"{args.scene}: no [[objects]]: nothing to view")
-    viewer = Viewer(description, args.size or default_size, args.samples, args.gamma)
+    loader = (lambda: load(args.scene)[0]) if args.scene else None
+    viewer = Viewer(description, args.size or default_size, args.samples, args.gamma, loader)
     try:
         if args.frames is None:
             print(HELP)

@@ -90,3 +90,10 @@ class Scene:
         for obj in self.objects:
             obj.binding.set_lights(self.lights, light_values)
             obj.mesh.draw(obj.binding, mat_p, mat_v @ obj.matM)
+
+    def release(self) -> None:
+        """Free every GPU object this scene made: its meshes' buffers and vertex arrays,
+        and its programs and textures (the numpy data stays)."""
+        for mesh in {id(obj.mesh): obj.mesh for obj in self.objects}.values():
+            mesh.release()
+        self.resources.release()

@@ -3,14 +3,16 @@
 Mouse: drag with the left button to orbit around the camera's look-at point,
 scroll to zoom. Keys: Tab / Shift+Tab select the next / previous object, B /
 Shift+B cycle its BRDF, Left / Right pick a parameter, Up / Down change it (a
-uniform write: no recompilation), R resets the camera, Esc or Q quits. The
-title shows the selection and the frame time.
+uniform write: no recompilation), R resets the camera, F5 reloads the scene
+file, Esc or Q quits. The title shows the selection and the frame time.
 """
 
 from __future__ import annotations
 
 import math
+import sys
 import time
+from collections.abc import Callable
 from dataclasses import replace
 from typing import Any
 
@@ -25,7 +27,8 @@ from .controls import Controls
 GL_FRAMEBUFFER_SRGB = 0x8DB9  # writes to an sRGB-capable framebuffer get sRGB-encoded
 
 HELP = ("drag: orbit   scroll: zoom   Tab: next object   B: cycle BRDF   "
-        "Left/Right: pick parameter   Up/Down: change it   R: reset view   Esc/Q: quit")
+        "Left/Right: pick parameter   Up/Down: change it   R: reset view   F5: reload   "
+        "Esc/Q: quit")
 
 
 class Orbit:
@@ -67,7 +70,10 @@ def _glfw() -> Any:
 
 class Viewer:
     def __init__(self, description: SceneDescription, size: tuple[int, int],
-                 samples: int = 4, gamma: bool = False) -> None:
+                 samples: int = 4, gamma: bool = False,
+                 loader: Callable[[], SceneDescription] | None = None) -> None:
+        #: reads the scene file again (F5); None for the showcase
+        self.loader = loader
         glfw = _glfw()
         if not glfw.init():
             raise UserError("cannot open a window: no display (set DISPLAY, or run under "
@@ -119,6 +125,8 @@ class Viewer:
             self.controls.adjust(1 if key == g.KEY_UP else -1)
         elif key == g.KEY_R:
             self.orbit.reset()
+        elif key == g.KEY_F5:
+            self.reload()
 
     def _on_button(self, window: Any, button: int, action: int, mods: int) -> None:
         if button == self.glfw.MOUSE_BUTTON_LEFT:
@@ -131,6 +139,23 @@ class Viewer:
 
     def _on_scroll(self, window: Any, dx: float, dy: float) -> None:
         self.orbit.zoom(dy)
+
+    def reload(self) -> bool:
+        """Read the scene file again and draw it instead, freeing the old scene's GPU
+        objects. A file that no longer reads keeps the old scene and says why."""
+        if self.loader is None:
+            return False
+        try:
+            description = self.loader()
+            scene = build_scene(self.ctx, description)
+        except UserError as exc:
+            print(f"shadergen view: reload: {exc}", file=sys.stderr)
+            return False
+        self.scene.release()
+        self.scene = scene
+        self.controls = Controls(scene)
+        self.name = description.name
+        return True
 
     # -- frames -------------------------------------------------------------------------
 
@@ -174,6 +199,6 @@ class Viewer:
         return last
 
     def close(self) -> None:
-        self.scene.resources.release()
+        self.scene.release()
         self.glfw.destroy_window(self.window)
         self.glfw.terminate()
