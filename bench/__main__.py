@@ -1,0 +1,70 @@
+"""``python -m bench``: every measure of issue 5, printed as tables; ``--json FILE`` too."""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import sys
+from collections.abc import Sequence
+from dataclasses import replace
+from pathlib import Path
+
+
+def build_parser(prog: str = "python -m bench") -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog=prog, description=__doc__.splitlines()[0])
+    add_arguments(p)
+    return p
+
+
+def add_arguments(p: argparse.ArgumentParser) -> None:
+    p.add_argument("--smoke", action="store_true",
+                   help="tiny sizes (64x64, 3 frames, no whole-matrix validation): checks "
+                   "that the benchmark runs, judges no timing")
+    p.add_argument("--json", metavar="FILE", help="also write the numbers as JSON")
+    p.add_argument("--markdown", metavar="FILE",
+                   help="also write the tables as Markdown (BENCHMARKS.md is written so)")
+    p.add_argument("--frames", type=int, help="timed frames per contender and scene")
+    p.add_argument("--size", type=int, help="frame width and height in pixels")
+    p.add_argument("--threads", default="1", metavar="N",
+                   help="llvmpipe rasteriser threads (LP_NUM_THREADS, default 1: on a shared "
+                   "machine a frame split over every core waits for the slowest one)")
+    p.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
+
+
+def main(argv: Sequence[str] | None = None, prog: str = "python -m bench") -> int:
+    args = build_parser(prog).parse_args(argv)
+    return run(args)
+
+
+def run(args: argparse.Namespace) -> int:
+    # before the first GL context: llvmpipe reads it when the driver starts
+    if args.threads:
+        os.environ.setdefault("LP_NUM_THREADS", str(args.threads))
+    from . import report
+    from .run import FULL, SMOKE
+    from .run import run as run_all
+
+    settings = SMOKE if args.smoke else FULL
+    if args.frames is not None:
+        settings = replace(settings, frames=args.frames)
+    if args.size is not None:
+        settings = replace(settings, size=args.size)
+
+    def log(message: str) -> None:
+        if not args.quiet:
+            print(f"bench: {message}", file=sys.stderr, flush=True)
+
+    results = run_all(settings, log)
+    text = report.markdown(results)
+    print(text, end="")
+    if args.json:
+        Path(args.json).write_text(json.dumps(results, indent=2, ensure_ascii=False) + "\n",
+                                   encoding="utf-8")
+    if args.markdown:
+        Path(args.markdown).write_text(text, encoding="utf-8")
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,178 @@
+"""Runs every measure of issue 5 and gathers the numbers in one dictionary."""
+
+from __future__ import annotations
+
+import os
+import platform
+import statistics
+import subprocess
+import tempfile
+import time
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from pathlib import Path
+from typing import Any
+
+import shadergen as sg
+
+from . import animation, generation, spirv, uber
+from .draw import Bench, Contender, scene_uniforms
+from .scenes import SCENES, Scene
+
+ROOT = Path(__file__).resolve().parent.parent
+CONTENDERS = ("hand-written", "generated", "über")
+
+
+@dataclass(frozen=True)
+class Settings:
+    size: int = 1024
+    frames: int = 61  # timed frames per contender and scene (the issue asks for >= 30)
+    warmup: int = 5  # untimed rounds first: llvmpipe compiles a shader at its first draw
+    compose_repeats: int = 30
+    process_repeats: int = 11
+    animation_frames: int = 1000
+    validate_all: bool = True
+    smoke: bool = False
+
+
+FULL = Settings()
+SMOKE = Settings(size=64, frames=3, warmup=1, compose_repeats=3, process_repeats=2,
+                 animation_frames=20, validate_all=False, smoke=True)
+
+
+def contenders(scene: Scene) -> list[Contender]:
+    """Hand-written, generated (glsl450: the same dialect as the others, so that the
+    SPIR-V counts compare like with like) and über-shader, in that order."""
+    pair = sg.compose(scene.material, scene.lights, target="glsl450")
+    return [Contender("hand-written", *scene.handwritten()),
+            Contender("generated", pair.vertex, pair.fragment),
+            Contender("über", *uber.sources(), uber.switches(scene.material, scene.lights))]
+
+
+def _git(*args: str) -> str:
+    try:
+        done = subprocess.run(["git", *args], cwd=ROOT, capture_output=True, text=True,
+                              timeout=10)
+    except (OSError, subprocess.TimeoutExpired):
+        return ""
+    return done.stdout.strip() if done.returncode == 0 else ""
+
+
+def machine(ctx: Any) -> dict[str, Any]:
+    cpu = platform.processor() or platform.machine()
+    try:
+        for line in Path("/proc/cpuinfo").read_text().splitlines():
+            if line.startswith("model name"):
+                cpu = line.split(":", 1)[1].strip()
+                break
+    except OSError:
+        pass
+    return {
+        "cpu": cpu, "cores": os.cpu_count(), "python": platform.python_version(),
+        "system": f"{platform.system()} {platform.release()}",
+        "gl_renderer": ctx.info["GL_RENDERER"], "gl_version": ctx.info["GL_VERSION"],
+        "llvmpipe_threads": os.environ.get("LP_NUM_THREADS", "default (one per core)"),
+        "commit": _git("describe", "--always", "--dirty"),
+        "load_average_at_start": os.getloadavg()[0],
+    }
+
+
+def frame_rows(bench: Bench, settings: Settings, log: Callable[[str], None]
+               ) -> list[dict[str, Any]]:
+    rows = []
+    for scene in SCENES:
+        log(f"frame times: scene {scene.number} ({scene.title})")
+        cs = contenders(scene)
+        times = bench.frame_times(cs, scene_uniforms(scene, "fill"), settings.frames,
+                                  settings.warmup)
+        by = dict(zip(CONTENDERS, times))
+        medians = {name: statistics.median(t) for name, t in by.items()}
+        # each round draws the three back to back: the median of the per-round ratios
+        # cancels a machine that slows down or speeds up between rounds
+        paired = {
+            "generated/hand-written": statistics.median(
+                g / h for g, h in zip(by["generated"], by["hand-written"])),
+            "über/generated": statistics.median(
+                u / g for u, g in zip(by["über"], by["generated"])),
+        }
+        counts = {c.name: spirv.pair_counts(c.vertex, c.fragment) for c in cs}
+        rows.append({
+            "scene": scene.number, "title": scene.title,
+            "frame_median_s": medians, "frames": settings.frames, "ratios": paired,
+            "spirv": counts,
+            "spirv_ratios": {stage: counts["generated"][stage] / counts["hand-written"][stage]
+                             for stage in ("vertex", "fragment")},
+        })
+    return rows
+
+
+def _generated_files(folder: Path) -> list[Path]:
+    files = []
+    for scene in SCENES:
+        pair = sg.compose(scene.material, scene.lights)
+        for ext, text in (("vert", pair.vertex), ("frag", pair.fragment)):
+            path = folder / f"scene{scene.number}.{ext}"
+            path.write_text(text, encoding="utf-8")
+            files.append(path)
+    return files
+
+
+def targets(results: dict[str, Any]) -> list[dict[str, Any]]:
+    """Each target of the issue, its value and whether it is met (None: not judged)."""
+    timed = not results["settings"]["smoke"]
+    out = []
+
+    def add(name: str, value: float, limit: float, higher: bool, judged: bool = True) -> None:
+        met = (value >= limit if higher else value <= limit) if judged else None
+        out.append({"target": name, "value": value, "limit": limit,
+                    "sense": ">=" if higher else "<=", "met": met})
+
+    for row in results["scenes"]:
+        n = row["scene"]
+        add(f"scene {n}: frame time generated / hand-written",
+            row["ratios"]["generated/hand-written"], 1.03, False, timed)
+        for stage in ("fragment", "vertex"):
+            add(f"scene {n}: SPIR-V {stage} generated / hand-written",
+                row["spirv_ratios"][stage], 1.05, False)
+        if n in (1, 2):
+            add(f"scene {n}: frame time über / generated", row["ratios"]["über/generated"],
+                1.5, True, timed)
+    gen = results["generation"]
+    add("warm compose per pair (slowest scene), ms",
+        max(r["warm_s"] for r in gen["compose"]) * 1e3, 1.0, False)
+    add("cold `shadergen generate` process, s", gen["process"]["generate_s"], 0.5, False,
+        timed)
+    add("programs compiled after the first frame", results["animation"]["later_programs"]
+        + results["animation"]["later_links"], 0, False)
+    return out
+
+
+def run(settings: Settings = FULL, log: Callable[[str], None] = lambda _: None,
+        ctx: Any = None) -> dict[str, Any]:
+    from shadergen.runtime.context import create_headless
+
+    started = time.perf_counter()
+    ctx = ctx or create_headless()
+    results: dict[str, Any] = {"settings": asdict(settings), "machine": machine(ctx)}
+    bench = Bench(ctx, (settings.size, settings.size))
+    try:
+        results["scenes"] = frame_rows(bench, settings, log)
+    finally:
+        bench.release()
+    log("generation: compose, generate process, validate")
+    with tempfile.TemporaryDirectory(prefix="shadergen-bench-") as tmp:
+        files = _generated_files(Path(tmp))
+        results["generation"] = {
+            "compose": generation.compose_times(SCENES, settings.compose_repeats),
+            "first_compose_in_process_s": generation.first_compose_time(),
+            "process": generation.generate_process_times(settings.process_repeats),
+            "validate": generation.validate_time(not settings.validate_all, files),
+        }
+    log(f"animation: {settings.animation_frames} frames")
+    results["animation"] = animation.run_animation(ctx, SCENES,
+                                                   settings.animation_frames).as_dict()
+    results["machine"]["load_average_at_end"] = os.getloadavg()[0]
+    results["seconds"] = time.perf_counter() - started
+    results["command"] = " ".join(["python -m bench", *(["--smoke"] if settings.smoke else [])])
+    results["targets"] = targets(results)
+    return results

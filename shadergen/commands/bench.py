@@ -1,0 +1,55 @@
+"""``shadergen bench``: issue 5's benchmark (``python -m bench``), from a source checkout.
+
+The benchmark lives in the repository's ``bench/`` folder, beside the package,
+and is not installed: it reads hand-written shaders and needs the checkout's
+layout. ``register`` imports nothing heavy, so every other command starts as fast.
+"""
+
+from __future__ import annotations
+
+import argparse
+import importlib
+import sys
+from pathlib import Path
+from types import ModuleType
+
+from ..errors import UserError
+
+#: the checkout's root: the folder holding the ``shadergen`` package and ``bench``
+CHECKOUT = Path(__file__).resolve().parent.parent.parent
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser("bench", help="benchmark generated shaders against hand-written ones "
+                       "and an über-shader (from a source checkout)",
+                       description="Frame times on llvmpipe (generated / hand-written / "
+                       "über-shader), SPIR-V instruction counts, generation cost and "
+                       "recompilations during an animation; prints tables (BENCHMARKS.md). "
+                       "Same as `python -m bench` in the checkout.")
+    try:
+        _bench_module().add_arguments(p)
+    except UserError:  # no checkout here: `run` says so, every other command still works
+        p.add_argument("rest", nargs=argparse.REMAINDER, help=argparse.SUPPRESS)
+    p.set_defaults(run=run)
+
+
+def _checkout_has_bench() -> bool:
+    return (CHECKOUT / "bench" / "__main__.py").is_file()
+
+
+def _bench_module() -> ModuleType:
+    """``bench.__main__`` of this checkout (refusing a ``bench`` found elsewhere)."""
+    if not _checkout_has_bench():
+        raise UserError(f"shadergen bench runs from a source checkout: no bench/ folder next "
+                        f"to the package ({CHECKOUT})")
+    if str(CHECKOUT) not in sys.path:
+        sys.path.append(str(CHECKOUT))
+    module = importlib.import_module("bench.__main__")
+    if Path(module.__file__ or "").resolve().parent != CHECKOUT / "bench":
+        raise UserError(f"shadergen bench: the importable 'bench' is {module.__file__}, not "
+                        f"this checkout's {CHECKOUT / 'bench'}")
+    return module
+
+
+def run(args: argparse.Namespace) -> int:
+    return int(_bench_module().run(args))

@@ -1,0 +1,46 @@
+"""The benchmark keeps working: `shadergen bench --smoke` runs everything at a tiny size."""
+
+from __future__ import annotations
+
+import json
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+from bench.run import CONTENDERS
+from bench.scenes import SCENES
+
+ROOT = Path(__file__).resolve().parents[2]
+
+
+def test_smoke_run_prints_the_tables_and_writes_json(tmp_path):
+    out = tmp_path / "bench.json"
+    shadergen = Path(sys.executable).with_name("shadergen")
+    done = subprocess.run([str(shadergen), "bench", "--smoke", "--quiet", "--json", str(out)],
+                          cwd=tmp_path, capture_output=True, text=True, timeout=600)
+    assert done.returncode == 0, done.stderr
+    text = done.stdout
+    assert "generated / hand-written" in text and "über / generated" in text
+    for scene in SCENES:
+        assert f"| {scene.number}. {scene.title} |" in text
+    results = json.loads(out.read_text())
+    assert len(results["scenes"]) == len(SCENES)
+    for row in results["scenes"]:
+        assert set(row["frame_median_s"]) == set(CONTENDERS)
+        for value in (*row["frame_median_s"].values(), *row["ratios"].values(),
+                      *row["spirv_ratios"].values()):
+            assert math.isfinite(value) and value > 0
+        assert row["spirv"]["über"]["fragment"] > row["spirv"]["hand-written"]["fragment"]
+    assert results["animation"]["later_programs"] == 0
+    # smoke sizes say nothing about speed: timing targets are left unjudged
+    judged = {t["target"]: t["met"] for t in results["targets"]}
+    assert judged["scene 1: frame time generated / hand-written"] is None
+    assert judged["programs compiled after the first frame"] is True
+
+
+def test_python_dash_m_bench_is_the_same_entry_point():
+    done = subprocess.run([sys.executable, "-m", "bench", "--help"], cwd=ROOT,
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0
+    assert "--smoke" in done.stdout and "--json" in done.stdout
