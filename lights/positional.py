@@ -10,7 +10,7 @@ from shadergen.params import Param, Value
 
 from ._geometry import INF, rows, to_camera_point, unit_or_zero
 
-#: the light's smallest distance, 1 cm (Filament): radiance = colour / max(d, r0)^2
+#: the light's smallest distance, 1 cm (Filament; the MIN_DISTANCE guard of compose.GUARDS)
 MIN_DISTANCE = 0.01
 
 

@@ -78,12 +78,13 @@ class CookTorrance(BrdfModule):
         nov = np.clip(dot(N, V), 0.0, 1.0)
         noh, voh = dot(N, H), dot(V, H)
         nxh = np.cross(N, H)
-        # 1 - NoH^2 as |N x H|^2: exact in float64 too
-        d = a2 / (np.pi * (np.einsum("ij,ij->i", nxh, nxh) + noh * noh * a2) ** 2)
+        # 1 - NoH^2 as |N x H|^2, exact in float64 too (0 only where H = 0: unlit below)
+        with np.errstate(divide="ignore"):
+            d = a2 / (np.pi * (np.einsum("ij,ij->i", nxh, nxh) + noh * noh * a2) ** 2)
         lam_v = nol * np.sqrt(nov * nov * (1.0 - a2) + a2)
         lam_l = nov * np.sqrt(nol * nol * (1.0 - a2) + a2)
         lit = (nol > 0.0) & (noh > 0.0) & (voh > 0.0)
+        f = cls.fresnel(np.clip(voh, 0.0, 1.0), column(f0, n), fresnel)
         with np.errstate(divide="ignore", invalid="ignore"):
             vis = np.where(lit, 0.5 / (lam_v + lam_l), 0.0)
-        f = cls.fresnel(np.clip(voh, 0.0, 1.0), column(f0, n), fresnel)
-        return np.where(lit, np.pi * d * vis * f * nol, 0.0)
+            return np.where(lit, np.pi * d * vis * f * nol, 0.0)

@@ -107,8 +107,25 @@ def own_error(module: str, options: Mapping[str, str], N: np.ndarray, L: np.ndar
         norm = {"none": 0.0, "approx": 3.0, "exact": 14.0}[options.get("normalization", "none")]
         return value * (p.pow_rel(params["ns"], value) + norm * u)
     if module == "cook_torrance":
-        return value * _cook_torrance_rel(options, N, L, V, params, p)
+        err = value * _cook_torrance_rel(options, N, L, V, params, p)
+        if options.get("fresnel") == "exact":
+            # rs = (c/eta - ct) / (c/eta + ct) cancels (F0 -> 0: ct -> c): rs and rp are
+            # off by ~4u absolutely, so F = (rs^2 + rp^2)/2 by 8u sqrt(2F) + 16u^2; S is
+            # pi D Vis N.L times that (the reference at F = 1, i.e. F0 = 1)
+            unit_f = _unit_fresnel(N, L, V, params, options, p)
+            f = np.clip(value / np.maximum(unit_f, 1e-300), 0.0, 1.0)
+            err = err + unit_f * (8.0 * u * np.sqrt(2.0 * f) + 16.0 * u * u)
+        return err
     raise KeyError(f"no error budget for model '{module}'")
+
+
+def _unit_fresnel(N: np.ndarray, L: np.ndarray, V: np.ndarray, params: Mapping[str, float],
+                  options: Mapping[str, str], p: Precision) -> np.ndarray:
+    """pi D Vis N.L: Cook-Torrance's S with F = 1 (F0 = 1 gives F = 1 in both forms)."""
+    from shadergen.materials import CookTorrance
+
+    return CookTorrance.reference(N, L, V, options=options, precision=p.name,
+                                  **{**params, "f0": 1.0})
 
 
 def _cook_torrance_rel(options: Mapping[str, str], N: np.ndarray, L: np.ndarray,
@@ -118,8 +135,9 @@ def _cook_torrance_rel(options: Mapping[str, str], N: np.ndarray, L: np.ndarray,
 
     alpha = max(params["roughness"] ** 2, CookTorrance.alpha_floor(p.name))
     # Vis: two sqrt (5u), 8 products and sums, a division (5u): 20u. Fresnel:
-    # Schlick 6 ops (6u); the exact equation a sqrt, two divisions, ~12 ops: 28u
-    rel = 20.0 * u + (28.0 if options.get("fresnel") == "exact" else 6.0) * u
+    # Schlick 6 ops (6u); the exact equations two sqrt, three divisions, ~12 ops: 40u
+    # (and an absolute part, see own_error)
+    rel = 20.0 * u + (40.0 if options.get("fresnel") == "exact" else 6.0) * u
     if options.get("distribution") == "plain":
         # d = NoH^2 (a^2 - 1) + 1 cancels: NoH is off by VECTOR (lengths of N and H
         # included), so d is off by 2 VECTOR + 3u absolutely while d >= a^2 near the

@@ -14,7 +14,7 @@ import numpy as np
 from shadergen.materials._reference import unit_or_zero
 from shadergen.material import Material, Term
 
-from .budget import Precision
+from .budget import MEDIUMP, Precision
 from .inputs import Group
 
 
@@ -74,6 +74,11 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
             L = L + dL
         D = term_value(m.diffuse, N, L, V, precision) if m.diffuse else None
         S = term_value(m.specular, N, L, V, precision) if m.specular else None
+        if precision == "mediump":
+            # fp16 saturates: the guards stop radiance, D and S at 65504 (MAX_VALUE)
+            radiance = np.minimum(radiance, MEDIUMP.max)
+            D = None if D is None else np.minimum(D, MEDIUMP.max)
+            S = None if S is None else np.minimum(S, MEDIUMP.max)
         lights.append(LightTerms(radiance, L, D, S))
     return Terms(P, N, V, ambient, lights)
 

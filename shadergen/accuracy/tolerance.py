@@ -43,8 +43,11 @@ def _radii(group: Group, base: Terms, p: Precision) -> dict[str, np.ndarray]:
         if "position" in light.params:
             r = r + u * budget.subtraction_condition(light.params, base.P)
         r_l = np.maximum(r_l, r)
-    return {"N": p.vector * _lengths(base.N), "V": p.vector * _lengths(base.V),
-            "L": r_l, "P": r_p}
+    radii = {"N": p.vector * _lengths(base.N), "V": p.vector * _lengths(base.V), "L": r_l}
+    if any("position" in light.params for light in group.lights):
+        # P moves L and the radiance of point lights; V's own radius covers the rest
+        radii["P"] = r_p
+    return radii
 
 
 def tolerance(group: Group, p: Precision) -> tuple[np.ndarray, np.ndarray]:
