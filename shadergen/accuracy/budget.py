@@ -104,10 +104,22 @@ def own_error(module: str, options: Mapping[str, str], N: np.ndarray, L: np.ndar
     if module == "blinn_phong":
         # normalization: approx 2 ops (3u); exact exp2 (6u), 3 sums, 3 products and a
         # division (5u): 14u
-        norm = {"none": 0.0, "approx": 3.0, "exact": 14.0}[options.get("normalization", "none")]
-        return value * (p.pow_rel(params["ns"], value) + norm * u)
+        option = options.get("normalization", "none")
+        norm = {"none": 0.0, "approx": 3.0, "exact": 14.0}[option]
+        from shadergen.materials import BlinnPhong
+
+        factor = BlinnPhong.normalization(np.asarray(float(params["ns"])), option)
+        # a pow result below the smallest normal may be flushed to 0 before the
+        # normalization multiplies it
+        return value * (p.pow_rel(params["ns"], value) + norm * u) + p.tiny * factor
     if module == "cook_torrance":
-        err = value * _cook_torrance_rel(options, N, L, V, params, p)
+        # a D (or F Vis) below the smallest normal may be flushed to 0 before it is
+        # multiplied by the other, at most pi / (pi alpha^2) x 0.5 / alpha
+        from shadergen.materials import CookTorrance
+
+        alpha = max(float(params["roughness"]) ** 2, CookTorrance.alpha_floor(p.name))
+        err = value * _cook_torrance_rel(options, N, L, V, params, p) \
+            + p.tiny * 0.5 / alpha ** 3
         if options.get("fresnel") == "exact":
             # rs = (c/eta - ct) / (c/eta + ct) cancels (F0 -> 0: ct -> c): rs and rp are
             # off by ~4u absolutely, so F = (rs^2 + rp^2)/2 by 8u sqrt(2F) + 16u^2; S is

@@ -1,0 +1,108 @@
+"""Every variant the accuracy table reports: each BRDF in each formula variant,
+each light kind, the toon steps, in highp (glsl330) and mediump (es300)."""
+
+from __future__ import annotations
+
+import itertools
+from dataclasses import dataclass
+
+import numpy as np
+
+from shadergen.material import Material, material
+from shadergen.registry import DEFAULT_REGISTRY, Registry
+
+from .budget import precision as precision_of
+from .inputs import Group
+from .reference import reference
+
+#: (target, precision) of the table's precision axis
+PRECISIONS = (("glsl330", "highp"), ("es300", "mediump"))
+
+#: formula variants that approximate another one: (model, axis, option) -> exact option
+APPROXIMATES = {("cook_torrance", "fresnel", "schlick"): "exact",
+                ("blinn_phong", "normalization", "approx"): "exact"}
+
+
+@dataclass(frozen=True)
+class Variant:
+    """One row of the table: a material under one light kind, at one precision."""
+
+    model: str  # what the row varies: "oren_nayar", "light", "toon"
+    label: str  # "oren_nayar form=course"
+    material: Material
+    light_kind: str
+    target: str
+    precision: str
+    options: tuple[tuple[str, str], ...] = ()
+
+    @property
+    def name(self) -> str:
+        return f"{self.label} [{self.precision}]"
+
+    @property
+    def is_default(self) -> bool:
+        term = self.material.specular or self.material.diffuse
+        if term is None or self.model in ("light", "toon"):
+            return False
+        return term.options == term.module.resolve_options(None)
+
+
+def _option_sets(module: type) -> list[tuple[tuple[str, str], ...]]:
+    axes = list(module.options.items())  # type: ignore[attr-defined]
+    if not axes:
+        return [()]
+    return [tuple(zip([a for a, _ in axes], combo))
+            for combo in itertools.product(*[opts for _, opts in axes])]
+
+
+def variants(registry: Registry = DEFAULT_REGISTRY) -> list[Variant]:
+    out: list[Variant] = []
+    for target, prec in PRECISIONS:
+        for role, table in (("diffuse", registry.diffuse), ("specular", registry.specular)):
+            for name, module in table.items():
+                for options in _option_sets(module):
+                    kw = {"diffuse": None, "specular": None, "kd": (1.0, 1.0, 1.0),
+                          "ks": (1.0, 1.0, 1.0), f"{role}_options": dict(options) or None}
+                    kw[role] = name
+                    mat = material(**kw)  # type: ignore[arg-type]
+                    label = " ".join([name, *[f"{a}={o}" for a, o in options]])
+                    out.append(Variant(name, label, mat, "directional", target, prec, options))
+        for kind in registry.lights:
+            mat = material("lambert", kd=(1.0, 1.0, 1.0), ka=(1.0, 1.0, 1.0))
+            out.append(Variant("light", f"{kind} light (lambert)", mat, kind, target, prec))
+        toon = material("lambert", "blinn_phong", toon=True, kd=(1.0, 1.0, 1.0),
+                        ks=(1.0, 1.0, 1.0))
+        out.append(Variant("toon", "toon (lambert + blinn_phong)", toon, "directional",
+                           target, prec))
+    return out
+
+
+def model_error(variant: Variant, groups: list[Group]) -> float | None:
+    """max |reference of this variant - reference of the variant it approximates|."""
+    term = variant.material.specular or variant.material.diffuse
+    if term is None:
+        return None
+    for axis, option in term.options:
+        exact = APPROXIMATES.get((term.module.name, axis, option))
+        if exact is None:
+            continue
+        options = {**dict(term.options), axis: exact}
+        role = term.module.role
+        worst = 0.0
+        p = precision_of(variant.precision)
+        for g in groups:
+            m = g.material
+            other = material(m.diffuse.module.name if m.diffuse else None,
+                             m.specular.module.name if m.specular else None,
+                             kd=m.colours["kd"], ks=m.colours["ks"],
+                             **{f"{role}_options": options,
+                                f"{role}_params": dict(term_params(g.material, role))})
+            alt = Group(g.positions, g.normals, other, g.lights, g.model_view)
+            worst = max(worst, float(np.max(np.abs(reference(alt, p) - reference(g, p)))))
+        return worst
+    return None
+
+
+def term_params(m: Material, role: str) -> dict[str, object]:
+    term = m.diffuse if role == "diffuse" else m.specular
+    return dict(term.params) if term is not None else {}

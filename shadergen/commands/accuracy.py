@@ -1,0 +1,116 @@
+"""``shadergen accuracy``: error against float64 and frame time of every variant,
+and the stiff-case catalogue."""
+
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+from ..errors import UserError
+
+
+def register(sub: argparse._SubParsersAction) -> None:
+    p = sub.add_parser(
+        "accuracy", help="error against float64 and frame time of every variant",
+        description="Evaluate every BRDF, formula variant, light kind and precision on the "
+        "GPU at seeded samples, read the float32 results back and compare them with the "
+        "modules' float64 references; time each variant on a full-frame render. "
+        "--cases stiff runs the stiff-case catalogue on every target and precision "
+        "instead. Exit status 1 if any sample is NaN/Inf or outside its tolerance.")
+    p.add_argument("--cases", default="random", metavar="SET",
+                   help="random (the variant table, default), stiff (the catalogue) or all")
+    p.add_argument("--json", metavar="FILE", help="write the results as JSON")
+    p.add_argument("--csv", metavar="FILE", help="write the variant table as CSV")
+    p.add_argument("--plot", metavar="FILE", help="scatter plot PNG of error against time")
+    p.add_argument("--size", type=int, default=None, metavar="N",
+                   help="frame size for timing, N x N pixels (default 1024)")
+    p.add_argument("--frames", type=int, default=None, metavar="N",
+                   help="timed frames per variant after warm-up, median reported "
+                   "(default 25; 0: no timing)")
+    p.add_argument("--samples", type=int, default=None, metavar="N",
+                   help="random samples per variant (default 4096)")
+    p.add_argument("--seed", type=int, default=None, metavar="N", help="sample seed")
+    p.add_argument("--case", action="append", metavar="NAME",
+                   help="with --cases stiff: only this case; repeatable")
+    p.add_argument("--describe", action="store_true",
+                   help="with --cases stiff: print each case's inputs, limit and tolerance")
+    p.add_argument("--no-progress", action="store_true", help="no progress lines on stderr")
+    p.set_defaults(run=run)
+
+
+def _positive(name: str, value: int | None, default: int, low: int) -> int:
+    if value is None:
+        return default
+    if value < low:
+        raise UserError(f"--{name} {value} must be at least {low}")
+    return value
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..accuracy import cases as catalogue
+    from ..accuracy import report, samples, timing
+
+    if args.cases not in ("random", "stiff", "all"):
+        raise UserError(f"--cases {args.cases!r}: choose random, stiff or all")
+    size = _positive("size", args.size, timing.DEFAULT_SIZE, 1)
+    frames = _positive("frames", args.frames, timing.DEFAULT_FRAMES, 0)
+    n = _positive("samples", args.samples, report.DEFAULT_SAMPLES, 1)
+    seed = args.seed if args.seed is not None else samples.SEED
+    tables = args.cases in ("random", "all")
+    stiff = args.cases in ("stiff", "all")
+    if args.plot and not tables:
+        raise UserError("--plot needs the variant table: leave out --cases stiff")
+    if args.plot and frames == 0:
+        raise UserError("--plot needs frame times: --frames must be at least 1")
+    if args.csv and not tables:
+        raise UserError("--csv writes the variant table: leave out --cases stiff")
+    known = [c.name for c in catalogue.catalogue()]
+    for name in args.case or []:
+        if name not in known:
+            from ..errors import unknown_name
+            raise unknown_name("stiff case", name, known)
+    if (args.case or args.describe) and not stiff:
+        raise UserError("--case and --describe go with --cases stiff")
+    for flag in ("json", "csv", "plot"):
+        path = getattr(args, flag)
+        if path and not Path(path).parent.exists():
+            raise UserError(f"--{flag} {path}: folder {Path(path).parent} does not exist")
+
+    from ..runtime.context import shared_headless
+
+    ctx = shared_headless()
+
+    def progress(what: str) -> None:
+        if not args.no_progress:
+            print(f"  {what}", file=sys.stderr, flush=True)
+
+    payload: dict[str, object] = {}
+    failed = 0
+    if tables:
+        rep = report.measure(ctx, size=size, frames=frames, n=n, seed=seed, progress=progress)
+        print(report.table(rep))
+        payload["variants"] = rep.as_json()
+        failed += sum(not r.ok for r in rep.rows)
+        if args.csv:
+            report.write_csv(rep, Path(args.csv))
+        if args.plot:
+            report.plot(rep, Path(args.plot))
+    if stiff:
+        cases = catalogue.by_name(args.case)
+        results = report.run_catalogue(ctx, cases, progress=progress)
+        if tables:
+            print()
+        print(report.stiff_table(results))
+        if args.describe:
+            print()
+            print(report.describe_cases(cases))
+        payload["stiff"] = report.stiff_json(results)
+        failed += sum(not r.ok for r in results)
+    if args.json:
+        report.write_json(Path(args.json), payload)
+    if failed:
+        print(f"shadergen accuracy: {failed} variants or cases outside their tolerance or "
+              "not finite", file=sys.stderr)
+        return 1
+    return 0
