@@ -58,6 +58,19 @@ class Comparison:
     def ok(self) -> bool:
         return self.nonfinite == 0 and bool(np.all(self.abs_err <= self.tol))
 
+    def worst(self, k: int = 3) -> str:
+        """The k samples furthest outside (or nearest to the edge of) their tolerance."""
+        err = np.where(np.isfinite(self.gpu), self.abs_err, np.inf)
+        with np.errstate(divide="ignore", invalid="ignore"):
+            ratio = np.where(err == 0, 0.0, err / self.tol)
+        lines = []
+        for f in np.argsort(ratio, axis=None)[-k:][::-1]:
+            i, ch = np.unravel_index(f, ratio.shape)
+            lines.append(f"sample {i} channel {'RGB'[ch]}: gpu {self.gpu[i, ch]!r} ref "
+                         f"{self.ref[i, ch]:.9g} |err| {err[i, ch]:.3g} tol "
+                         f"{self.tol[i, ch]:.3g}")
+        return "\n".join(lines)
+
     def stats(self) -> dict[str, float]:
         a, r = self.abs_err, self.rel_err
         a = np.where(np.isfinite(a), a, np.inf)

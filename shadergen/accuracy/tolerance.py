@@ -59,22 +59,26 @@ def tolerance(group: Group, p: Precision) -> tuple[np.ndarray, np.ndarray]:
     nl = len(base.lights)
     dev_d = [np.zeros(n) for _ in range(nl)]
     dev_s = [np.zeros(n) for _ in range(nl)]
-    for name, radius in _radii(group, base, p).items():
-        if not np.any(radius):
-            continue
-        worst = np.zeros((n, 3))
-        for axis in range(3):
-            for sign in (1.0, -1.0):
-                d = np.zeros((n, 3))
-                d[:, axis] = sign * radius
-                t = terms(group, p.name, **{f"d{name}": d})
-                worst = np.maximum(worst, np.abs(colour(group, t, p) - ref))
-                for i, (a, b) in enumerate(zip(t.lights, base.lights)):
-                    if a.D is not None and b.D is not None:
-                        dev_d[i] = np.maximum(dev_d[i], np.abs(a.D - b.D))
-                    if a.S is not None and b.S is not None:
-                        dev_s[i] = np.maximum(dev_s[i], np.abs(a.S - b.S))
-        tol += math.sqrt(3.0) * worst
+    radii = {k: r for k, r in _radii(group, base, p).items() if np.any(r)}
+    steps = [(name, axis, sign) for name in radii for axis in range(3) for sign in (1.0, -1.0)]
+    if steps:
+        # every step at once: the group tiled, one perturbation per tile
+        k = len(steps)
+        tiled = Group(np.tile(group.positions, (k, 1)), np.tile(group.normals, (k, 1)),
+                      group.material, group.lights, group.model_view)
+        deltas = {f"d{name}": np.zeros((k * n, 3)) for name in radii}
+        for j, (name, axis, sign) in enumerate(steps):
+            deltas[f"d{name}"][j * n:(j + 1) * n, axis] = sign * radii[name]
+        t = terms(tiled, p.name, **deltas)
+        change = np.abs(colour(tiled, t, p).reshape(k, n, 3) - ref)
+        for name in radii:
+            rows = [j for j, step in enumerate(steps) if step[0] == name]
+            tol += math.sqrt(3.0) * change[rows].max(axis=0)
+        for i, (a, b) in enumerate(zip(t.lights, base.lights)):
+            if a.D is not None and b.D is not None:
+                dev_d[i] = np.abs(a.D.reshape(k, n) - b.D).max(axis=0)
+            if a.S is not None and b.S is not None:
+                dev_s[i] = np.abs(a.S.reshape(k, n) - b.S).max(axis=0)
     m = group.material
     kd = np.asarray(m.colours["kd"], dtype=np.float64)
     ks = np.asarray(m.colours["ks"], dtype=np.float64)
