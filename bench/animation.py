@@ -115,9 +115,10 @@ def run_animation(ctx: moderngl.Context, scenes: Sequence[Scene], frames: int,
         rs.add(mesh, scene.material, name=scene.slug)
         runtime_scenes.append(rs)
     try:
-        fbo.use()
-        ctx.viewport = (0, 0, *size)
-        with _LinkCounter(ctx) as links:
+        # scope: the context's framebuffer and flags (Scene.draw enables the depth test)
+        # come back afterwards, the context may be shared
+        with ctx.scope(fbo, enable_only=moderngl.NOTHING), _LinkCounter(ctx) as links:
+            ctx.viewport = (0, 0, *size)
             first_programs = first_links = misses_before = 0
             first_images: list[bytes] = []
             changed = 0

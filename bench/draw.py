@@ -85,11 +85,10 @@ class Bench:
         self._programs.append(prog)
         return prog
 
-    def _begin(self) -> None:
-        self.fbo.use()
-        self.ctx.viewport = (0, 0, *self.size)
-        self.ctx.disable(moderngl.DEPTH_TEST | moderngl.BLEND)
-        self.ctx.enable(moderngl.CULL_FACE)
+    def _scope(self) -> moderngl.Scope:
+        """Our framebuffer with back faces culled and nothing else enabled; the context's
+        framebuffer and flags come back on exit (the context may be shared)."""
+        return self.ctx.scope(self.fbo, enable_only=moderngl.CULL_FACE)
 
     def bind(self, prog: moderngl.Program, values: Mapping[str, Any],
              extra: Mapping[str, Any]) -> moderngl.VertexArray:
@@ -100,11 +99,12 @@ class Bench:
     def image(self, contender: Contender, values: Mapping[str, Any]) -> np.ndarray:
         """One frame as 8-bit RGB, (height, width, 3), first row at the top."""
         prog = self.program(contender)
-        self._begin()
-        self.fbo.clear(0.0, 0.0, 0.0, 1.0)
-        self.bind(prog, values, contender.extra).render(moderngl.TRIANGLES)
+        with self._scope():
+            self.ctx.viewport = (0, 0, *self.size)
+            self.fbo.clear(0.0, 0.0, 0.0, 1.0)
+            self.bind(prog, values, contender.extra).render(moderngl.TRIANGLES)
+            data = self.fbo.read(components=3, alignment=1)
         w, h = self.size
-        data = self.fbo.read(components=3, alignment=1)
         return np.frombuffer(data, np.uint8).reshape(h, w, 3)[::-1].copy()
 
     def frame_times(self, contenders: Sequence[Contender], values: Mapping[str, Any],
@@ -114,22 +114,23 @@ class Bench:
         that neither drift on a shared machine nor draw order favours one of them."""
         progs = [self.program(c) for c in contenders]
         vaos = [self.bind(p, values, c.extra) for p, c in zip(progs, contenders)]
-        self._begin()
-        self.fbo.clear(0.0, 0.0, 0.0, 1.0)
-        self.ctx.finish()
         times: list[list[float]] = [[] for _ in contenders]
         n = len(contenders)
-        for r in range(warmup + frames):
-            for k in range(n):
-                i = (r + k) % n
-                # uniforms are written each frame, as a real frame does, outside the timing
-                write_uniforms(progs[i], values)
-                write_uniforms(progs[i], contenders[i].extra)
-                start = time.perf_counter()
-                vaos[i].render(moderngl.TRIANGLES)
-                self.ctx.finish()
-                if r >= warmup:
-                    times[i].append(time.perf_counter() - start)
+        with self._scope():
+            self.ctx.viewport = (0, 0, *self.size)
+            self.fbo.clear(0.0, 0.0, 0.0, 1.0)
+            self.ctx.finish()
+            for r in range(warmup + frames):
+                for k in range(n):
+                    i = (r + k) % n
+                    # uniforms are written each frame, as a real frame does, untimed
+                    write_uniforms(progs[i], values)
+                    write_uniforms(progs[i], contenders[i].extra)
+                    start = time.perf_counter()
+                    vaos[i].render(moderngl.TRIANGLES)
+                    self.ctx.finish()
+                    if r >= warmup:
+                        times[i].append(time.perf_counter() - start)
         return times
 
     def release(self) -> None:

@@ -25,6 +25,7 @@ def test_a_structure_change_is_counted(gl, monkeypatch):
         return shiny if round(t / 0.05) % 2 else material
 
     monkeypatch.setattr(animation, "_material_at", flip)
+    sg.clear_cache()  # other tests may have composed the Phong pair already
     result = animation.run_animation(gl, SCENES[:1], frames=4)
     assert result.later_programs == 1  # the Phong program, once; then both are cached
     assert result.later_links == 1
