@@ -17,6 +17,13 @@ class BlinnPhong(BrdfModule):
     (ns + 8) / (8π) and ``exact`` by the exact energy-conserving factor
     (ns + 2)(ns + 4) / (8π (2^(−ns/2) + ns)), so the highlight keeps its energy
     as ns changes.
+
+    Default ``none``, from ``shadergen accuracy`` (docs/accuracy.md): the three
+    are computed equally accurately (pow dominates) and ``none`` is never slower;
+    it is also the course's formula, so Ks keeps its meaning of peak colour. The
+    normalised options are different models, not more accurate ones: pick
+    ``exact`` to conserve energy (it does, exactly; ``approx`` is off by up to
+    7.5 %, at ns = 8), at about the same cost as ``approx``.
     """
 
     name = "blinn_phong"

@@ -19,6 +19,14 @@ class CookTorrance(BrdfModule):
     D = k²/π with 1 − NoH² as |N × H|²; ``plain`` as α² / (π (NoH²(α² − 1) + 1)²).
     ``fresnel``: ``schlick`` F0 + (1 − F0)(1 − V·H)^5; ``exact`` the dielectric
     Fresnel equation with the index of refraction that gives F0.
+
+    Defaults from ``shadergen accuracy`` (docs/accuracy.md): ``filament``, since the
+    plain form's NoH²(α² − 1) + 1 cancels near the peak (max error 5e-4 against
+    2e-6 in highp; 0.8 against 0.035 in mediump) and it is not faster; ``schlick``,
+    computed as accurately as ``exact`` and 8-28 % faster. Schlick departs from
+    the dielectric equations by at most 0.036 in F for glass and plastics
+    (F0 = 0.04), more towards grazing at high F0, where no dielectric formula
+    describes a metal anyway.
     """
 
     name = "cook_torrance"

@@ -16,6 +16,11 @@ class OrenNayar(BrdfModule):
     Two forms of the same formula: ``trigfree`` uses the exact identity
     sinα·tanβ·cosφ = max(0, L·V − N·L N·V) / max(N·L, N·V); ``course`` writes
     acos, sin and tan as the course does.
+
+    Default ``trigfree``, from ``shadergen accuracy`` (docs/accuracy.md): against
+    the course's formula in float64 it is off by 1.7e-7 (highp) where ``course``
+    is off by 2.4e-4 (GLSL's trig functions are only held to ~2^-11), and it is
+    1.5-1.8x faster; it also has no acos to push past +-1 nor tan(acos(0)).
     """
 
     name = "oren_nayar"

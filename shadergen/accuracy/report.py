@@ -88,10 +88,16 @@ def measure(ctx: moderngl.Context, *, size: int = DEFAULT_SIZE, frames: int = DE
                                model_error(v, groups)))
         draws.append((cache.probe(groups[0], v.target, v.precision), groups[0]))
     if frames > 0:
-        if progress:
-            progress(f"timing {len(draws)} variants at {size}x{size}, {frames} frames each")
-        for row, t in zip(report.rows, frame_times(ctx, draws, size, frames)):
-            row.frame = t
+        # one interleaved session per precision: times are compared within a precision,
+        # and a 60 ms mediump draw slows the 3 ms highp draw that follows it
+        for prec in sorted({r.precision for r in report.rows}):
+            index = [i for i, r in enumerate(report.rows) if r.precision == prec]
+            if progress:
+                progress(f"timing {len(index)} {prec} variants at {size}x{size}, "
+                         f"{frames} frames each")
+            times = frame_times(ctx, [draws[i] for i in index], size, frames)
+            for i, t in zip(index, times):
+                report.rows[i].frame = t
         _relative_times(report.rows)
     return report
 

@@ -3,13 +3,15 @@
 GPU timer queries mean nothing on llvmpipe (it runs on the CPU), so a frame is
 the wall time around draw + ctx.finish(). Machines are shared and noisy: every
 program is drawn a few times first (llvmpipe compiles shaders lazily, at their
-first draw), then the variants take turns frame after frame (A B C ... A B C ...,
-starting one further each round so none always goes first) and each gets the
-median of its frames.
+first draw), then the variants take turns frame after frame, each round in a new
+(seeded) order: a draw is slower right after a heavy one, and in a fixed cyclic
+order a variant would always follow the same neighbour (measured: +30 % for the
+one behind the heaviest). Each variant gets the median of its frames.
 """
 
 from __future__ import annotations
 
+import random
 import statistics
 import time
 from collections.abc import Sequence
@@ -76,9 +78,11 @@ class FrameTimer:
         ctx.disable(moderngl.BLEND | moderngl.DEPTH_TEST | moderngl.CULL_FACE)
         n = len(self._draws)
         times: list[list[float]] = [[] for _ in range(n)]
+        order = list(range(n))
+        shuffle = random.Random(n).shuffle
         for round_ in range(warmup + frames):
-            for k in range(n):
-                i = (k + round_) % n
+            shuffle(order)
+            for i in order:
                 start = time.perf_counter()
                 self._draw(i)
                 ctx.finish()
