@@ -239,8 +239,8 @@ def catalogue() -> list[Case]:
     return [
         Case("grazing-light", "N = +z, L in the tangent plane (N.L = 0 exactly), 7 views",
              "D = 0 and S = 0: a light at the horizon brings nothing",
-             "derived; S jumps at N.L = 0 (the step(0, N.L) of Phong and Blinn-Phong), "
-             "so a rounding of N.L may land on either side: the explored input ball sees "
+             "derived; Phong and Blinn-Phong light only where N.L > 0, so S jumps there "
+             "and a rounding of N.L may land on either side: the explored input ball sees "
              "both",
              _brdf_case(all_pairs, Z, VIEWS, grazing), expect=_zero),
         Case("grazing-light-rounded", "N.L = -2^-24 k and +2^-24 k (k = 1, 4, 64), 7 views",
@@ -266,7 +266,7 @@ def catalogue() -> list[Case]:
              "ns = 1e4",
              "S = norm(ns) x 1",
              "derived: pow's relative error grows with ns (3.3e-7 ns in fp32), and N.H's "
-             "rounding is raised to the power ns (ns 32u relative)",
+             "rounding is raised to the power ns (ns x 32u relative)",
              _brdf_case(lambda: all_pairs(ns=1.0e4), Z, np.array([[-0.6, 0.0, 0.8]]),
                         [(0.6, 0.0, 0.8)])),
         Case("shininess-zero", "ns = 0 at N.H = 1, at N.H = 0 (pow(0, 0)) and at 7 views",
@@ -288,8 +288,8 @@ def catalogue() -> list[Case]:
              _brdf_case(lambda: [pair_material("oren_nayar", o, None, None, sigma2=s)
                                  for o in ({"form": "trigfree"}, {"form": "course"})
                                  for s in (0.0, 1.0)], Z, VIEWS, LIGHTS)),
-        Case("dot-above-one", "N = L = V along (1, 1, 1)/sqrt 3 and other float32 unit "
-             "vectors whose dot rounds past 1",
+        Case("dot-above-one", "N = L = V along (1, 1, 1)/sqrt 3 and two other float32 unit "
+             "vectors, whose dots may round past 1",
              "the value at N.L = N.V = 1",
              "derived",
              lambda p: _groups(all_pairs(), [
@@ -331,8 +331,8 @@ def catalogue() -> list[Case]:
              _spot_cone_case(30.0, 30.0, True)),
         Case("spot-90", "angle_max = 90 degrees (cos = 0), angle_min = 60", "smoothstep "
              "over [0, 0.5] in cosine", "derived", _spot_cone_case(60.0, 90.0, False)),
-        Case("spot-cone-edges", "fragments exactly on (and one float32 step off) the inner "
-             "and outer cone edges, 20/35 degrees",
+        Case("spot-cone-edges", "fragments on the inner and outer cone edges (20 and 35 "
+             "degrees) and 1e-4 degree either side",
              "1 on the inner edge, 0 on the outer", "derived",
              _spot_cone_case(20.0, 35.0, True)),
         Case("normal-zero", "vNormal = 0", "N = 0: D = 0 and S = 0 (no surface direction)",
@@ -346,8 +346,8 @@ def catalogue() -> list[Case]:
                                               looking(Z, VIEWS)[1] * s, (directional(L),))
                                              for s in _normal_scales(p)
                                              for L in LIGHTS[:3]])),
-        Case("hdr-intensity-1e4", "positional light of colour 1e4 at d = 0.5, 0.01, 0 and a "
-             "directional light of 1e4",
+        Case("hdr-intensity-1e4", "positional light of colour 1e4 at d = 0.5, 0.01, 0.001 "
+             "and a directional light of 1e4",
              "radiance up to 1e8 (highp); finite, saturating at 65504 on mediump outputs",
              "derived",
              lambda p: _point_light_case("positional", (0.5, 0.01, 0.001), color=1e4)()
@@ -357,7 +357,8 @@ def catalogue() -> list[Case]:
         Case("toon-edges", "D = step1, D = step2 exactly (D = N.L = a float32 threshold); "
              "S = specular_step = 1 at N.H = 1",
              "step(t, x) = 1 at x = t: the upper level", "derived: at the edge the step may "
-             "take either level if D's error reaches the edge; here D is computed exactly",
+             "take either level if D's error reaches the edge (N.L is exact here unless "
+             "inversesqrt(1) is not 1)",
              _toon_edges),
         Case("model-scale", "model matrices scaling by 1e-3 and 1e3 (matN scales normals "
              "by the inverse)",

@@ -30,6 +30,7 @@ class Row:
 
     model: str
     variant: str
+    short: str
     light: str
     target: str
     precision: str
@@ -82,7 +83,7 @@ def measure(ctx: moderngl.Context, *, size: int = DEFAULT_SIZE, frames: int = DE
         groups = samples.groups(v.material, v.light_kind, n, seed)
         c = merge(compare(cache, groups, v.target, v.precision))
         s = c.stats()
-        report.rows.append(Row(v.model, v.label, v.light_kind, v.target, v.precision,
+        report.rows.append(Row(v.model, v.label, v.short, v.light_kind, v.target, v.precision,
                                v.is_default, s["max_abs"], s["p99_abs"], s["max_rel"],
                                s["p99_rel"], s["ratio"], s["nonfinite"], s["samples"],
                                model_error(v, groups)))
@@ -157,35 +158,44 @@ def write_csv(report: Report, path: Path) -> None:
 
 
 def plot(report: Report, path: Path) -> None:
-    """Scatter of max abs error (log) against frame time, one point per variant."""
+    """Scatter of max relative error (log) against frame time, one point per variant
+    and one panel per precision. The directional-light row is the Lambert row (the
+    same program): it is left out."""
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(14, 6.5), sharey=False)
+    fig, axes = plt.subplots(1, 2, figsize=(14, 6.5))
     models = sorted({r.model for r in report.rows})
     colours = {m: plt.get_cmap("tab10")(i % 10) for i, m in enumerate(models)}
     for ax, prec in zip(axes, ("highp", "mediump")):
-        rows = [r for r in report.rows if r.precision == prec and not math.isnan(r.frame)]
-        for r in rows:
-            err = max(r.max_abs, 1e-9)
-            ax.scatter(1e3 * r.frame, err, color=colours[r.model], s=60 if r.default else 30,
-                       marker="*" if r.default else "o", edgecolor="black" if r.default else
-                       "none", zorder=3)
-            ax.annotate(r.variant.replace(" light (lambert)", " light"), (1e3 * r.frame, err),
-                        fontsize=7, xytext=(4, 2), textcoords="offset points")
+        rows = [r for r in report.rows if r.precision == prec and not math.isnan(r.frame)
+                and not (r.model == "light" and r.light == "directional")]
+        rows.sort(key=lambda r: (r.max_rel, r.frame))
+        for k, r in enumerate(rows):
+            err = max(r.max_rel, 1e-9)
+            ax.scatter(1e3 * r.frame, err, color=colours[r.model], s=110 if r.default else 35,
+                       marker="*" if r.default else "o",
+                       edgecolor="black" if r.default else "none", zorder=3)
+            # neighbours in error alternate above and below their point
+            ax.annotate(r.short, (1e3 * r.frame, err), fontsize=7.5,
+                        xytext=(5, 3 if k % 2 else -9), textcoords="offset points")
         ax.set_yscale("log")
         ax.set_xlabel(f"median frame time at {report.size}x{report.size} (ms)")
-        ax.set_ylabel("max |GPU - float64 reference|")
+        ax.set_ylabel("max relative error against the float64 reference")
         ax.set_title(f"{prec} ({'glsl330' if prec == 'highp' else 'es300'})")
         ax.grid(True, which="both", alpha=0.3)
+        lo, hi = ax.get_xlim()
+        ax.set_xlim(lo, hi + 0.25 * (hi - lo))  # room for the labels
     handles = [plt.Line2D([], [], color=colours[m], marker="o", linestyle="", label=m)
                for m in models]
     handles.append(plt.Line2D([], [], color="grey", marker="*", markeredgecolor="black",
-                              linestyle="", markersize=10, label="default variant"))
+                              linestyle="", markersize=11, label="default variant"))
     fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8)
-    fig.suptitle(f"shadergen accuracy: error against time ({report.renderer})", fontsize=10)
+    fig.suptitle(f"shadergen accuracy: error against frame time, {report.renderer} "
+                 f"({report.rows[0].samples if report.rows else 0} seeded samples per variant; "
+                 "llvmpipe runs part of mediump in fp16)", fontsize=10)
     fig.tight_layout(rect=(0, 0.06, 1, 0.96))
     fig.savefig(path, dpi=110)
     plt.close(fig)

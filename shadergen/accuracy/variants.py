@@ -40,6 +40,17 @@ class Variant:
         return f"{self.label} [{self.precision}]"
 
     @property
+    def short(self) -> str:
+        """A plot label: the model's title and its option values."""
+        if self.model == "light":
+            return f"{self.light_kind} light"
+        if self.model == "toon":
+            return "toon"
+        term = self.material.diffuse or self.material.specular
+        assert term is not None
+        return " ".join([term.module.title, "/".join(o for _, o in self.options)]).strip()
+
+    @property
     def is_default(self) -> bool:
         term = self.material.specular or self.material.diffuse
         if term is None or self.model in ("light", "toon"):
