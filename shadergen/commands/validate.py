@@ -5,8 +5,6 @@ from __future__ import annotations
 import argparse
 
 from ..errors import UserError, ValidationFailure
-from ..glslang import validate_files
-from ..matrix import validate_all
 from ..targets import get_target
 
 
@@ -24,6 +22,10 @@ def register(sub: argparse._SubParsersAction) -> None:
 
 
 def run(args: argparse.Namespace) -> int:
+    # here, not at the top: every CLI start imports each command (a cold generate too)
+    from ..glslang import validate_files
+    from ..matrix import validate_all
+
     if args.all == bool(args.files):
         raise UserError("give FILE... or --all (not both)")
     if args.all:
