@@ -30,19 +30,19 @@ from .templating import read_snippet, render, templates_dir
 #: name -> (highp value, mediump value, what it prevents)
 GUARDS: dict[str, tuple[str, str, str]] = {
     "MIN_MAGNITUDE": ("1.0e-15", "6.2e-5",
-                      "length (mediump: largest component) below which a vector counts as "
-                      "zero (normalize(0) is NaN); fp16's smallest normal is 6.1e-5"),
+                      ("length (mediump: largest component) below which a vector counts as "
+                       "zero (normalize(0) is NaN); fp16's smallest normal is 6.1e-5")),
     "MIN_DISTANCE": ("0.01", "0.01", "a light is never nearer than 1 cm: 1/d^2 stays finite"),
     "MIN_DIVISOR": ("1.0e-12", "6.2e-5", "floor of a divisor that may reach 0 (0/0 is NaN)"),
     "MIN_EXPONENT": ("1.0e-4", "1.0e-4", "pow(x, 0) is undefined at x = 0 (GLSL spec)"),
     "MAX_EXPONENT": ("1.0e6", "16384.0",
-                     "largest exponent: fp16 holds no 1e6 (mediump's sure range is 2^14) "
-                     "and pow(1, inf) is NaN"),
+                     ("largest exponent: fp16 holds no 1e6 (mediump's sure range is 2^14) "
+                      "and pow(1, inf) is NaN")),
     "MIN_GGX_ALPHA": ("0.002025", "0.007921",
                       "GGX alpha floor (Filament): alpha = 0 makes D = 0/0; fp16 needs more"),
     "MAX_VALUE": ("3.4e38", "65504.0",
-                  "largest float: an overflow stops there, so a product with 0 stays 0 "
-                  "(inf * 0 is NaN)"),
+                  ("largest float: an overflow stops there, so a product with 0 stays 0 "
+                   "(inf * 0 is NaN)")),
 }
 
 #: what each fragment quantity is called inside shade() and main()

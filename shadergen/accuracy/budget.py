@@ -163,7 +163,7 @@ def _cook_torrance_rel(options: Mapping[str, str], N: np.ndarray, L: np.ndarray,
         # |N x H|^2 + (NoH a)^2: a sum of two positive terms (no cancellation, and
         # homogeneous in |N|, |H|): 6u; the division 5u, squared: 2 (11u) + u
         rel = rel + 23.0 * u
-    return rel
+    return np.asarray(rel, dtype=np.float64)
 
 
 def light_own_error(kind: str, params: Mapping[str, object], P: np.ndarray,

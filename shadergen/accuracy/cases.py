@@ -15,6 +15,7 @@ from __future__ import annotations
 import math
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import Any
 
 import numpy as np
 
@@ -58,7 +59,7 @@ def _has(mat: Material, name: str) -> bool:
 
 def all_pairs(**params: float) -> list[Material]:
     """Every diffuse and specular model in every formula variant, in 8 materials."""
-    return [pair_material(*p, **params) for p in PAIRS]
+    return [pair_material(d, do, s, so, **params) for d, do, s, so in PAIRS]
 
 
 def unit(v: Sequence[float]) -> tuple[float, float, float]:
@@ -71,7 +72,7 @@ def directional(L: Sequence[float]) -> Light:
     return light("directional", direction=unit(L))
 
 
-def looking(N: np.ndarray, V: np.ndarray, distance: float = 3.0) -> tuple[np.ndarray, np.ndarray]:
+def looking(N: Any, V: Any, distance: float = 3.0) -> tuple[np.ndarray, np.ndarray]:
     """Positions (the eye at the origin sees the fragment along V) and normals."""
     V = np.atleast_2d(np.asarray(V, dtype=np.float64))
     V = V / np.linalg.norm(V, axis=1, keepdims=True)
@@ -97,7 +98,7 @@ class Case:
     limit: str
     tolerance: str
     #: the groups to draw for a precision, for each material the case applies to
-    build: Callable[[Precision], list[Group]]
+    build: Callable[..., list[Group]]
     #: an extra, case-specific tolerance (n, 3) beyond the derived one
     extra: Callable[[Group, Precision], np.ndarray] | None = None
     #: an independent statement of the limit: f(group, p) -> expected colour, checked
@@ -117,7 +118,7 @@ def _groups(materials: Sequence[Material], configs: Sequence[tuple[np.ndarray, n
 
 
 def _brdf_case(materials: Callable[[], list[Material]], N: np.ndarray, views: np.ndarray,
-               light_dirs: Sequence[Sequence[float]]) -> Callable[[Precision], list[Group]]:
+               light_dirs: Sequence[Sequence[float]]) -> Callable[..., list[Group]]:
     def build(p: Precision | None = None) -> list[Group]:
         configs = []
         for L in light_dirs:
@@ -155,7 +156,7 @@ def _scale(s: float) -> np.ndarray:
 
 
 def _point_light_case(kind: str, distances: Sequence[float], color: float = 1.0
-                      ) -> Callable[[Precision | None], list[Group]]:
+                      ) -> Callable[..., list[Group]]:
     """Fragments at the origin-facing plane z = -2, the light `d` away along the normal
     (and along a slant); the light's position is rounded to float32 first, so the
     GPU and the reference see the same d."""
@@ -164,14 +165,14 @@ def _point_light_case(kind: str, distances: Sequence[float], color: float = 1.0
         base = np.array([[0.0, 0.0, -2.0], [0.5, -0.25, -2.0], [-1.0, 0.75, -2.0]])
         for d in distances:
             for slant in (Z, np.array(unit((0.6, 0.0, 0.8)))):
-                for p in base:
-                    position = tuple(f32(p + slant * d))
+                for fragment in base:
+                    position = tuple(f32(fragment + slant * d))
                     if kind == "positional":
                         lt = light("positional", position=position, color=(color,) * 3)
                     else:
                         lt = light("spot", position=position, direction=(0.0, 0.0, -1.0),
                                    angle_min=30.0, angle_max=60.0, color=(color,) * 3)
-                    configs.append((np.array([p]), np.array([Z]), (lt,)))
+                    configs.append((np.array([fragment]), np.array([Z]), (lt,)))
         mats = [pair_material("lambert", None, "blinn_phong", None),
                 pair_material("oren_nayar", None, "cook_torrance", None)]
         return _groups(mats, configs)
@@ -179,7 +180,7 @@ def _point_light_case(kind: str, distances: Sequence[float], color: float = 1.0
 
 
 def _spot_cone_case(angle_min: float, angle_max: float, on_edges: bool
-                    ) -> Callable[[Precision], list[Group]]:
+                    ) -> Callable[..., list[Group]]:
     """A spot at the origin-side point (0, 0, -1) pointing down -z; fragments on the
     plane z = -3 at the angles around the cone's edges."""
     def build(p: Precision | None = None) -> list[Group]:
@@ -212,7 +213,7 @@ def _toon_edges(p: Precision | None = None) -> list[Group]:
     q = mat.quantizer_params
     out = []
     for t in (q["diffuse_step1"], q["diffuse_step2"]):
-        c = float(np.float32(t))
+        c = float(np.float32(t))  # type: ignore[arg-type]
         L = (math.sqrt(1.0 - c * c), 0.0, c)
         P, n = looking(Z, VIEWS)
         out.append(Group(P, n, mat, (light("directional", direction=L),)))
@@ -301,14 +302,16 @@ def catalogue() -> list[Case]:
              "peak is 1/(pi alpha^2) and the rest ~0",
              "derived: the plain form's 1 - NoH^2 (a^2 - 1) cancels near the peak: its "
              "relative error is 4 x 32u / d there (budget.py), the Filament form's is not",
-             _brdf_case(lambda: [pair_material(*m, roughness=r) for m in PAIRS[4:]
+             _brdf_case(lambda: [pair_material(d, do, sp, so, roughness=r)
+                                 for d, do, sp, so in PAIRS[4:]
                                  for r in (0.0, 1.0)], Z,
                         np.vstack([VIEWS[:3], [[-0.6, 0.0, 0.8]]]),
                         [(0.6, 0.0, 0.8), (0.0, 0.0, 1.0), (0.99, 0.0, 0.141)])),
         Case("fresnel-f0-0-1", "F0 = 1 (a mirror, eta = inf) and F0 = 0 (eta = 1)",
              "F = 1 and F = 0 at every angle",
              "derived",
-             _brdf_case(lambda: [pair_material(*m, f0=f) for m in PAIRS[4:]
+             _brdf_case(lambda: [pair_material(d, do, sp, so, f0=f)
+                                 for d, do, sp, so in PAIRS[4:]
                                  for f in (0.0, 1.0)], Z, VIEWS,
                         [(0.6, 0.0, 0.8), (0.99, 0.0, 0.141)])),
         Case("point-light-at-fragment", "positional and spot light at d = 0 and d = 1e-6",

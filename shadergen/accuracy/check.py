@@ -4,6 +4,7 @@ from __future__ import annotations
 
 from collections.abc import Sequence
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -71,13 +72,13 @@ class Comparison:
                          f"{self.tol[i, ch]:.3g}")
         return "\n".join(lines)
 
-    def stats(self) -> dict[str, float]:
+    def stats(self) -> dict[str, Any]:
         a, r = self.abs_err, self.rel_err
         a = np.where(np.isfinite(a), a, np.inf)
         return {"max_abs": float(np.max(a)), "p99_abs": float(np.percentile(a, 99)),
                 "max_rel": float(np.max(r)), "p99_rel": float(np.percentile(r, 99)),
                 "max_tol": float(np.max(self.tol)), "ratio": self.ratio,
-                "nonfinite": self.nonfinite, "samples": int(len(self.gpu))}
+                "nonfinite": self.nonfinite, "samples": len(self.gpu)}
 
 
 def compare(cache: ProbeCache, groups: Sequence[Group], target: str, precision: str,

@@ -16,7 +16,7 @@ from typing import Any
 import moderngl
 import numpy as np
 
-from shadergen.compose import ShaderPair, Variable, _Composer, compose
+from shadergen.compose import ShaderPair, _Composer, compose
 from shadergen.errors import UserError
 from shadergen.registry import DEFAULT_REGISTRY
 from shadergen.templating import render
@@ -42,14 +42,27 @@ def probe_vertex_source(pair: ShaderPair) -> str:
                                            "legacy": t.legacy, "varyings": varyings})
 
 
+def uniform(prog: moderngl.Program, name: str) -> moderngl.Uniform:
+    member = prog[name]
+    assert isinstance(member, moderngl.Uniform), name
+    return member
+
+
 def _write(prog: moderngl.Program, values: Mapping[str, Any]) -> None:
     for name, value in values.items():
         if name in prog:
-            prog[name].write(np.asarray(value, dtype=np.float32).tobytes())
+            uniform(prog, name).write(np.asarray(value, dtype=np.float32).tobytes())
 
 
 def _matrix_bytes(m: np.ndarray) -> bytes:
     return np.ascontiguousarray(np.asarray(m, dtype=np.float64).T, dtype=np.float32).tobytes()
+
+
+def _write_matrices(prog: moderngl.Program, g: Group) -> None:
+    if "uMatVM" in prog:
+        uniform(prog, "uMatVM").write(_matrix_bytes(g.model_view))
+    if "uMatN" in prog:
+        uniform(prog, "uMatN").write(_matrix_bytes(normal_matrix(g.model_view)))
 
 
 class Probe:
@@ -85,13 +98,10 @@ class Probe:
             fbo.use()
             ctx.disable(moderngl.BLEND | moderngl.DEPTH_TEST | moderngl.CULL_FACE)
             fbo.clear(UNDRAWN, UNDRAWN, UNDRAWN, UNDRAWN)
-            prog["uViewport"].value = (float(width), float(height))
+            uniform(prog, "uViewport").value = (float(width), float(height))
             first = 0
             for g in groups:
-                if "uMatVM" in prog:
-                    prog["uMatVM"].write(_matrix_bytes(g.model_view))
-                if "uMatN" in prog:
-                    prog["uMatN"].write(_matrix_bytes(normal_matrix(g.model_view)))
+                _write_matrices(prog, g)
                 _write(prog, g.material.uniform_values())
                 _write(prog, g.light_set.uniform_values(None))
                 vao.render(moderngl.POINTS, vertices=len(g), first=first)

@@ -11,8 +11,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from shadergen.materials._reference import unit_or_zero
 from shadergen.material import Material, Term
+from shadergen.materials._reference import unit_or_zero
 
 from .budget import MEDIUMP, Precision
 from .inputs import Group
@@ -41,8 +41,9 @@ class Terms:
 
 def term_value(term: Term, N: np.ndarray, L: np.ndarray, V: np.ndarray,
                precision: str) -> np.ndarray:
-    return term.module.reference(N, L, V, options=dict(term.options), precision=precision,
-                                 **term.params)  # type: ignore[attr-defined]
+    ref = term.module.reference  # type: ignore[attr-defined]
+    return ref(N, L, V, options=dict(term.options), precision=precision,  # type: ignore[no-any-return]
+               **term.params)
 
 
 def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,

@@ -15,7 +15,7 @@ import moderngl
 
 from . import samples
 from .cases import Case
-from .check import TARGET_PRECISIONS, Catalogue, CaseResult, compare, merge
+from .check import TARGET_PRECISIONS, CaseResult, Catalogue, compare, merge
 from .probe import ProbeCache
 from .timing import DEFAULT_FRAMES, DEFAULT_SIZE, frame_times
 from .variants import Variant, model_error, variants
@@ -231,14 +231,14 @@ def stiff_table(results: Sequence[CaseResult],
     for name, per in by.items():
         cells = []
         for tp in targets:
-            r = per.get(tp)
-            if r is None:
+            cell = per.get(tp)
+            if cell is None:
                 cells.append("-".rjust(col_w))
                 continue
-            worst = max(c.ratio for c in r.by_material.values())
-            bad = sum(c.nonfinite for c in r.by_material.values())
+            worst = max(c.ratio for c in cell.by_material.values())
+            bad = sum(c.nonfinite for c in cell.by_material.values())
             text = "NaN/Inf" if bad else f"{worst:.3f}"
-            if not r.ok:
+            if not cell.ok:
                 text += "!"
             cells.append(text.rjust(col_w))
         models = len(next(iter(per.values())).by_material)

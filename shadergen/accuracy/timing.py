@@ -15,12 +15,13 @@ import random
 import statistics
 import time
 from collections.abc import Sequence
+from typing import Self
 
 import moderngl
 import numpy as np
 
 from .inputs import Group
-from .probe import Probe, _matrix_bytes, _write, normal_matrix
+from .probe import Probe, _write, _write_matrices, uniform
 
 DEFAULT_SIZE = 1024
 DEFAULT_FRAMES = 25
@@ -62,11 +63,8 @@ class FrameTimer:
     def _draw(self, i: int) -> None:
         probe, vao, g = self._draws[i]
         prog = probe.program
-        prog["uViewport"].value = (float(self.size), float(self.size))
-        if "uMatVM" in prog:
-            prog["uMatVM"].write(_matrix_bytes(g.model_view))
-        if "uMatN" in prog:
-            prog["uMatN"].write(_matrix_bytes(normal_matrix(g.model_view)))
+        uniform(prog, "uViewport").value = (float(self.size), float(self.size))
+        _write_matrices(prog, g)
         _write(prog, g.material.uniform_values())
         _write(prog, g.light_set.uniform_values(None))
         vao.render(moderngl.TRIANGLE_STRIP)
@@ -97,7 +95,7 @@ class FrameTimer:
         self.fbo.release()
         self.tex.release()
 
-    def __enter__(self) -> FrameTimer:
+    def __enter__(self) -> Self:
         return self
 
     def __exit__(self, *exc: object) -> None:

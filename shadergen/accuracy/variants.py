@@ -72,10 +72,12 @@ def variants(registry: Registry = DEFAULT_REGISTRY) -> list[Variant]:
         for role, table in (("diffuse", registry.diffuse), ("specular", registry.specular)):
             for name, module in table.items():
                 for options in _option_sets(module):
-                    kw = {"diffuse": None, "specular": None, "kd": (1.0, 1.0, 1.0),
-                          "ks": (1.0, 1.0, 1.0), f"{role}_options": dict(options) or None}
-                    kw[role] = name
-                    mat = material(**kw)  # type: ignore[arg-type]
+                    chosen = dict(options) or None
+                    diffuse = role == "diffuse"
+                    mat = material(name if diffuse else None, None if diffuse else name,
+                                   kd=(1.0, 1.0, 1.0), ks=(1.0, 1.0, 1.0),
+                                   diffuse_options=chosen if diffuse else None,
+                                   specular_options=None if diffuse else chosen)
                     label = " ".join([name, *[f"{a}={o}" for a, o in options]])
                     out.append(Variant(name, label, mat, "directional", target, prec, options))
         for kind in registry.lights:
@@ -103,11 +105,15 @@ def model_error(variant: Variant, groups: list[Group]) -> float | None:
         p = precision_of(variant.precision)
         for g in groups:
             m = g.material
+            params = term_params(g.material, role)
+            diffuse = role == "diffuse"
             other = material(m.diffuse.module.name if m.diffuse else None,
                              m.specular.module.name if m.specular else None,
                              kd=m.colours["kd"], ks=m.colours["ks"],
-                             **{f"{role}_options": options,
-                                f"{role}_params": dict(term_params(g.material, role))})
+                             diffuse_options=options if diffuse else None,
+                             specular_options=None if diffuse else options,
+                             diffuse_params=params if diffuse else None,
+                             specular_params=None if diffuse else params)
             alt = Group(g.positions, g.normals, other, g.lights, g.model_view)
             worst = max(worst, float(np.max(np.abs(reference(alt, p) - reference(g, p)))))
         return worst

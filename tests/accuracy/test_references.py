@@ -6,11 +6,10 @@ import math
 
 import numpy as np
 import pytest
+from shadergen.materials import BlinnPhong, CookTorrance, Lambert, Minnaert, OrenNayar, Phong, Toon
+from shadergen.materials._reference import dot, power
 
 from shadergen.lightset import light
-from shadergen.materials import (BlinnPhong, CookTorrance, Lambert, Minnaert, OrenNayar,
-                                 Phong, Toon)
-from shadergen.materials._reference import dot, power
 
 rng = np.random.default_rng(7)
 
