@@ -23,7 +23,8 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
                    "that the benchmark runs, judges no timing")
     p.add_argument("--json", metavar="FILE", help="also write the numbers as JSON")
     p.add_argument("--markdown", metavar="FILE",
-                   help="also write the tables as Markdown (BENCHMARKS.md is written so)")
+                   help="also write the tables as Markdown; in a file that has the "
+                   "bench:begin/end markers (BENCHMARKS.md), only between them")
     p.add_argument("--frames", type=int, help="timed frames per contender and scene")
     p.add_argument("--size", type=int, help="frame width and height in pixels")
     p.add_argument("--threads", default="1", metavar="N",
@@ -62,7 +63,9 @@ def run(args: argparse.Namespace) -> int:
         Path(args.json).write_text(json.dumps(results, indent=2, ensure_ascii=False) + "\n",
                                    encoding="utf-8")
     if args.markdown:
-        Path(args.markdown).write_text(text, encoding="utf-8")
+        path = Path(args.markdown)
+        old = path.read_text(encoding="utf-8") if path.is_file() else ""
+        path.write_text(report.update(old, text), encoding="utf-8")
     return 0
 
 

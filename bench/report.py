@@ -24,14 +24,16 @@ def frame_table(results: dict[str, Any]) -> list[str]:
     lines = [f"Frame time at {s['size']}x{s['size']} (ms, median of {s['frames']} frames per "
              "contender, interleaved), ratios = median of the per-round ratios:", "",
              "| scene | hand-written | generated | über | generated / hand-written "
-             "| über / generated |",
+             "(quartiles) | über / generated |",
              "| --- | ---: | ---: | ---: | ---: | ---: |"]
     for row in results["scenes"]:
         m = row["frame_median_s"]
         r = row["ratios"]
+        q = row["ratio_quartiles"]["generated/hand-written"]
         lines.append(f"| {row['scene']}. {row['title']} | {_ms(m['hand-written'])} | "
                      f"{_ms(m['generated'])} | {_ms(m['über'])} | "
-                     f"{_ratio(r['generated/hand-written'])} | {_ratio(r['über/generated'])} |")
+                     f"{_ratio(r['generated/hand-written'])} ({q[0]:.3f}-{q[1]:.3f}) | "
+                     f"{_ratio(r['über/generated'])} |")
     return lines
 
 
@@ -97,6 +99,20 @@ def machine_lines(results: dict[str, Any]) -> list[str]:
             f"{m['llvmpipe_threads']}; load average {m['load_average_at_start']:.2f} at the "
             f"start, {m['load_average_at_end']:.2f} at the end; tree {m['commit']}; "
             f"{results['seconds']:.0f} s in all."]
+
+
+BEGIN = "<!-- bench:begin (written by python -m bench --markdown BENCHMARKS.md) -->"
+END = "<!-- bench:end -->"
+
+
+def update(document: str, tables: str) -> str:
+    """``document`` with the text between the markers replaced by ``tables``; the
+    tables alone if the document has no markers."""
+    if BEGIN in document and END in document:
+        head, rest = document.split(BEGIN, 1)
+        _, tail = rest.split(END, 1)
+        return f"{head}{BEGIN}\n\n{tables}\n{END}{tail}"
+    return tables
 
 
 def markdown(results: dict[str, Any]) -> str:

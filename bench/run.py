@@ -89,21 +89,31 @@ def frame_rows(bench: Bench, settings: Settings, log: Callable[[str], None]
         medians = {name: statistics.median(t) for name, t in by.items()}
         # each round draws the three back to back: the median of the per-round ratios
         # cancels a machine that slows down or speeds up between rounds
-        paired = {
-            "generated/hand-written": statistics.median(
-                g / h for g, h in zip(by["generated"], by["hand-written"])),
-            "über/generated": statistics.median(
-                u / g for u, g in zip(by["über"], by["generated"])),
+        per_round = {
+            "generated/hand-written": [g / h for g, h in zip(by["generated"],
+                                                              by["hand-written"])],
+            "über/generated": [u / g for u, g in zip(by["über"], by["generated"])],
         }
+        paired = {name: statistics.median(r) for name, r in per_round.items()}
+        # the spread of the per-round ratios: how far one round strays (noise, not error)
+        quartiles = {name: _quartiles(r) for name, r in per_round.items()}
         counts = {c.name: spirv.pair_counts(c.vertex, c.fragment) for c in cs}
         rows.append({
             "scene": scene.number, "title": scene.title,
             "frame_median_s": medians, "frames": settings.frames, "ratios": paired,
+            "ratio_quartiles": quartiles,
             "spirv": counts,
             "spirv_ratios": {stage: counts["generated"][stage] / counts["hand-written"][stage]
                              for stage in ("vertex", "fragment")},
         })
     return rows
+
+
+def _quartiles(values: list[float]) -> tuple[float, float]:
+    if len(values) < 2:
+        return (values[0], values[0])
+    q = statistics.quantiles(values, n=4)
+    return (q[0], q[2])
 
 
 def _generated_files(folder: Path) -> list[Path]:

@@ -44,3 +44,13 @@ def test_python_dash_m_bench_is_the_same_entry_point():
                           capture_output=True, text=True, timeout=60)
     assert done.returncode == 0
     assert "--smoke" in done.stdout and "--json" in done.stdout
+
+
+def test_markdown_update_keeps_the_prose_round_the_tables():
+    from bench.report import BEGIN, END, update
+
+    doc = f"# Title\n\nprose\n\n{BEGIN}\n\nold table\n{END}\n\nfindings\n"
+    new = update(doc, "| new | table |\n")
+    assert new.startswith("# Title\n\nprose\n\n") and new.endswith(f"{END}\n\nfindings\n")
+    assert "new | table" in new and "old table" not in new
+    assert update("no markers", "tables") == "tables"
