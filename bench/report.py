@@ -38,16 +38,21 @@ def frame_table(results: dict[str, Any]) -> list[str]:
 
 
 def spirv_table(results: dict[str, Any]) -> list[str]:
-    lines = ["SPIR-V instructions in function bodies after `spirv-opt -O` (fragment + vertex):",
+    lines = ["SPIR-V instructions in function bodies after `spirv-opt -O` (fragment + vertex); "
+             "the last column counts the hand-written fragment shader with its light loop "
+             "unrolled (`[[unroll]]`), as the generated pairs are:",
              "",
-             "| scene | hand-written | generated | über | generated / hand-written |",
-             "| --- | ---: | ---: | ---: | ---: |"]
+             "| scene | hand-written | generated | über | generated / hand-written "
+             "| generated / hand-written unrolled (fragment) |",
+             "| --- | ---: | ---: | ---: | ---: | ---: |"]
     for row in results["scenes"]:
         c = row["spirv"]
         cells = [f"{c[name]['fragment']} + {c[name]['vertex']}" for name in CONTENDERS]
         r = row["spirv_ratios"]
+        unrolled = row["spirv_handwritten_unrolled_fragment"]
         lines.append(f"| {row['scene']}. {row['title']} | {' | '.join(cells)} | "
-                     f"{_ratio(r['fragment'])} + {_ratio(r['vertex'])} |")
+                     f"{_ratio(r['fragment'])} + {_ratio(r['vertex'])} | "
+                     f"{_ratio(c['generated']['fragment'] / unrolled)} ({unrolled}) |")
     return lines
 
 

@@ -98,11 +98,15 @@ def frame_rows(bench: Bench, settings: Settings, log: Callable[[str], None]
         # the spread of the per-round ratios: how far one round strays (noise, not error)
         quartiles = {name: _quartiles(r) for name, r in per_round.items()}
         counts = {c.name: spirv.pair_counts(c.vertex, c.fragment) for c in cs}
+        hand = cs[0].fragment
+        unrolled = (spirv.optimized_count(spirv.with_unroll_hints(hand), "frag")
+                    if "for (" in hand else counts["hand-written"]["fragment"])
         rows.append({
             "scene": scene.number, "title": scene.title,
             "frame_median_s": medians, "frames": settings.frames, "ratios": paired,
             "ratio_quartiles": quartiles,
             "spirv": counts,
+            "spirv_handwritten_unrolled_fragment": unrolled,
             "spirv_ratios": {stage: counts["generated"][stage] / counts["hand-written"][stage]
                              for stage in ("vertex", "fragment")},
         })

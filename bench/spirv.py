@@ -63,6 +63,15 @@ def optimized_count(source: str, stage: str) -> int:
         return function_instructions(optimized.read_bytes())
 
 
+def with_unroll_hints(source: str) -> str:
+    """``source`` with ``[[unroll]]`` on each ``for`` (GL_EXT_control_flow_attributes), so
+    that spirv-opt -O unrolls the loops fully: a diagnostic count of our hand-written
+    files as straight-line code, comparable with the generated pairs, which unroll."""
+    version, sep, rest = source.partition("\n")
+    hinted = rest.replace("for (", "[[unroll]] for (")
+    return f"{version}{sep}#extension GL_EXT_control_flow_attributes : require\n{hinted}"
+
+
 def pair_counts(vertex: str, fragment: str) -> dict[str, int]:
     return {"vertex": optimized_count(vertex, "vert"),
             "fragment": optimized_count(fragment, "frag")}

@@ -34,3 +34,10 @@ def test_uber_shader_is_the_largest():
     u = spirv.pair_counts(*uber.sources())
     hand = spirv.pair_counts(*SCENES[2].handwritten())
     assert u["fragment"] > 2 * hand["fragment"]
+
+
+def test_unroll_hints_give_straight_line_code():
+    hand = SCENES[3].handwritten()[1]  # 8 positional lights in a loop
+    looped = spirv.optimized_count(hand, "frag")
+    unrolled = spirv.optimized_count(spirv.with_unroll_hints(hand), "frag")
+    assert unrolled > 3 * looped
