@@ -57,6 +57,7 @@ def run(args: argparse.Namespace) -> int:
             print(f"bench: {message}", file=sys.stderr, flush=True)
 
     results = run_all(settings, log)
+    results["command"] = _command_line()
     text = report.markdown(results)
     print(text, end="")
     if args.json:
@@ -67,6 +68,13 @@ def run(args: argparse.Namespace) -> int:
         old = path.read_text(encoding="utf-8") if path.is_file() else ""
         path.write_text(report.update(old, text), encoding="utf-8")
     return 0
+
+
+def _command_line() -> str:
+    """How this run was started, for the record (BENCHMARKS.md quotes it)."""
+    if Path(sys.argv[0]).name == "shadergen":
+        return " ".join(["shadergen", *sys.argv[1:]])
+    return " ".join(["python -m bench", *sys.argv[1:]])
 
 
 if __name__ == "__main__":

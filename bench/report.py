@@ -103,7 +103,8 @@ def machine_lines(results: dict[str, Any]) -> list[str]:
             f"{m['gl_renderer']}, GL {m['gl_version']}; llvmpipe threads: "
             f"{m['llvmpipe_threads']}; load average {m['load_average_at_start']:.2f} at the "
             f"start, {m['load_average_at_end']:.2f} at the end; tree {m['commit']}; "
-            f"{results['seconds']:.0f} s in all."]
+            f"{results['seconds']:.0f} s in all.", "",
+            f"Command: `{results.get('command', 'python -m bench')}`"]
 
 
 BEGIN = "<!-- bench:begin (written by python -m bench --markdown BENCHMARKS.md) -->"

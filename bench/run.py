@@ -187,6 +187,5 @@ def run(settings: Settings = FULL, log: Callable[[str], None] = lambda _: None,
                                                    settings.animation_frames).as_dict()
     results["machine"]["load_average_at_end"] = os.getloadavg()[0]
     results["seconds"] = time.perf_counter() - started
-    results["command"] = " ".join(["python -m bench", *(["--smoke"] if settings.smoke else [])])
     results["targets"] = targets(results)
     return results
