@@ -169,7 +169,7 @@ def test_es_targets_carry_precision():
         assert "precision highp float;" in pair.fragment
     medium = compose(s.material("lambert", "phong"), {"spot": 1}, "es300", "mediump")
     assert "precision mediump float;" in medium.fragment
-    assert "MIN_LENGTH2 = 6.2e-5" in medium.fragment  # fp16-safe guard values
+    assert "MIN_MAGNITUDE = 6.2e-5" in medium.fragment  # fp16-safe guard values
     assert "min(color, 65504.0)" in medium.fragment
 
 

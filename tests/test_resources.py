@@ -34,12 +34,27 @@ def _gl_library() -> ctypes.CDLL:
     return lib
 
 
+PROBE_VS = "#version 330 core\nin vec3 a;\nvoid main() { gl_Position = vec4(a, 1.0); }\n"
+PROBE_FS = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"
+
+
+def newest_names(ctx) -> dict[str, int]:
+    """The newest name of each GL namespace: since Mesa never reuses names, it bounds
+    every name handed out so far (programs and shaders share one namespace)."""
+    buf = ctx.buffer(reserve=12)
+    tex = ctx.texture((1, 1), 4)
+    prog = ctx.program(vertex_shader=PROBE_VS, fragment_shader=PROBE_FS)
+    vao = ctx.vertex_array(prog, [(buf, "3f", "a")])
+    tops = {"glIsBuffer": buf.glo, "glIsTexture": tex.glo, "glIsProgram": prog.glo + 2,
+            "glIsVertexArray": vao.glo}  # + 2: the probe's two shaders come after it
+    for obj in (vao, prog, tex, buf):
+        obj.release()
+    return tops
+
+
 def live_gl_objects(ctx, lib: ctypes.CDLL) -> dict[str, int]:
-    probe = ctx.buffer(reserve=4)  # the newest name bounds every name handed out so far
-    top = probe.glo
-    probe.release()
     return {fn: sum(getattr(lib, fn)(i) for i in range(1, top + 1))
-            for fn in ("glIsBuffer", "glIsVertexArray", "glIsProgram", "glIsTexture")}
+            for fn, top in newest_names(ctx).items()}
 
 
 def rss_bytes() -> int:

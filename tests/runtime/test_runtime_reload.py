@@ -38,13 +38,22 @@ CHILD = textwrap.dedent("""
     from shadergen.runtime.view import Viewer
     from shadergen.runtime.showcase import description
 
+    VS = "#version 330 core\\nin vec3 a;\\nvoid main() { gl_Position = vec4(a, 1.0); }\\n"
+    FS = "#version 330 core\\nout vec4 c;\\nvoid main() { c = vec4(1.0); }\\n"
+
     def live(ctx):
+        # the newest name of each namespace bounds all (Mesa never reuses names)
+        buf = ctx.buffer(reserve=12)
+        tex = ctx.texture((1, 1), 4)
+        prog = ctx.program(vertex_shader=VS, fragment_shader=FS)
+        vao = ctx.vertex_array(prog, [(buf, "3f", "a")])
+        tops = {"glIsBuffer": buf.glo, "glIsTexture": tex.glo, "glIsProgram": prog.glo + 2,
+                "glIsVertexArray": vao.glo}
+        for obj in (vao, prog, tex, buf):
+            obj.release()
         lib = ctypes.CDLL("libGL.so.1")
-        probe = ctx.buffer(reserve=4)
-        top = probe.glo
-        probe.release()
         out = {}
-        for fn in ("glIsBuffer", "glIsVertexArray", "glIsProgram", "glIsTexture"):
+        for fn, top in tops.items():
             f = getattr(lib, fn)
             f.restype, f.argtypes = ctypes.c_ubyte, [ctypes.c_uint]
             out[fn] = sum(f(i) for i in range(1, top + 1))
