@@ -1,14 +1,15 @@
-// Fresnel, the exact dielectric equation (Cook & Torrance 1982) for the index
-// of refraction eta = (1 + sqrtF0) / (1 - sqrtF0).
+// Fresnel, the exact dielectric equations (Cook & Torrance 1982) for the index of
+// refraction eta = (1 + sqrtF0) / (1 - sqrtF0), written with 1/eta so that F0 = 1
+// (a mirror, eta = inf) needs no clamp: F = (rs^2 + rp^2) / 2.
 float fresnel(float VoH, float f0)
 {
-    // min: F0 = 1 is a perfect mirror, eta = inf; stop just below it
-    float r = min(sqrt(f0), 0.9999);
-    float eta = (1.0 + r) / (1.0 - r);
+    float r = sqrt(f0);
+    float ie = (1.0 - r) / (1.0 + r); // 1 / eta, in [0, 1]
     float c = VoH;
-    float g = sqrt(eta * eta + c * c - 1.0);
-    float gm = g - c;
-    float gp = g + c;
-    float t = (c * gp - 1.0) / (c * gm + 1.0);
-    return 0.5 * (gm * gm) / (gp * gp) * (1.0 + t * t);
+    // cosine of the refracted angle; max: rounding must not take the root below 0
+    float ct = sqrt(max(1.0 - (1.0 - c * c) * (ie * ie), 0.0));
+    // max: at F0 = 0 (eta = 1) and V.H = 0 both sums are 0 (0/0)
+    float rs = (c * ie - ct) / max(c * ie + ct, MIN_DIVISOR);
+    float rp = (c - ie * ct) / max(c + ie * ct, MIN_DIVISOR);
+    return 0.5 * (rs * rs + rp * rp);
 }

@@ -29,13 +29,20 @@ from .templating import read_snippet, render, templates_dir
 #: guard constants, declared in a pair only when one of its snippets uses them:
 #: name -> (highp value, mediump value, what it prevents)
 GUARDS: dict[str, tuple[str, str, str]] = {
-    "MIN_LENGTH2": ("1.0e-12", "6.2e-5",
-                    "squared length below which a vector counts as zero (normalize(0) is NaN)"),
-    "MIN_DISTANCE2": ("1.0e-4", "1.0e-4", "1/d^2 floor: a light at the fragment stays finite"),
+    "MIN_MAGNITUDE": ("1.0e-15", "6.2e-5",
+                      ("length (mediump: largest component) below which a vector counts as "
+                       "zero (normalize(0) is NaN); fp16's smallest normal is 6.1e-5")),
+    "MIN_DISTANCE": ("0.01", "0.01", "a light is never nearer than 1 cm: 1/d^2 stays finite"),
     "MIN_DIVISOR": ("1.0e-12", "6.2e-5", "floor of a divisor that may reach 0 (0/0 is NaN)"),
     "MIN_EXPONENT": ("1.0e-4", "1.0e-4", "pow(x, 0) is undefined at x = 0 (GLSL spec)"),
+    "MAX_EXPONENT": ("1.0e6", "16384.0",
+                     ("largest exponent: fp16 holds no 1e6 (mediump's sure range is 2^14) "
+                      "and pow(1, inf) is NaN")),
     "MIN_GGX_ALPHA": ("0.002025", "0.007921",
                       "GGX alpha floor (Filament): alpha = 0 makes D = 0/0; fp16 needs more"),
+    "MAX_VALUE": ("3.4e38", "65504.0",
+                  ("largest float: an overflow stops there, so a product with 0 stays 0 "
+                   "(inf * 0 is NaN)")),
 }
 
 #: what each fragment quantity is called inside shade() and main()
@@ -54,12 +61,15 @@ class Variable:
     glsl_type: str
     meaning: str
     space: str = ""
-    array: int = 0  # 0: not an array
+    #: values per light for a light uniform (the manifest's array_length), 0 otherwise;
+    #: a kind with a single light declares a plain uniform, not an array of one: the
+    #: index costs an instruction (SPIR-V OpAccessChain) and GL binds both by the bare name
+    array: int = 0
     location: int | None = None
     source: str = ""  # which light or material field feeds it
 
     def declaration(self) -> str:
-        return f"{self.glsl_type} {self.name}" + (f"[{self.array}]" if self.array else "")
+        return f"{self.glsl_type} {self.name}" + (f"[{self.array}]" if self.array > 1 else "")
 
 
 @dataclass(frozen=True)
@@ -156,6 +166,8 @@ class ShaderPair:
                 "space": "all lighting in camera space; V = -normalize(position)",
                 "matrices": "column-major, as glUniformMatrix with transpose = false",
                 "fragment_output": "linear RGB, not clamped (HDR)",
+                "light_uniforms": "one value per light (array_length); a kind with one "
+                                  "light declares a plain uniform: bind by the bare name",
             },
             "attributes": [entry(v) for v in self.attributes],
             "uniforms": [entry(v) for v in self.uniforms],
@@ -365,7 +377,8 @@ class _Composer:
     def snippets(self) -> list[_Snippet]:
         out: list[_Snippet] = []
         if self.lit or Need.V in self.needs:
-            out.append(self._snippet("shared helpers", templates_dir() / "common.glsl"))
+            common = "common_mediump.glsl" if self.spec.precision == "mediump" else "common.glsl"
+            out.append(self._snippet("shared helpers", templates_dir() / common))
         for mod, count in self.lights:
             if mod.ambient or self.lit:
                 for path in mod.snippet_paths(()):
@@ -449,7 +462,8 @@ class _Composer:
             geometry = [ARGUMENT[n] for n in ARGUMENT_ORDER if n in mod.needs]
             calls = []
             for i in range(count):
-                args = geometry + [f"u{mod.prefix()}{u.name}[{i}]" for u in mod.uniforms()]
+                index = f"[{i}]" if count > 1 else ""  # one light: a plain uniform
+                args = geometry + [f"u{mod.prefix()}{u.name}{index}" for u in mod.uniforms()]
                 calls.append(f"{mod.function}({', '.join(args)})")
             blocks.append({"title": f"{mod.title} light" + ("s" if count > 1 else ""),
                            "ambient": mod.ambient, "calls": calls})
