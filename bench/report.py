@@ -121,7 +121,16 @@ def update(document: str, tables: str) -> str:
     return tables
 
 
+def sources_lines(results: dict[str, Any]) -> list[str]:
+    src = results.get("sources", {})
+    if src.get("at_start") == src.get("at_end"):
+        return [f"Sources (composer, templates, snippets, bench) digest {src.get('at_start')}, "
+                "unchanged during the run."]
+    return [f"**Warning**: the sources changed during the run (digest {src.get('at_start')} "
+            f"at the start, {src.get('at_end')} at the end): these numbers mix two trees."]
+
+
 def markdown(results: dict[str, Any]) -> str:
-    blocks = [machine_lines(results), frame_table(results), spirv_table(results),
+    blocks = [machine_lines(results), sources_lines(results), frame_table(results), spirv_table(results),
               generation_table(results), animation_line(results), targets_table(results)]
     return "\n\n".join("\n".join(b) for b in blocks) + "\n"

@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import hashlib
 import os
 import platform
 import statistics
@@ -56,6 +57,21 @@ def _git(*args: str) -> str:
     except (OSError, subprocess.TimeoutExpired):
         return ""
     return done.stdout.strip() if done.returncode == 0 else ""
+
+
+def sources_digest() -> str:
+    """A digest of what decides the generated GLSL (composer, templates, snippets) and of
+    the other contenders' files: a run whose digest changed half-way measured two trees."""
+    h = hashlib.sha256()
+    folders = ("shadergen/compose.py", "templates", "lights", "materials", "bench")
+    for folder in folders:
+        path = ROOT / folder
+        files = [path] if path.is_file() else sorted(
+            p for p in path.rglob("*") if p.suffix in (".py", ".glsl", ".j2", ".vert", ".frag"))
+        for f in files:
+            h.update(str(f.relative_to(ROOT)).encode())
+            h.update(f.read_bytes())
+    return h.hexdigest()[:12]
 
 
 def machine(ctx: Any) -> dict[str, Any]:
@@ -166,8 +182,10 @@ def run(settings: Settings = FULL, log: Callable[[str], None] = lambda _: None,
     from shadergen.runtime.context import create_headless
 
     started = time.perf_counter()
+    digest = sources_digest()
     ctx = ctx or create_headless()
-    results: dict[str, Any] = {"settings": asdict(settings), "machine": machine(ctx)}
+    results: dict[str, Any] = {"settings": asdict(settings), "machine": machine(ctx),
+                               "sources": {"at_start": digest}}
     bench = Bench(ctx, (settings.size, settings.size))
     try:
         results["scenes"] = frame_rows(bench, settings, log)
@@ -186,6 +204,9 @@ def run(settings: Settings = FULL, log: Callable[[str], None] = lambda _: None,
     results["animation"] = animation.run_animation(ctx, SCENES,
                                                    settings.animation_frames).as_dict()
     results["machine"]["load_average_at_end"] = os.getloadavg()[0]
+    results["sources"]["at_end"] = sources_digest()
+    if results["sources"]["at_end"] != digest:
+        log("warning: the shaders' sources changed during the run: the numbers mix two trees")
     results["seconds"] = time.perf_counter() - started
     results["targets"] = targets(results)
     return results
