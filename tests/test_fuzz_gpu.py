@@ -1,0 +1,85 @@
+"""Random valid parameter values always give finite GPU output (hypothesis, seeded
+profile 'ci': 100 examples, each probing 64 samples on llvmpipe through the
+accuracy harness's RGBA32F probe)."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+import shadergen as s
+from shadergen.accuracy.inputs import Group
+from shadergen.accuracy.probe import ProbeCache
+from shadergen.registry import DEFAULT_REGISTRY as R
+
+#: HDR values are allowed (colours have no upper bound); 1e4 is the issue's extreme
+COLOUR_MAX = 1.0e4
+POSITION_MAX = 1.0e3
+
+
+def _value(draw, p: s.Param):
+    hi = min(p.high, COLOUR_MAX if p.low == 0.0 else POSITION_MAX)
+    lo = max(p.low, -POSITION_MAX)
+    number = st.one_of(st.sampled_from([lo, hi]), st.floats(lo, hi, allow_nan=False))
+    if p.open_low:
+        number = number.filter(lambda x: x > p.low)
+    if p.components == 1:
+        return draw(number)
+    return tuple(draw(number) for _ in range(p.components))
+
+
+@st.composite
+def lit_groups(draw):
+    diffuse = draw(st.sampled_from([None, *R.diffuse]))
+    specular = draw(st.sampled_from([None, *R.specular]))
+    if diffuse is None and specular is None:
+        diffuse = "lambert"
+    params = {}
+    for role, name in (("diffuse", diffuse), ("specular", specular)):
+        if name:
+            params[role] = {p.name: _value(draw, p) for p in R.brdf(role, name).params}
+    toon = draw(st.booleans())
+    mat = s.material(diffuse, specular, toon=toon,
+                     kd=_value(draw, s.Param("kd", "vec3", (0, 0, 0), 0, 1, "")),
+                     ks=_value(draw, s.Param("ks", "vec3", (0, 0, 0), 0, 1, "")),
+                     diffuse_params=params.get("diffuse"),
+                     specular_params=params.get("specular"),
+                     toon_params={p.name: _value(draw, p) for p in R.quantizers["toon"].params}
+                     if toon else None)
+    lights = []
+    for kind in draw(st.lists(st.sampled_from(list(R.lights)), min_size=1, max_size=3)):
+        module = R.light(kind)
+        values = {p.name: _value(draw, p) for p in module.params}
+        if "angle_min" in values:
+            values["angle_min"], values["angle_max"] = sorted(
+                (values["angle_min"], values["angle_max"]))
+        if "direction" in values and not any(values["direction"]):
+            values["direction"] = (0.0, 0.0, 1.0)
+        lights.append(s.light(kind, **values))
+    rng = np.random.default_rng(draw(st.integers(0, 2**32 - 1)))
+    normals = rng.normal(size=(64, 3))
+    positions = rng.uniform(-2, 2, size=(64, 3)) + (0, 0, -4)  # in front of the eye
+    return Group(positions, normals, mat, tuple(lights))
+
+
+@pytest.fixture(scope="module")
+def probes(gl):
+    return ProbeCache(gl)
+
+
+@pytest.mark.parametrize("target,precision", [("glsl330", "highp"), ("es300", "mediump"),
+                                              ("es100", "highp")])
+def test_random_valid_values_give_finite_output(probes, target, precision):
+    @settings(max_examples=100)
+    @given(group=lit_groups())
+    def check(group):
+        (colour,) = probes.evaluate([group], target, precision)
+        assert np.isfinite(colour).all(), group
+        assert (colour >= 0).all()
+        assert math.isfinite(float(colour.max()))
+
+    check()
