@@ -1,4 +1,5 @@
-"""The five scenes of issue 5: one sphere, one material, one light set each.
+"""The five scenes of issue 5, and a sixth, heavy one: one sphere, one material, one
+light set each.
 
 Everything is in scene space; the camera looks at a unit sphere at the origin
 from +z. ``fill`` framing covers every pixel of the frame with the sphere (so a
@@ -100,6 +101,12 @@ SCENES: tuple[Scene, ...] = (
                   sg.light("spot", position=(1.5, -1.0, 2.5),
                            direction=_toward_origin((1.5, -1.0, 2.5)),
                            angle_min=10.0, angle_max=18.0, color=(3.0, 4.0, 6.0)))),
+    # the heavy case: a BRDF with a large body times many lights, where unrolling pays
+    Scene(6, "oren_nayar_cook_torrance_8_positional", "Oren-Nayar + Cook-Torrance, 8 positional",
+          sg.material("oren_nayar", "cook_torrance", kd=(0.8, 0.5, 0.3), ks=(1.0, 1.0, 1.0),
+                      diffuse_params={"sigma2": 0.3},
+                      specular_params={"roughness": 0.4, "f0": 0.04}),
+          _lights(*_ring(8))),
 )
 
 
