@@ -2,15 +2,15 @@ from __future__ import annotations
 
 from pathlib import Path
 
-from shadergen.docs import BEGIN, END, modules_markdown
+from shadergen.docs import rewrite
 
 README = Path(__file__).resolve().parent.parent / "README.md"
 
 
-def test_readme_module_table_is_generated_from_the_declarations():
+def test_readme_generated_parts_are_current():
+    """The module table (from the declarations) and the example of generated GLSL."""
     text = README.read_text(encoding="utf-8")
-    start, end = text.index(BEGIN), text.index(END) + len(END)
-    assert text[start:end] == modules_markdown(), "run: python -m shadergen.docs"
+    assert rewrite(text) == text, "run: python -m shadergen.docs --write README.md"
 
 
 def test_readme_commands_exist():
