@@ -101,7 +101,9 @@ def validate_time(smoke: bool, files: Sequence[Path] = ()) -> dict[str, Any]:
         raise RuntimeError(f"{label} failed:\n{done.stdout}{done.stderr}")
     out: dict[str, Any] = {"command": label, "seconds": seconds, "cores": os.cpu_count(),
                            "summary": done.stdout.strip().splitlines()[-1]}
-    found = _SUMMARY.search(done.stdout)
+    # highp, then the ES targets' mediump pairs: the sum is what glslang checked
+    found = _SUMMARY.findall(done.stdout.strip().splitlines()[-1]) if done.stdout.strip() else []
     if found:
-        out["pairs"], out["sources"] = int(found.group(1)), int(found.group(2))
+        out["pairs"] = sum(int(p) for p, _ in found)
+        out["sources"] = sum(int(s) for _, s in found)
     return out

@@ -1,15 +1,13 @@
 // Positional (omni) light (w = 1): L = LP.xyz - P, radiance falls with 1/d^2 (course 4.2).
+// highp form: fp32 squares any distance up to 1e19 (positional_mediump.glsl is the fp16 form).
 IncidentLight positionalLight(vec3 P, vec3 lightPosition, vec3 color)
 {
     vec3 toLight = lightPosition - P;
+    float d2 = dot(toLight, toLight);
     IncidentLight light;
-    // safeNormalize: a light at the fragment gives L = 0 (unlit), not normalize(0)
-    light.L = safeNormalize(toLight);
-    // d = L.toLight, not sqrt(d^2): d^2 overflows fp16 (mediump) past d = 256
+    // max: a light at the fragment gives L = 0 (unlit), not normalize(0)
+    light.L = toLight * inversesqrt(max(d2, MIN_MAGNITUDE * MIN_MAGNITUDE));
     // max: 1/d^2 stays finite at d = 0 (Filament's 1 cm floor)
-    float inv = 1.0 / max(dot(light.L, toLight), MIN_DISTANCE);
-    // (color * inv) * inv: 1/d^2 alone underflows fp16 past d = 128
-    // min: an overflow stops at the largest float, so radiance * 0 stays 0 (inf * 0 is NaN)
-    light.radiance = min((color * inv) * inv, MAX_VALUE);
+    light.radiance = color / max(d2, MIN_DISTANCE * MIN_DISTANCE);
     return light;
 }

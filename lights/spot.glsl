@@ -1,18 +1,16 @@
 // Spot light: a positional light in a cone around `direction` (course 4.2).
 // cone = (scale, offset) from the CPU, so that t = smoothstep(cos(angle_max),
 // cos(angle_min), dot(-L, direction)) stays defined when the two angles are equal.
+// highp form: fp32 squares any distance up to 1e19 (spot_mediump.glsl is the fp16 form).
 IncidentLight spotLight(vec3 P, vec3 lightPosition, vec3 direction, vec2 cone, vec3 color)
 {
     vec3 toLight = lightPosition - P;
+    float d2 = dot(toLight, toLight);
     IncidentLight light;
-    // safeNormalize: a light at the fragment gives L = 0 (unlit), not normalize(0)
-    light.L = safeNormalize(toLight);
+    // max: a light at the fragment gives L = 0 (unlit), not normalize(0)
+    light.L = toLight * inversesqrt(max(d2, MIN_MAGNITUDE * MIN_MAGNITUDE));
     float t = clamp(dot(-light.L, direction) * cone.x + cone.y, 0.0, 1.0);
-    // d = L.toLight, not sqrt(d^2): d^2 overflows fp16 (mediump) past d = 256
     // max: 1/d^2 stays finite at d = 0 (Filament's 1 cm floor)
-    float inv = 1.0 / max(dot(light.L, toLight), MIN_DISTANCE);
-    // (... * inv) * inv: 1/d^2 alone underflows fp16 past d = 128
-    // min: an overflow stops at the largest float, so radiance * 0 stays 0 (inf * 0 is NaN)
-    light.radiance = min((color * (t * t * (3.0 - 2.0 * t)) * inv) * inv, MAX_VALUE);
+    light.radiance = color * (t * t * (3.0 - 2.0 * t) / max(d2, MIN_DISTANCE * MIN_DISTANCE));
     return light;
 }

@@ -1,6 +1,7 @@
 // Cook-Torrance specular: GGX distribution x height-correlated Smith visibility
 // x Fresnel (Walter et al. 2007; Filament's brdf.fs). S = pi*D*Vis*F*NoL: the
 // course's Lambert carries no 1/pi, so this term is scaled to match it.
+// highp form: every factor is bounded in fp32 (cook_torrance_mediump.glsl is the fp16 form).
 
 // Smith's height-correlated visibility times N.L: 0.5 NoL / (lambdaV + lambdaL),
 // at most 0.5 / alpha (Vis alone grows without bound at a grazing view)
@@ -15,19 +16,16 @@ float smithGGXCorrelatedNoL(float NoV, float NoL, float alpha)
 
 float cookTorrance(vec3 N, vec3 L, vec3 V, vec3 H, float roughness, float f0)
 {
-    // max: alpha = 0 makes GGX 0/0; 0.045^2 is Filament's floor (0.089^2 for fp16)
+    // max: alpha = 0 makes GGX 0/0; 0.045^2 is Filament's floor
     float alpha = max(roughness * roughness, MIN_GGX_ALPHA);
     float NoL = clamp(dot(N, L), 0.0, 1.0);
     // clamp: a view below the horizon (an interpolated normal) counts as grazing
     float NoV = clamp(dot(N, V), 0.0, 1.0);
     float NoH = dot(N, H);
-    float VoH = dot(V, H);
+    // clamp: pow5 of a V.H rounded past 1 in Schlick's Fresnel would be negative
+    float VoH = clamp(dot(V, H), 0.0, 1.0);
     float D = ggxDistribution(N, H, clamp(NoH, 0.0, 1.0), alpha);
-    // F * Vis first: both are bounded, so when pi*D times it overflows fp16 no factor
-    // is 0 (inf * 0 is NaN)
-    float FVis = fresnel(min(VoH, 1.0), f0) * smithGGXCorrelatedNoL(NoV, NoL, alpha);
-    float S = FVis * (3.14159265 * D);
-    // N.H > 0 and V.H > 0 (Walter et al.'s characteristic functions): H = 0 at V = -L
-    // reflects nothing; min: a grazing view of a smooth mirror overflows fp16
-    return NoH > 0.0 && VoH > 0.0 ? min(S, MAX_VALUE) : 0.0;
+    float S = 3.14159265 * D * smithGGXCorrelatedNoL(NoV, NoL, alpha) * fresnel(VoH, f0);
+    // N.H > 0 (Walter et al.'s characteristic function): H = 0 at V = -L reflects nothing
+    return NoH > 0.0 ? S : 0.0;
 }

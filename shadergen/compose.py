@@ -377,8 +377,7 @@ class _Composer:
     def snippets(self) -> list[_Snippet]:
         out: list[_Snippet] = []
         if self.lit or Need.V in self.needs:
-            common = "common_mediump.glsl" if self.spec.precision == "mediump" else "common.glsl"
-            out.append(self._snippet("shared helpers", templates_dir() / common))
+            out.append(self._snippet("shared helpers", templates_dir() / "common.glsl"))
         for mod, count in self.lights:
             if mod.ambient or self.lit:
                 for path in mod.snippet_paths(()):
@@ -401,8 +400,8 @@ class _Composer:
                     out.append(self._snippet(f"{q.title} specular", q.part_path("specular")))
         return out
 
-    @staticmethod
-    def _snippet(title: str, path: Path) -> _Snippet:
+    def _snippet(self, title: str, path: Path) -> _Snippet:
+        path = precision_path(path, self.spec.precision)
         return _Snippet(title, _origin(path), read_snippet(path))
 
     def guards(self, snippets: list[_Snippet]) -> list[dict[str, str]]:
@@ -530,6 +529,16 @@ def _param_of(mod: type[BrdfModule], uniform: str) -> str:
         if camel(p.name) == uniform:
             return p.name
     return uniform
+
+
+def precision_path(path: Path, precision: str) -> Path:
+    """``<stem>_mediump.glsl`` beside ``path`` for a mediump pair where that file exists,
+    else ``path``: a snippet keeps its fp16-safe form apart, so that highp code carries
+    only the guards fp32 needs."""
+    if precision == "highp":
+        return path
+    variant = path.with_name(f"{path.stem}_{precision}{path.suffix}")
+    return variant if variant.exists() else path
 
 
 def _origin(path: Path) -> str:

@@ -23,7 +23,7 @@ from .errors import UserError
 from .glslang import validate_files
 from .material import MaterialStructure
 from .registry import DEFAULT_REGISTRY, Registry
-from .targets import TARGETS
+from .targets import TARGETS, get_target
 
 TermChoice = tuple[str, tuple[tuple[str, str], ...]] | None
 
@@ -52,7 +52,8 @@ def light_subsets(registry: Registry, counts: Sequence[int] = (1, 3)
 
 
 def specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] | None = None,
-          with_variants: bool = True, counts: Sequence[int] = (1, 3)) -> Iterator[PairSpec]:
+          with_variants: bool = True, counts: Sequence[int] = (1, 3),
+          precision: str = "highp") -> Iterator[PairSpec]:
     quantizers: list[str | None] = [None, *registry.quantizers]
     for diffuse in term_choices(registry.diffuse, with_variants):
         for specular in term_choices(registry.specular, with_variants):
@@ -60,7 +61,17 @@ def specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] | None =
                 structure = MaterialStructure(diffuse, specular, quantizer, "uniform")
                 for lights in light_subsets(registry, counts):
                     for target in targets or list(TARGETS):
-                        yield PairSpec(structure, lights, target, "highp")
+                        yield PairSpec(structure, lights, target, precision)
+
+
+def mediump_specs(registry: Registry = DEFAULT_REGISTRY,
+                  targets: Sequence[str] | None = None) -> Iterator[PairSpec]:
+    """The mediump pairs of the ES targets, one light of each kind present: every
+    combination of snippets in its mediump form (``*_mediump.glsl``) in both ES
+    dialects; the light counts change only array indices, which the highp pairs cover."""
+    es = [t for t in targets or list(TARGETS) if get_target(t).es]
+    if es:
+        yield from specs(registry, es, counts=(1,), precision="mediump")
 
 
 @dataclass
@@ -71,6 +82,8 @@ class Summary:
     refused: int = 0
     failures: list[tuple[str, str]] = field(default_factory=list)
     seconds: float = 0.0
+    #: the mediump pairs, counted apart (their failures are in ``failures`` too)
+    mediump: Summary | None = None
 
     def add(self, other: Summary) -> None:
         self.pairs += other.pairs
@@ -79,10 +92,17 @@ class Summary:
         self.refused += other.refused
         self.failures += other.failures
 
+    def counts(self) -> str:
+        failed = len(self.failures) - (len(self.mediump.failures) if self.mediump else 0)
+        return (f"{self.pairs} pairs, {self.sources} sources checked by glslang: "
+                f"{self.valid} valid, {failed} failed, "
+                f"{self.refused} refused as unlit")
+
     def line(self) -> str:
-        return (f"validate --all: {self.pairs} pairs, {self.sources} sources checked by glslang: "
-                f"{self.valid} valid, {len(self.failures)} failed, "
-                f"{self.refused} refused as unlit (no BRDF, no ambient) in {self.seconds:.1f} s")
+        text = f"validate --all: {self.counts()} (no BRDF, no ambient)"
+        if self.mediump is not None:
+            text += f"; mediump on the ES targets, 1 light per kind: {self.mediump.counts()}"
+        return f"{text} in {self.seconds:.1f} s"
 
 
 def check_chunk(chunk: Sequence[PairSpec]) -> Summary:
@@ -119,17 +139,21 @@ def validate_all(jobs: int | None = None, progress: bool = True,
     from tqdm import tqdm
 
     start = time.perf_counter()
-    all_specs = list(specs(targets=targets))
-    chunks = [all_specs[i:i + chunk_size] for i in range(0, len(all_specs), chunk_size)]
-    total = Summary()
+    highp, mediump = list(specs(targets=targets)), list(mediump_specs(targets=targets))
+    chunks = [(False, highp[i:i + chunk_size]) for i in range(0, len(highp), chunk_size)]
+    chunks += [(True, mediump[i:i + chunk_size]) for i in range(0, len(mediump), chunk_size)]
+    total, medium = Summary(), Summary()
     jobs = jobs or os.cpu_count() or 1
     # disable=None: no bar when stderr is not a terminal (CI logs stay short)
-    bar = tqdm(total=len(all_specs), unit="pair", disable=None if progress else True,
-               desc="validate", mininterval=1.0)
+    bar = tqdm(total=len(highp) + len(mediump), unit="pair",
+               disable=None if progress else True, desc="validate", mininterval=1.0)
     with ProcessPoolExecutor(max_workers=jobs) as pool:
-        for part in pool.map(check_chunk, chunks):
-            total.add(part)
+        parts = pool.map(check_chunk, [chunk for _, chunk in chunks])
+        for (is_mediump, _), part in zip(chunks, parts):
+            (medium if is_mediump else total).add(part)
             bar.update(part.pairs)
     bar.close()
+    total.failures += medium.failures
+    total.mediump = medium if mediump else None
     total.seconds = time.perf_counter() - start
     return total

@@ -11,7 +11,7 @@ from __future__ import annotations
 import re
 from pathlib import Path
 
-from .compose import GUARDS
+from .compose import GUARDS, precision_path
 from .errors import UserError
 from .glslang import validate_sources
 from .modules import LightModule, Module, QuantizerModule
@@ -19,14 +19,21 @@ from .templating import read_snippet, templates_dir
 
 _LINE = re.compile(r"^(ERROR|WARNING): 0:(\d+): (.*)$")
 
+#: the dialect each precision's snippets are checked in: mediump forms only ever
+#: reach ES targets
+_HEADER = {"highp": ["#version 330 core"],
+           "mediump": ["#version 300 es", "precision mediump float;"]}
 
-def _prelude() -> str:
-    guards = "\n".join(f"const float {name} = {values[0]};" for name, values in GUARDS.items())
+
+def _prelude(precision: str = "highp") -> str:
+    column = 0 if precision == "highp" else 1
+    guards = "\n".join(f"const float {name} = {values[column]};"
+                       for name, values in GUARDS.items())
     return "\n".join([
-        "#version 330 core",
+        *_HEADER[precision],
         guards,
         "struct IncidentLight { vec3 L; vec3 radiance; };",
-        read_snippet(templates_dir() / "common.glsl"),
+        read_snippet(precision_path(templates_dir() / "common.glsl", precision)),
         "",
     ])
 
@@ -43,24 +50,37 @@ def snippet_sets(module: type[Module]) -> list[list[Path]]:
     return sets
 
 
+def mediump_sets(sets: list[list[Path]]) -> list[list[Path]]:
+    """The sets in which some file has a ``_mediump`` form, with those forms in."""
+    out = []
+    for paths in sets:
+        swapped = [precision_path(p, "mediump") for p in paths]
+        if swapped != paths:
+            out.append(swapped)
+    return out
+
+
 def check_module(module: type[Module]) -> None:
     """Raise UserError with glslang's first message at the snippet's own line."""
-    prelude = _prelude()
-    for paths in snippet_sets(module):
-        parts: list[tuple[Path, int, int]] = []  # (file, first line, line count)
-        text = prelude
-        line = prelude.count("\n") + 1
-        for path in paths:
-            source = read_snippet(path)
-            parts.append((path, line, source.count("\n") + 1))
-            text += source + "\n"
-            line += source.count("\n") + 1
-        text += "void main() {}\n"
-        result = validate_sources([(f"{module.name}.frag", text)])[0]
-        if result.ok:
-            continue
-        raise UserError(_first_error(module, result.messages, parts))
-    _check_functions(module, snippet_sets(module))
+    sets = snippet_sets(module)
+    for precision, group in (("highp", sets), ("mediump", mediump_sets(sets))):
+        prelude = _prelude(precision)
+        for paths in group:
+            parts: list[tuple[Path, int, int]] = []  # (file, first line, line count)
+            text = prelude
+            line = prelude.count("\n") + 1
+            for path in paths:
+                source = read_snippet(path)
+                parts.append((path, line, source.count("\n") + 1))
+                text += source + "\n"
+                line += source.count("\n") + 1
+            text += "void main() {}\n"
+            result = validate_sources([(f"{module.name}.frag", text)])[0]
+            if result.ok:
+                continue
+            raise UserError(_first_error(module, result.messages, parts))
+    _check_functions(module, sets)
+    _check_functions(module, [[precision_path(p, "mediump") for p in paths] for paths in sets])
 
 
 def _first_error(module: type[Module], messages: str,

@@ -48,7 +48,7 @@ def test_safe_normalize_fp16_holds_any_length_fp16_can():
 
 
 def radiance_fp16(d: np.ndarray, color: float) -> np.ndarray:
-    """lights/positional.glsl's falloff in float16: min((c inv) inv, MAX_VALUE)."""
+    """lights/positional_mediump.glsl's falloff in float16: min((c inv) inv, MAX_VALUE)."""
     inv = (h(1) / np.maximum(d.astype(h), g("MIN_DISTANCE"))).astype(h)
     with np.errstate(over="ignore"):
         r = ((h(color) * inv).astype(h) * inv).astype(h)

@@ -68,3 +68,25 @@ def test_no_snippet_relies_on_isnan():
     for path in SNIPPETS:
         code = "\n".join(line.split("//")[0] for line in path.read_text().splitlines())
         assert "isnan" not in code and "isinf" not in code, path.name
+
+
+def test_mediump_forms_reach_mediump_pairs_only():
+    """``<stem>_mediump.glsl`` replaces its plain file in mediump pairs; the highp
+    code keeps the lean form (only the guards fp32 needs)."""
+    from shadergen import compose, material
+
+    forms = {p.name.replace("_mediump", ""): p.name for p in SNIPPETS if "_mediump" in p.name}
+    assert {"common.glsl", "positional.glsl", "spot.glsl", "cook_torrance.glsl",
+            "blinn_phong.glsl", "phong.glsl"} <= set(forms)
+    for plain in forms:
+        assert any(p.name == plain for p in SNIPPETS), f"{forms[plain]} has no highp form"
+    lights = {"positional": 1, "spot": 1}
+    for diffuse, specular in (("lambert", "blinn_phong"), ("lambert", "phong"),
+                              ("oren_nayar", "cook_torrance")):
+        mat = material(diffuse, specular)
+        medium = compose(mat, lights, target="es300", precision="mediump").fragment
+        high = compose(mat, lights, target="es300").fragment
+        for plain, form in forms.items():
+            if f"/{plain})" in high:
+                assert f"/{form})" in medium and f"/{plain})" not in medium, (plain, specular)
+                assert f"/{form})" not in high
