@@ -54,3 +54,24 @@ def test_kd_sources_are_active_too(gl, target, kd_source):
             lit = lights != {"ambient": 2}
             wanted = {"texture": {"aTexcoord", "uKdMap"}, "vertex": {"aColor"}}[kd_source]
             assert (wanted <= declared) == lit, pair.name
+
+
+def test_mediump_pairs_declare_only_what_is_active(gl):
+    """The ES targets' mediump pairs use the *_mediump.glsl snippets: same check."""
+    from shadergen.matrix import mediump_specs
+
+    checked, problems = 0, []
+    for spec in mediump_specs():
+        try:
+            pair = compose(spec.material, dict(spec.lights), spec.target, spec.precision)
+        except UserError:
+            continue
+        program = gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+        active = set(program)
+        program.release()
+        declared = {v.name for v in pair.uniforms} | {v.name for v in pair.attributes}
+        if declared != active:
+            problems.append(f"{pair.name}: {sorted(declared ^ active)}")
+        checked += 1
+    assert not problems, "\n".join(problems[:20])
+    assert checked == 2672  # 90 structures x 15 light subsets x 2 ES targets, less 28 unlit
