@@ -17,7 +17,8 @@ class Directional(LightModule):
     name = "directional"
     title = "Directional"
     summary = "light at infinity (w = 0): parallel rays, constant intensity"
-    function = "directionalLight"
+    function = "directionalL"
+    radiance_function = "directionalRadiance"
     params = (
         Param("direction", "vec3", (0.0, 0.0, 1.0), -INF, INF,
               "direction towards the light, scene space"),

@@ -20,7 +20,8 @@ class Positional(LightModule):
     name = "positional"
     title = "Positional (omni)"
     summary = "point light (w = 1): radiance = colour / d^2, guarded at d -> 0"
-    function = "positionalLight"
+    function = "positionalL"
+    radiance_function = "positionalRadiance"
     needs = frozenset({Need.POSITION})
     params = (
         Param("position", "vec3", (0.0, 2.0, 2.0), -INF, INF, "light position, scene space"),

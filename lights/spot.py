@@ -31,7 +31,8 @@ class Spot(LightModule):
     name = "spot"
     title = "Spot"
     summary = "positional light in a cone: smoothstep(cos angle_max, cos angle_min, dot(-L, dir))"
-    function = "spotLight"
+    function = "spotL"
+    radiance_function = "spotRadiance"
     needs = frozenset({Need.POSITION})
     params = (
         Param("position", "vec3", (0.0, 3.0, 0.0), -INF, INF, "light position, scene space"),

@@ -46,7 +46,7 @@ GUARDS: dict[str, tuple[str, str, str]] = {
 }
 
 #: what each fragment quantity is called inside shade() and main()
-ARGUMENT = {Need.N: "N", Need.TANGENT: "T", Need.L: "light.L", Need.V: "V", Need.H: "H",
+ARGUMENT = {Need.N: "N", Need.TANGENT: "T", Need.L: "L", Need.V: "V", Need.H: "H",
             Need.POSITION: "vPosition", Need.TEXCOORD: "vTexcoord"}
 ARGUMENT_ORDER = (Need.N, Need.TANGENT, Need.L, Need.V, Need.H, Need.POSITION, Need.TEXCOORD)
 
@@ -415,7 +415,7 @@ class _Composer:
     def shade(self) -> dict[str, Any] | None:
         if not self.lit:
             return None
-        names = ["N"]
+        names = ["L", "N"]
         if Need.TANGENT in self.needs:
             names.append("T")
         if Need.V in self.needs:
@@ -443,7 +443,7 @@ class _Composer:
             "args": ", ".join(names),
             "half_vector": any(Need.H in mod.needs for mod in self.terms),
             "steps": steps,
-            "result": f"light.radiance * ({' + '.join(terms)})",
+            "result": " + ".join(terms),
             "title": " + ".join(f"{m.title} {m.role}" for m in self.terms)
                      + (f", {q.title}" if q else ""),
         }
@@ -463,7 +463,14 @@ class _Composer:
             for i in range(count):
                 index = f"[{i}]" if count > 1 else ""  # one light: a plain uniform
                 args = geometry + [f"u{mod.prefix()}{u.name}{index}" for u in mod.uniforms()]
-                calls.append(f"{mod.function}({', '.join(args)})")
+                if mod.ambient:
+                    calls.append(f"{mod.function}({', '.join(args)})")
+                else:
+                    # L first, then radiance * shade(L, ...): no struct between light
+                    # and BRDF (Mesa fills a struct field early; BENCHMARKS.md measures it)
+                    calls.append({"L": f"{mod.function}({', '.join(args)})",
+                                  "radiance": f"{mod.radiance_function}"
+                                              f"({', '.join(['L', *args])})"})
             blocks.append({"title": f"{mod.title} light" + ("s" if count > 1 else ""),
                            "ambient": mod.ambient, "calls": calls})
         return blocks
@@ -511,7 +518,6 @@ class _Composer:
             **common,
             "uniforms": fu,
             "guards": self.guards(snippets),
-            "incident": self.lit,
             "snippets": snippets,
             "shade": self.shade(),
             "lights": self.light_blocks(),

@@ -134,10 +134,17 @@ class Module:
 
 
 class LightModule(Module):
-    """A light kind. ``ambient`` lights add a constant; the others produce an
-    ``IncidentLight`` (L and radiance) that any BRDF consumes."""
+    """A light kind. ``ambient`` lights add a constant (``function`` returns it).
+
+    Incident lights define two GLSL functions of the same arguments (the geometry
+    they need, then their uniforms): ``function`` returns ``vec3 L``, the unit
+    vector towards the light (0 where it is undefined), which any BRDF consumes;
+    ``radiance_function`` takes ``L`` first and returns the ``vec3`` radiance at
+    the fragment, which ``main`` multiplies in after the BRDF."""
 
     ambient: ClassVar[bool] = False
+    #: GLSL function returning the radiance (incident lights only)
+    radiance_function: ClassVar[str] = ""
 
 
 class BrdfModule(Module):

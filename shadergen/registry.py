@@ -81,6 +81,8 @@ def _check_declaration(module: type[Module]) -> None:
     identifiers = [("name", module.name)]
     if module.function or not issubclass(module, QuantizerModule):
         identifiers.append(("function", module.function))
+    if issubclass(module, LightModule) and not module.ambient:
+        identifiers.append(("radiance_function", getattr(module, "radiance_function", None)))
     if issubclass(module, QuantizerModule):
         identifiers += [("diffuse_function", module.diffuse_function),
                         ("specular_function", module.specular_function)]

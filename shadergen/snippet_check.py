@@ -1,7 +1,7 @@
 """Checking a module's GLSL on its own, before it is ever composed.
 
 A user module's snippets are compiled by glslang inside the same prelude the
-composer gives them (guard constants, IncidentLight, safeNormalize); glslang's
+composer gives them (guard constants, safeNormalize); glslang's
 line numbers are mapped back to the snippet file's own lines, so the message
 points where the user has to look.
 """
@@ -32,7 +32,6 @@ def _prelude(precision: str = "highp") -> str:
     return "\n".join([
         *_HEADER[precision],
         guards,
-        "struct IncidentLight { vec3 L; vec3 radiance; };",
         read_snippet(precision_path(templates_dir() / "common.glsl", precision)),
         "",
     ])
@@ -103,10 +102,12 @@ def _check_functions(module: type[Module], sets: list[list[Path]]) -> None:
         wanted = [(module.diffuse_function, sets[0]), (module.specular_function, sets[1])]
     else:
         wanted = [(module.function, paths) for paths in sets]
+        if issubclass(module, LightModule) and not module.ambient:
+            wanted += [(module.radiance_function, paths) for paths in sets]
     for function, paths in wanted:
         text = "\n".join(read_snippet(p) for p in paths)
-        returns = "(?:IncidentLight|vec3)" if issubclass(module, LightModule) else "float"
+        returns = "vec3" if issubclass(module, LightModule) else "float"
         if not re.search(rf"^\s*{returns}\s+{function}\s*\(", text, re.M):
             names = ", ".join(p.name for p in paths)
             raise UserError(f"module {module.name}: {names} does not define "
-                            f"'{returns.strip('(?:)')} {function}(...)' named by its declaration")
+                            f"'{returns} {function}(...)' named by its declaration")

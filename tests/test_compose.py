@@ -49,7 +49,7 @@ def test_position_only_when_needed():
     phong_dir = compose(s.material("lambert", "phong"), {"directional": 1})
     assert "vec3 V = -safeNormalize(vPosition);" in phong_dir.fragment
     blinn = compose(s.material(None, "blinn_phong"), {"directional": 1})
-    assert "vec3 H = safeNormalize(light.L + V);" in blinn.fragment
+    assert "vec3 H = safeNormalize(L + V);" in blinn.fragment
     assert "H =" not in phong_dir.fragment
 
 

@@ -52,7 +52,7 @@ def test_user_brdf_composes_without_touching_the_composer(tmp_path, gl):
     mat = s.material("wrap", registry=registry, diffuse_params={"wrap": 0.25})
     pair = s.compose(mat, {"directional": 1}, registry=registry)
     assert "// --- Wrap diffuse (wrap.glsl)" in pair.fragment
-    assert "float D = wrapDiffuse(N, light.L, uWrapWrap);" in pair.fragment
+    assert "float D = wrapDiffuse(N, L, uWrapWrap);" in pair.fragment
     assert mat.uniform_values()["uWrapWrap"] == 0.25
     program = gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
     assert "uWrapWrap" in program
