@@ -110,3 +110,21 @@ def test_missing_snippet_file(tmp_path):
         "function": "ghost", "needs": frozenset({s.Need.N, s.Need.L})})
     with pytest.raises(UserError, match="ghost.glsl does not exist"):
         s.Registry().register(module)
+
+
+def test_accuracy_harness_names_a_user_module_without_reference(tmp_path):
+    from shadergen.accuracy.budget import HIGHP
+    from shadergen.accuracy.inputs import Group
+    from shadergen.accuracy.reference import reference
+
+    wrap = _module(tmp_path, "wrapref", WRAP.replace("wrapDiffuse", "wrapRef"), role="diffuse",
+                   function="wrapRef", needs=frozenset({s.Need.N, s.Need.L}),
+                   params=(Param("wrap", "float", 0.5, 0.0, 1.0, "how far light wraps"),))
+    registry = s.Registry()
+    registry.register(wrap)
+    for light_module in s.DEFAULT_REGISTRY.lights.values():
+        registry.register(light_module, check_glsl=False)
+    group = Group([[0, 0, -3]], [[0, 0, 1]], s.material("wrapref", registry=registry),
+                  (s.light("directional"),))
+    with pytest.raises(UserError, match="'wrapref' has no float64 `reference`"):
+        reference(group, HIGHP)

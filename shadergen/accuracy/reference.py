@@ -7,10 +7,13 @@ colour = sum over lights of radiance (Kd D + Ks S), plus Ka x ambient.
 
 from __future__ import annotations
 
+from collections.abc import Callable
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
+from shadergen.errors import UserError
 from shadergen.material import Material, Term
 from shadergen.materials._reference import unit_or_zero
 
@@ -39,9 +42,19 @@ class Terms:
     lights: list[LightTerms]
 
 
+def reference_of(module: type) -> Callable[..., Any]:
+    """A module's float64 ``reference``, or a clear error for a user module without one."""
+    ref = getattr(module, "reference", None)
+    if ref is None:
+        raise UserError(f"module {getattr(module, 'name', module)!r} has no float64 "
+                        "`reference` classmethod, which shadergen accuracy compares against "
+                        "(see docs/accuracy.md)")
+    return ref  # type: ignore[no-any-return]
+
+
 def term_value(term: Term, N: np.ndarray, L: np.ndarray, V: np.ndarray,
                precision: str) -> np.ndarray:
-    ref = term.module.reference  # type: ignore[attr-defined]
+    ref = reference_of(term.module)
     return ref(N, L, V, options=dict(term.options), precision=precision,  # type: ignore[no-any-return]
                **term.params)
 
@@ -66,7 +79,7 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
     ambient = np.zeros((n, 3))
     lights: list[LightTerms] = []
     for light in group.lights:
-        ref = light.module.reference  # type: ignore[attr-defined]
+        ref = reference_of(light.module)
         if light.module.ambient:
             ambient += ka * ref(P, light.params)
             continue
@@ -116,8 +129,8 @@ def quantize(m: Material, D: np.ndarray | None, S: np.ndarray | None
     q = m.quantizer
     assert q is not None
     zeros = np.zeros_like(D if D is not None else S)
-    qd, qs = q.reference(D if D is not None else zeros, S if S is not None else zeros,  # type: ignore[attr-defined]
-                         **m.quantizer_params)
+    qd, qs = reference_of(q)(D if D is not None else zeros, S if S is not None else zeros,
+                             **m.quantizer_params)
     return (qd if D is not None else None), (qs if S is not None else None)
 
 
