@@ -80,10 +80,15 @@ class PairSpec:
     lights: LightCounts
     target: str
     precision: str
+    #: a ``for`` loop over the lights of a kind (two or more) instead of one block each
+    light_loops: bool = False
 
     @property
     def key(self) -> str:
-        canonical = json.dumps(asdict(self), sort_keys=True, separators=(",", ":"))
+        fields = asdict(self)
+        if not self.light_loops:
+            del fields["light_loops"]  # unrolled pairs keep the keys they had before loops
+        canonical = json.dumps(fields, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
     @property
@@ -96,7 +101,8 @@ class PairSpec:
             terms.append(f"kd{m.kd_source}")
         lights = "+".join(f"{kind}{count}" for kind, count in self.lights)
         precision = "" if self.precision == "highp" else f"-{self.precision}"
-        return f"{'+'.join(terms)}__{lights}__{self.target}{precision}"
+        loops = "-loops" if self.light_loops else ""
+        return f"{'+'.join(terms)}__{lights}__{self.target}{precision}{loops}"
 
 
 def _term_name(term: tuple[str, tuple[tuple[str, str], ...]] | None, role: str) -> str:
@@ -162,6 +168,7 @@ class ShaderPair:
                 "kd_source": m.kd_source,
             },
             "lights": {kind: count for kind, count in self.spec.lights},
+            "light_loops": self.spec.light_loops,
             "conventions": {
                 "space": "all lighting in camera space; V = -normalize(position)",
                 "matrices": "column-major, as glUniformMatrix with transpose = false",
@@ -193,11 +200,18 @@ def compose(
     target: str = DEFAULT_TARGET,
     precision: str = "highp",
     registry: Registry | None = None,
+    light_loops: bool = False,
 ) -> ShaderPair:
     """The GLSL pair of ``material`` under ``lights``, cached by structural key.
 
     ``lights`` may be a LightSet, a list of lights, or counts such as
     ``{"directional": 1, "spot": 2}``: values never change the source.
+
+    Two or more lights of a kind are unrolled, one block each, unless
+    ``light_loops``: then one ``for`` loop runs over their uniform arrays. The loop
+    is smaller code (SPIR-V, WebGL's source limits) and the same image; unrolled is
+    the default because it runs faster (BENCHMARKS.md: 0.63 of the loop's frame time
+    for 8 lights under Cook-Torrance on llvmpipe).
     """
     if registry is None:
         registry = material.registry if isinstance(material, Material) else DEFAULT_REGISTRY
@@ -205,7 +219,9 @@ def compose(
     if precision not in PRECISIONS:
         raise unknown_name("precision", precision, PRECISIONS)
     structure = material.structure if isinstance(material, Material) else material
-    spec = PairSpec(structure, counts_of(lights, registry), target, precision)
+    counts = counts_of(lights, registry)
+    spec = PairSpec(structure, counts, target, precision,
+                    light_loops and _has_loop(structure, counts, registry))
     key = spec.key
     cached = _CACHE.get(key)
     if cached is not None and registry is DEFAULT_REGISTRY:
@@ -459,9 +475,11 @@ class _Composer:
             if not mod.ambient and not self.lit:
                 continue
             geometry = [ARGUMENT[n] for n in ARGUMENT_ORDER if n in mod.needs]
+            loop = count > 1 and self.spec.light_loops and not mod.ambient
             calls = []
-            for i in range(count):
-                index = f"[{i}]" if count > 1 else ""  # one light: a plain uniform
+            for i in range(1 if loop else count):
+                # one light: a plain uniform; a loop indexes the arrays with its counter
+                index = "[i]" if loop else f"[{i}]" if count > 1 else ""
                 args = geometry + [f"u{mod.prefix()}{u.name}{index}" for u in mod.uniforms()]
                 if mod.ambient:
                     calls.append(f"{mod.function}({', '.join(args)})")
@@ -472,7 +490,8 @@ class _Composer:
                                   "radiance": f"{mod.radiance_function}"
                                               f"({', '.join(['L', *args])})"})
             blocks.append({"title": f"{mod.title} light" + ("s" if count > 1 else ""),
-                           "ambient": mod.ambient, "calls": calls})
+                           "ambient": mod.ambient, "calls": calls,
+                           "loop": count if loop else 0})
         return blocks
 
     def title(self) -> str:
@@ -559,9 +578,18 @@ def _origin(path: Path) -> str:
 
 def spec_of(material: Material | MaterialStructure, lights: LightsLike,
             target: str = DEFAULT_TARGET, precision: str = "highp",
-            registry: Registry = DEFAULT_REGISTRY) -> PairSpec:
+            registry: Registry = DEFAULT_REGISTRY, light_loops: bool = False) -> PairSpec:
     structure = material.structure if isinstance(material, Material) else material
-    return PairSpec(structure, counts_of(lights, registry), target, precision)
+    counts = counts_of(lights, registry)
+    return PairSpec(structure, counts, target, precision,
+                    light_loops and _has_loop(structure, counts, registry))
+
+
+def _has_loop(structure: MaterialStructure, counts: LightCounts, registry: Registry) -> bool:
+    """Whether ``light_loops`` changes anything: a BRDF, and two or more incident lights
+    of a kind. Otherwise the spec says unrolled, so that one source has one key."""
+    lit = structure.diffuse is not None or structure.specular is not None
+    return lit and any(n > 1 and not registry.light(kind).ambient for kind, n in counts)
 
 
 def describe_counts(counts: Mapping[str, int]) -> str:

@@ -3,7 +3,8 @@
 Diffuse choices are 'none' plus every diffuse model in each of its formula
 variants, the same for specular; toon on and off; every non-empty subset of
 the light kinds with 1 and with 3 lights of each kind present; every target.
-Pairs that would light nothing (no BRDF and no ambient light) are refused by
+The light-loop form is checked on the pairs with 3 lights per kind (default
+formula variants), the mediump forms on the ES targets. Pairs that would light nothing (no BRDF and no ambient light) are refused by
 the composer and counted apart.
 """
 
@@ -64,6 +65,17 @@ def specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] | None =
                         yield PairSpec(structure, lights, target, precision)
 
 
+def loop_specs(registry: Registry = DEFAULT_REGISTRY,
+               targets: Sequence[str] | None = None) -> Iterator[PairSpec]:
+    """The light-loop form (``compose(..., light_loops=True)``) of the pairs with 3 lights
+    of each kind, every model in its default variants, every target: the loop changes
+    only main()'s light blocks, whatever the BRDF's formula variant. Structures with no
+    BRDF are left out: they have no light loop (compose gives their unrolled pair)."""
+    for spec in specs(registry, targets, with_variants=False, counts=(3,)):
+        if spec.material.diffuse is not None or spec.material.specular is not None:
+            yield PairSpec(spec.material, spec.lights, spec.target, spec.precision, True)
+
+
 def mediump_specs(registry: Registry = DEFAULT_REGISTRY,
                   targets: Sequence[str] | None = None) -> Iterator[PairSpec]:
     """The mediump pairs of the ES targets, one light of each kind present: every
@@ -114,7 +126,8 @@ def check_chunk(chunk: Sequence[PairSpec]) -> Summary:
         for spec in chunk:
             summary.pairs += 1
             try:
-                pair = compose(spec.material, dict(spec.lights), spec.target, spec.precision)
+                pair = compose(spec.material, dict(spec.lights), spec.target, spec.precision,
+                               light_loops=spec.light_loops)
             except UserError:
                 summary.refused += 1
                 continue
@@ -139,7 +152,8 @@ def validate_all(jobs: int | None = None, progress: bool = True,
     from tqdm import tqdm
 
     start = time.perf_counter()
-    highp, mediump = list(specs(targets=targets)), list(mediump_specs(targets=targets))
+    highp = list(specs(targets=targets)) + list(loop_specs(targets=targets))
+    mediump = list(mediump_specs(targets=targets))
     chunks = [(False, highp[i:i + chunk_size]) for i in range(0, len(highp), chunk_size)]
     chunks += [(True, mediump[i:i + chunk_size]) for i in range(0, len(mediump), chunk_size)]
     total, medium = Summary(), Summary()

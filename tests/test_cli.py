@@ -156,5 +156,6 @@ def test_validate_all_passes_and_counts():
     done = shadergen("validate", "--all", "--no-progress")
     assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
     line = done.stdout.strip().splitlines()[-1]
-    assert line.startswith("validate --all: 13500 pairs, 26720 sources checked by glslang: "
-                           "13360 valid, 0 failed, 140 refused as unlit"), line
+    # 13,500 unrolled pairs and 2,250 with light loops (tests/test_leave_out_gl.py counts)
+    assert line.startswith("validate --all: 15750 pairs, 31220 sources checked by glslang: "
+                           "15610 valid, 0 failed, 140 refused as unlit"), line

@@ -75,3 +75,33 @@ def test_mediump_pairs_declare_only_what_is_active(gl):
         checked += 1
     assert not problems, "\n".join(problems[:20])
     assert checked == 2672  # 90 structures x 15 light subsets x 2 ES targets, less 28 unlit
+
+
+def test_light_loop_pairs_declare_only_what_is_active(gl):
+    """The loop form indexes the same uniform arrays with its counter: every element
+    stays active (GL counts an array active when any index may be read)."""
+    from shadergen.matrix import loop_specs
+
+    checked, problems = 0, []
+    for spec in loop_specs(targets=["glsl330", "glsl450"]):
+        try:
+            pair = compose(spec.material, dict(spec.lights), spec.target, spec.precision,
+                           light_loops=True)
+        except UserError:
+            continue
+        assert ("for (int i = 0;" in pair.fragment) is pair.spec.light_loops, pair.name
+        program = gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+        active = {name: program[name] for name in program}
+        program.release()
+        declared = {v.name: v for v in pair.uniforms} | {v.name: v for v in pair.attributes}
+        if set(declared) != set(active):
+            problems.append(f"{pair.name}: {sorted(set(declared) ^ set(active))}")
+        for name, v in declared.items():
+            length = getattr(active.get(name), "array_length", 1)
+            if name in active and v.array and length != v.array:
+                problems.append(f"{pair.name}: {name} has {length} active elements")
+        checked += 1
+    assert not problems, "\n".join(problems[:20])
+    # (4 diffuse x 4 specular choices, less none + none) x toon on/off x 15 light subsets
+    # x 2 targets
+    assert checked == 15 * 2 * 15 * 2

@@ -30,6 +30,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="a material parameter or colour (ns=64, kd=0.8,0.2,0.2); repeatable")
     p.add_argument("--variant", action="append", metavar="AXIS=OPTION",
                    help="a formula variant (form=course, fresnel=exact); repeatable")
+    p.add_argument("--light-loops", action="store_true",
+                   help="one for loop over the lights of a kind instead of one block per "
+                   "light: smaller code, slower on some drivers (BENCHMARKS.md)")
     add_target_flags(p, default=None)
     p.set_defaults(run=run)
 
@@ -68,7 +71,8 @@ def _from_flags(args: argparse.Namespace) -> list[tuple[str | None, ShaderPair]]
     if variants:
         table["variants"] = variants
     mat = scene_file.material_from_table(table, "--param")
-    pair = compose(mat, _light_counts(args.light), args.target or "glsl330", args.precision)
+    pair = compose(mat, _light_counts(args.light), args.target or "glsl330", args.precision,
+                   light_loops=args.light_loops)
     return [(args.name, pair)]
 
 
@@ -85,7 +89,8 @@ def _from_scene(args: argparse.Namespace) -> list[tuple[str | None, ShaderPair]]
     target = args.target or scene.target
     pairs: dict[str, ShaderPair] = {}
     for obj in scene.objects:
-        pair = compose(obj.material, scene.lights, target, args.precision)
+        pair = compose(obj.material, scene.lights, target, args.precision,
+                       light_loops=args.light_loops)
         pairs.setdefault(pair.key, pair)
     if args.name and len(pairs) > 1:
         raise UserError(f"--name {args.name}: the scene has {len(pairs)} distinct materials; "

@@ -32,9 +32,12 @@ class MaterialBinding:
     """One material under one light set, drawn through ``resources``' programs."""
 
     def __init__(self, resources: Resources, material: Material, lights: LightSet, *,
-                 target: str = DEFAULT_TARGET, folder: Path | None = None) -> None:
+                 target: str = DEFAULT_TARGET, folder: Path | None = None,
+                 light_loops: bool = False) -> None:
         self.resources = resources
         self.target = target
+        #: compose(..., light_loops=): a loop over the lights of a kind, not one block each
+        self.light_loops = light_loops
         #: where a relative texture path is looked for (a scene file's folder)
         self.folder = folder
         self._material = material
@@ -72,7 +75,8 @@ class MaterialBinding:
     @property
     def pair(self) -> ShaderPair:
         if self._pair is None:
-            self._pair = compose(self._material, self._lights, self.target)
+            self._pair = compose(self._material, self._lights, self.target,
+                                 light_loops=self.light_loops)
         return self._pair
 
     @property

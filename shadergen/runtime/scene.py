@@ -55,11 +55,13 @@ class Scene:
     def __init__(self, ctx: moderngl.Context, lights: LightSet, camera: Camera | None = None, *,
                  target: str = DEFAULT_TARGET, background: tuple[float, float, float] =
                  (0.0, 0.0, 0.0), resources: Resources | None = None,
-                 folder: Path | None = None) -> None:
+                 folder: Path | None = None, light_loops: bool = False) -> None:
         self.ctx = ctx
         self.lights = lights
         self.camera = camera or Camera()
         self.target = target
+        #: every object's pair loops over the lights of a kind (compose's light_loops)
+        self.light_loops = light_loops
         self.background = background
         self.resources = resources or Resources(ctx)
         self.folder = folder
@@ -73,7 +75,7 @@ class Scene:
     def add(self, mesh: Mesh, material: Material, matM: np.ndarray | None = None,
             name: str = "") -> SceneObject:
         binding = MaterialBinding(self.resources, material, self.lights, target=self.target,
-                                  folder=self.folder)
+                                  folder=self.folder, light_loops=self.light_loops)
         obj = SceneObject(name or f"object{len(self.objects)}", mesh, binding,
                           np.eye(4) if matM is None else np.asarray(matM, dtype=np.float64))
         self.objects.append(obj)
