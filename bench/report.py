@@ -5,6 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 CONTENDERS = ("hand-written", "generated", "über")
+LOOPS = "generated, loops"
 
 
 def _ms(seconds: float) -> str:
@@ -24,16 +25,22 @@ def frame_table(results: dict[str, Any]) -> list[str]:
     lines = [f"Frame time at {s['size']}x{s['size']} (ms, median of {s['frames']} frames per "
              "contender, interleaved), ratios = median of the per-round ratios:", "",
              "| scene | hand-written | generated | über | generated / hand-written "
-             "(quartiles) | über / generated |",
-             "| --- | ---: | ---: | ---: | ---: | ---: |"]
+             "(quartiles) | über / generated | generated with light loops | "
+             "light loops / hand-written (quartiles) |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for row in results["scenes"]:
         m = row["frame_median_s"]
         r = row["ratios"]
         q = row["ratio_quartiles"]["generated/hand-written"]
+        loops = ["-", "- (no two lights of a kind)"]
+        if LOOPS in m:
+            ql = row["ratio_quartiles"]["loops/hand-written"]
+            loops = [_ms(m[LOOPS]),
+                     f"{_ratio(r['loops/hand-written'])} ({ql[0]:.3f}-{ql[1]:.3f})"]
         lines.append(f"| {row['scene']}. {row['title']} | {_ms(m['hand-written'])} | "
                      f"{_ms(m['generated'])} | {_ms(m['über'])} | "
                      f"{_ratio(r['generated/hand-written'])} ({q[0]:.3f}-{q[1]:.3f}) | "
-                     f"{_ratio(r['über/generated'])} |")
+                     f"{_ratio(r['über/generated'])} | {' | '.join(loops)} |")
     return lines
 
 
@@ -43,16 +50,23 @@ def spirv_table(results: dict[str, Any]) -> list[str]:
              "unrolled (`[[unroll]]`), as the generated pairs are:",
              "",
              "| scene | hand-written | generated | über | generated / hand-written "
-             "| generated / hand-written unrolled (fragment) |",
-             "| --- | ---: | ---: | ---: | ---: | ---: |"]
+             "| generated / hand-written unrolled (fragment) | generated with light loops "
+             "| light loops / hand-written |",
+             "| --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
     for row in results["scenes"]:
         c = row["spirv"]
         cells = [f"{c[name]['fragment']} + {c[name]['vertex']}" for name in CONTENDERS]
         r = row["spirv_ratios"]
         unrolled = row["spirv_handwritten_unrolled_fragment"]
+        loops = ["-", "-"]
+        if LOOPS in c:
+            rl = row["spirv_loops_ratios"]
+            loops = [f"{c[LOOPS]['fragment']} + {c[LOOPS]['vertex']}",
+                     f"{_ratio(rl['fragment'])} + {_ratio(rl['vertex'])}"]
         lines.append(f"| {row['scene']}. {row['title']} | {' | '.join(cells)} | "
                      f"{_ratio(r['fragment'])} + {_ratio(r['vertex'])} | "
-                     f"{_ratio(c['generated']['fragment'] / unrolled)} ({unrolled}) |")
+                     f"{_ratio(c['generated']['fragment'] / unrolled)} ({unrolled}) | "
+                     f"{' | '.join(loops)} |")
     return lines
 
 

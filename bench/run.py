@@ -22,6 +22,8 @@ from .scenes import SCENES, Scene
 
 ROOT = Path(__file__).resolve().parent.parent
 CONTENDERS = ("hand-written", "generated", "über")
+#: the fourth contender, in the scenes with two or more lights of a kind
+LOOPS = "generated, loops"
 
 
 @dataclass(frozen=True)
@@ -43,11 +45,16 @@ SMOKE = Settings(size=64, frames=3, warmup=1, compose_repeats=3, process_repeats
 
 def contenders(scene: Scene) -> list[Contender]:
     """Hand-written, generated (glsl450: the same dialect as the others, so that the
-    SPIR-V counts compare like with like) and über-shader, in that order."""
+    SPIR-V counts compare like with like) and über-shader, in that order; then, where
+    two or more lights share a kind, the generated pair with ``light_loops=True``."""
     pair = sg.compose(scene.material, scene.lights, target="glsl450")
-    return [Contender("hand-written", *scene.handwritten()),
-            Contender("generated", pair.vertex, pair.fragment),
-            Contender("über", *uber.sources(), uber.switches(scene.material, scene.lights))]
+    out = [Contender("hand-written", *scene.handwritten()),
+           Contender("generated", pair.vertex, pair.fragment),
+           Contender("über", *uber.sources(), uber.switches(scene.material, scene.lights))]
+    loops = sg.compose(scene.material, scene.lights, target="glsl450", light_loops=True)
+    if loops.spec.light_loops:
+        out.append(Contender(LOOPS, loops.vertex, loops.fragment))
+    return out
 
 
 def _git(*args: str) -> str:
@@ -101,15 +108,18 @@ def frame_rows(bench: Bench, settings: Settings, log: Callable[[str], None]
         cs = contenders(scene)
         times = bench.frame_times(cs, scene_uniforms(scene, "fill"), settings.frames,
                                   settings.warmup)
-        by = dict(zip(CONTENDERS, times))
+        by = {c.name: t for c, t in zip(cs, times)}
         medians = {name: statistics.median(t) for name, t in by.items()}
-        # each round draws the three back to back: the median of the per-round ratios
-        # cancels a machine that slows down or speeds up between rounds
+        # each round draws the contenders back to back: the median of the per-round
+        # ratios cancels a machine that slows down or speeds up between rounds
         per_round = {
             "generated/hand-written": [g / h for g, h in zip(by["generated"],
                                                               by["hand-written"])],
             "über/generated": [u / g for u, g in zip(by["über"], by["generated"])],
         }
+        if LOOPS in by:
+            per_round["loops/hand-written"] = [g / h for g, h in zip(by[LOOPS],
+                                                                      by["hand-written"])]
         paired = {name: statistics.median(r) for name, r in per_round.items()}
         # the spread of the per-round ratios: how far one round strays (noise, not error)
         quartiles = {name: _quartiles(r) for name, r in per_round.items()}
@@ -126,6 +136,10 @@ def frame_rows(bench: Bench, settings: Settings, log: Callable[[str], None]
             "spirv_ratios": {stage: counts["generated"][stage] / counts["hand-written"][stage]
                              for stage in ("vertex", "fragment")},
         })
+        if LOOPS in counts:
+            rows[-1]["spirv_loops_ratios"] = {
+                stage: counts[LOOPS][stage] / counts["hand-written"][stage]
+                for stage in ("vertex", "fragment")}
     return rows
 
 
@@ -167,6 +181,11 @@ def targets(results: dict[str, Any]) -> list[dict[str, Any]]:
         if n in (1, 2):
             add(f"scene {n}: frame time über / generated", row["ratios"]["über/generated"],
                 1.5, True, timed)
+        if "spirv_loops_ratios" in row:
+            add(f"scene {n}, light loops: frame time generated / hand-written",
+                row["ratios"]["loops/hand-written"], 1.03, False, timed)
+            add(f"scene {n}, light loops: SPIR-V fragment generated / hand-written",
+                row["spirv_loops_ratios"]["fragment"], 1.05, False)
     gen = results["generation"]
     add("warm compose per pair (slowest scene), ms",
         max(r["warm_s"] for r in gen["compose"]) * 1e3, 1.0, False)

@@ -8,7 +8,7 @@ import subprocess
 import sys
 from pathlib import Path
 
-from bench.run import CONTENDERS
+from bench.run import CONTENDERS, LOOPS
 from bench.scenes import SCENES
 
 ROOT = Path(__file__).resolve().parents[2]
@@ -27,7 +27,13 @@ def test_smoke_run_prints_the_tables_and_writes_json(tmp_path):
     results = json.loads(out.read_text())
     assert len(results["scenes"]) == len(SCENES)
     for row in results["scenes"]:
-        assert set(row["frame_median_s"]) == set(CONTENDERS)
+        # the light-loop form is a fourth contender exactly where two lights share a kind
+        many = any(n > 1 for kind, n in SCENES[row["scene"] - 1].lights.counts
+                   if kind != "ambient")
+        assert set(row["frame_median_s"]) == set(CONTENDERS) | ({LOOPS} if many else set())
+        if many:
+            # a loop is smaller code than the unrolled blocks
+            assert row["spirv"][LOOPS]["fragment"] < row["spirv"]["generated"]["fragment"]
         for value in (*row["frame_median_s"].values(), *row["ratios"].values(),
                       *row["spirv_ratios"].values()):
             assert math.isfinite(value) and value > 0
