@@ -3,29 +3,43 @@
 // course's Lambert carries no 1/pi, so this term is scaled to match it.
 // highp form: every factor is bounded in fp32 (cook_torrance_mediump.glsl is the fp16 form).
 
+// What does not depend on the light: computed once per fragment in main()
+struct CookTorranceView
+{
+    float alpha; // GGX alpha = roughness^2, floored
+    float NoV; // N.V clamped to [0, 1]
+    float smithV; // the view's square root in Smith's lambdaL: sqrt(NoV^2 (1 - a^2) + a^2)
+};
+
+CookTorranceView cookTorranceView(vec3 N, vec3 V, float roughness)
+{
+    // max: alpha = 0 makes GGX 0/0; 0.045^2 is Filament's floor
+    float alpha = max(roughness * roughness, MIN_GGX_ALPHA);
+    // clamp: a view below the horizon (an interpolated normal) counts as grazing
+    float NoV = clamp(dot(N, V), 0.0, 1.0);
+    float a2 = alpha * alpha;
+    return CookTorranceView(alpha, NoV, sqrt((NoV - a2 * NoV) * NoV + a2));
+}
+
 // Smith's height-correlated visibility times N.L: 0.5 NoL / (lambdaV + lambdaL),
 // at most 0.5 / alpha (Vis alone grows without bound at a grazing view)
-float smithGGXCorrelatedNoL(float NoV, float NoL, float alpha)
+float smithGGXCorrelatedNoL(CookTorranceView view, float NoL)
 {
-    float a2 = alpha * alpha;
-    float lambdaV = NoL * sqrt((NoV - a2 * NoV) * NoV + a2);
-    float lambdaL = NoV * sqrt((NoL - a2 * NoL) * NoL + a2);
+    float a2 = view.alpha * view.alpha;
+    float lambdaV = NoL * view.smithV;
+    float lambdaL = view.NoV * sqrt((NoL - a2 * NoL) * NoL + a2);
     // max: at N.L = N.V = 0 the sum is 0 (0/0); NoL = 0 on top makes the result 0
     return 0.5 * NoL / max(lambdaV + lambdaL, MIN_DIVISOR);
 }
 
-float cookTorrance(vec3 N, vec3 L, vec3 V, vec3 H, float roughness, float f0)
+float cookTorrance(vec3 N, vec3 L, vec3 V, vec3 H, CookTorranceView view, float f0)
 {
-    // max: alpha = 0 makes GGX 0/0; 0.045^2 is Filament's floor
-    float alpha = max(roughness * roughness, MIN_GGX_ALPHA);
     float NoL = clamp(dot(N, L), 0.0, 1.0);
-    // clamp: a view below the horizon (an interpolated normal) counts as grazing
-    float NoV = clamp(dot(N, V), 0.0, 1.0);
     float NoH = dot(N, H);
     // clamp: pow5 of a V.H rounded past 1 in Schlick's Fresnel would be negative
     float VoH = clamp(dot(V, H), 0.0, 1.0);
-    float D = ggxDistribution(N, H, clamp(NoH, 0.0, 1.0), alpha);
-    float S = 3.14159265 * D * smithGGXCorrelatedNoL(NoV, NoL, alpha) * fresnel(VoH, f0);
+    float D = ggxDistribution(N, H, clamp(NoH, 0.0, 1.0), view.alpha);
+    float S = 3.14159265 * D * smithGGXCorrelatedNoL(view, NoL) * fresnel(VoH, f0);
     // N.H > 0 (Walter et al.'s characteristic function): H = 0 at V = -L reflects nothing
     return NoH > 0.0 ? S : 0.0;
 }

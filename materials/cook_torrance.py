@@ -34,6 +34,9 @@ class CookTorrance(BrdfModule):
     summary = "S = pi * D_GGX * Vis_Smith * F * N.L (microfacets)"
     role = "specular"
     function = "cookTorrance"
+    view_function = "cookTorranceView"
+    view_type = "CookTorranceView"
+    view_params = ("roughness",)
     needs = frozenset({Need.N, Need.L, Need.V, Need.H})
     options = {"distribution": ("filament", "plain"), "fresnel": ("schlick", "exact")}
     params = (

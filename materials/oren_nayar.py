@@ -28,6 +28,9 @@ class OrenNayar(BrdfModule):
     summary = "D = N.L (a + b max(0, cos phi) sin(alpha) tan(beta)), sigma2 = roughness^2"
     role = "diffuse"
     function = "orenNayar"
+    view_function = "orenNayarView"
+    view_type = "OrenNayarView"
+    view_params = ("sigma2",)
     needs = frozenset({Need.N, Need.L, Need.V})
     options = {"form": ("trigfree", "course")}
     params = (Param("sigma2", "float", 0.3, 0.0, 1.0, "roughness sigma^2 (0: Lambert)"),)

@@ -428,6 +428,25 @@ class _Composer:
         return [{"name": name, "value": values[column], "why": values[2]}
                 for name, values in GUARDS.items() if name in used]
 
+    @staticmethod
+    def _view_call(mod: type[BrdfModule]) -> str:
+        args = ["N", "V"] + [f"u{mod.prefix()}{camel(p)}" for p in mod.view_params]
+        return f"{mod.view_function}({', '.join(args)})"
+
+    def views(self) -> list[dict[str, str]]:
+        """With a light loop, the light-independent terms of each BRDF term that
+        declares them: one struct per term, computed in main() before the lights and
+        passed to shade(). Unrolled, shade() calls the view function itself: the
+        compiler merges the calls of the lights into one where it is first used,
+        which measured faster on llvmpipe than a struct computed up front
+        (BENCHMARKS.md), while Mesa moves nothing out of a loop."""
+        if not (self.lit and self.spec.light_loops):
+            return []
+        return [{"type": mod.view_type, "var": f"view{mod.prefix()}",
+                 "call": self._view_call(mod),
+                 "comment": f"the {mod.title} terms that do not depend on the light"}
+                for mod in self.terms if mod.view_function]
+
     def shade(self) -> dict[str, Any] | None:
         if not self.lit:
             return None
@@ -438,6 +457,9 @@ class _Composer:
             names.append("V")
         if self.diffuse:
             names.append("Kd")
+        views = self.views()
+        params = [f"vec3 {n}" for n in names] + [f"{v['type']} {v['var']}" for v in views]
+        names += [v["var"] for v in views]
         q = self.quantizer
         steps: list[dict[str, str]] = []
         terms = []
@@ -455,7 +477,7 @@ class _Composer:
                               "comment": f"{q.title} steps"})
             terms.append(f"{colour} * {letter}")
         return {
-            "params": ", ".join(f"vec3 {n}" for n in names),
+            "params": ", ".join(params),
             "args": ", ".join(names),
             "half_vector": any(Need.H in mod.needs for mod in self.terms),
             "steps": steps,
@@ -466,7 +488,10 @@ class _Composer:
 
     def _call(self, function: str, mod: type[BrdfModule], params: tuple[Any, ...]) -> str:
         args = [ARGUMENT[n] for n in ARGUMENT_ORDER if n in mod.needs]
-        args += [f"u{mod.prefix()}{u.name}" for u in mod.uniforms()]
+        if mod.view_function:
+            args.append(f"view{mod.prefix()}" if self.spec.light_loops else self._view_call(mod))
+        in_view = {camel(p) for p in mod.view_params}
+        args += [f"u{mod.prefix()}{u.name}" for u in mod.uniforms() if u.name not in in_view]
         return f"{function}({', '.join(args)})"
 
     def light_blocks(self) -> list[dict[str, Any]]:
@@ -539,6 +564,7 @@ class _Composer:
             "guards": self.guards(snippets),
             "snippets": snippets,
             "shade": self.shade(),
+            "views": self.views(),
             "lights": self.light_blocks(),
             "needs_normal": Need.N in self.needs,
             "needs_view": Need.V in self.needs,

@@ -149,9 +149,23 @@ class LightModule(Module):
 
 class BrdfModule(Module):
     """A diffuse or specular coefficient: a GLSL function of the vectors it needs
-    (in the order N, T, L, V, H) and of its parameters, returning a float."""
+    (in the order N, T, L, V, H) and of its parameters, returning a float.
+
+    Terms that depend on the view but not on the light (Oren-Nayar's A, B and N.V,
+    GGX's alpha) may go in a ``view_function``: ``view_type view_function(N, V, <the
+    view_params>)``, a struct the snippet defines. ``main`` calls it once per fragment,
+    before the lights, and ``function`` then takes that struct after its vectors, in
+    place of the ``view_params``. Unrolled lights share such terms anyway (the compiler
+    merges them); a light loop would compute them on every pass (Mesa does not move
+    code out of loops)."""
 
     role: ClassVar[str]  # "diffuse" or "specular"
+    #: GLSL function of N, V and ``view_params`` returning ``view_type`` ("": none)
+    view_function: ClassVar[str] = ""
+    #: GLSL struct of the light-independent terms, defined by the snippet
+    view_type: ClassVar[str] = ""
+    #: parameters read by ``view_function`` only (not passed to ``function``)
+    view_params: ClassVar[tuple[str, ...]] = ()
 
 
 class QuantizerModule(Module):

@@ -5,7 +5,7 @@ from __future__ import annotations
 from dataclasses import dataclass, field
 
 from .errors import UserError, unknown_name
-from .modules import (IDENTIFIER, BrdfModule, LightModule, Module, QuantizerModule)
+from .modules import IDENTIFIER, BrdfModule, LightModule, Module, Need, QuantizerModule
 from .params import COMPONENTS
 
 GLSL_RESERVED = frozenset(
@@ -86,6 +86,10 @@ def _check_declaration(module: type[Module]) -> None:
     if issubclass(module, QuantizerModule):
         identifiers += [("diffuse_function", module.diffuse_function),
                         ("specular_function", module.specular_function)]
+    if issubclass(module, BrdfModule) and module.view_function:
+        identifiers += [("view_function", module.view_function),
+                        ("view_type", module.view_type)]
+        _check_view(module, label)
     identifiers += [(f"param {p.name}", p.name) for p in module.params]
     identifiers += [(f"uniform {u.name}", u.name) for u in module.uniforms()]
     for axis, choices in module.options.items():
@@ -115,6 +119,19 @@ def _check_declaration(module: type[Module]) -> None:
     for path in paths:
         if not path.is_file():
             raise UserError(f"module {label}: snippet file {path} does not exist")
+
+
+def _check_view(module: type[BrdfModule], label: str) -> None:
+    """A view function takes N and V: the module must need both, and its view_params
+    must be params of its own."""
+    missing = [n.name for n in (Need.N, Need.V) if n not in module.needs]
+    if missing:
+        raise UserError(f"module {label}: view_function {module.view_function!r} takes N and V, "
+                        f"but needs lacks {', '.join(missing)}")
+    names = {p.name for p in module.params}
+    for name in module.view_params:
+        if name not in names:
+            raise UserError(f"module {label}: view_params names unknown param '{name}'")
 
 
 def _builtin() -> Registry:

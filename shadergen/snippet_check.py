@@ -14,7 +14,7 @@ from pathlib import Path
 from .compose import GUARDS, precision_path
 from .errors import UserError
 from .glslang import validate_sources
-from .modules import LightModule, Module, QuantizerModule
+from .modules import BrdfModule, LightModule, Module, QuantizerModule
 from .templating import read_snippet, templates_dir
 
 _LINE = re.compile(r"^(ERROR|WARNING): 0:(\d+): (.*)$")
@@ -98,15 +98,18 @@ def _first_error(module: type[Module], messages: str,
 
 def _check_functions(module: type[Module], sets: list[list[Path]]) -> None:
     """The functions the declaration names must be defined by its snippets."""
+    returns = "vec3" if issubclass(module, LightModule) else "float"
     if issubclass(module, QuantizerModule):
-        wanted = [(module.diffuse_function, sets[0]), (module.specular_function, sets[1])]
+        wanted = [(returns, module.diffuse_function, sets[0]),
+                  (returns, module.specular_function, sets[1])]
     else:
-        wanted = [(module.function, paths) for paths in sets]
+        wanted = [(returns, module.function, paths) for paths in sets]
         if issubclass(module, LightModule) and not module.ambient:
-            wanted += [(module.radiance_function, paths) for paths in sets]
-    for function, paths in wanted:
+            wanted += [(returns, module.radiance_function, paths) for paths in sets]
+        if issubclass(module, BrdfModule) and module.view_function:
+            wanted += [(module.view_type, module.view_function, paths) for paths in sets]
+    for returns, function, paths in wanted:
         text = "\n".join(read_snippet(p) for p in paths)
-        returns = "vec3" if issubclass(module, LightModule) else "float"
         if not re.search(rf"^\s*{returns}\s+{function}\s*\(", text, re.M):
             names = ", ".join(p.name for p in paths)
             raise UserError(f"module {module.name}: {names} does not define "

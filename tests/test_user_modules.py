@@ -128,3 +128,67 @@ def test_accuracy_harness_names_a_user_module_without_reference(tmp_path):
                   (s.light("directional"),))
     with pytest.raises(UserError, match="'wrapref' has no float64 `reference`"):
         reference(group, HIGHP)
+
+
+# a term with a light-independent part, declared as a view function
+SHEEN = """
+    // Sheen at grazing view: (1 - N.V)^k, lit by N.L.
+    struct SheenView
+    {
+        float rim; // (1 - N.V)^k, the same for every light
+    };
+
+    SheenView sheenView(vec3 N, vec3 V, float k)
+    {
+        return SheenView(pow(1.0 - clamp(dot(N, V), 0.0, 1.0), max(k, MIN_EXPONENT)));
+    }
+
+    float sheen(vec3 N, vec3 L, vec3 V, SheenView view, float strength)
+    {
+        return strength * view.rim * clamp(dot(N, L), 0.0, 1.0);
+    }
+"""
+SHEEN_ATTRS = dict(role="specular", function="sheen", view_function="sheenView",
+                   view_type="SheenView", view_params=("k",),
+                   needs=frozenset({s.Need.N, s.Need.L, s.Need.V}),
+                   params=(Param("k", "float", 4.0, 0.0, 64.0, "rim exponent"),
+                           Param("strength", "float", 1.0, 0.0, 10.0, "rim strength")))
+
+
+def test_view_function_is_hoisted_out_of_a_light_loop(tmp_path, gl):
+    registry = s.Registry()
+    registry.register(_module(tmp_path, "sheen", SHEEN, **SHEEN_ATTRS))
+    registry.register(s.DEFAULT_REGISTRY.lights["positional"], check_glsl=False)
+    mat = s.material(None, "sheen", registry=registry)
+    unrolled = s.compose(mat, {"positional": 2}, registry=registry)
+    looped = s.compose(mat, {"positional": 2}, registry=registry, light_loops=True)
+    # unrolled: shade() calls the view function, the compiler merges the two lights' calls
+    assert "float S = sheen(N, L, V, sheenView(N, V, uSheenK), uSheenStrength);" in unrolled.fragment
+    # loop: main computes it once, before the loop, and shade() takes it
+    main = looped.fragment[looped.fragment.index("void main()"):]
+    assert main.index("SheenView viewSheen = sheenView(N, V, uSheenK);") < main.index("for (")
+    assert "sheen(N, L, V, viewSheen, uSheenStrength)" in looped.fragment
+    for pair in (unrolled, looped):
+        program = gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+        assert {"uSheenK", "uSheenStrength"} <= set(program)
+        program.release()
+
+
+def test_view_function_needs_n_and_v_and_its_own_params(tmp_path):
+    bad_needs = _module(tmp_path, "sheen", SHEEN, **{**SHEEN_ATTRS,
+                        "needs": frozenset({s.Need.N, s.Need.L})})
+    with pytest.raises(UserError, match="view_function 'sheenView' takes N and V, but needs "
+                                        "lacks V"):
+        s.Registry().register(bad_needs)
+    bad_param = _module(tmp_path, "sheen2", SHEEN.replace("sheen", "sheen2"),
+                        **{**SHEEN_ATTRS, "function": "sheen2", "view_function": "sheen2View",
+                           "view_params": ("q",)})
+    with pytest.raises(UserError, match="view_params names unknown param 'q'"):
+        s.Registry().register(bad_param)
+
+
+def test_view_function_must_be_defined_by_the_snippet(tmp_path):
+    missing = _module(tmp_path, "sheen", SHEEN.replace("SheenView sheenView(", "SheenView other("),
+                      **SHEEN_ATTRS)
+    with pytest.raises(UserError, match="does not define 'SheenView sheenView"):
+        s.Registry().register(missing)
