@@ -104,3 +104,19 @@ def test_generate_writes_the_loop_form(tmp_path):
     assert LOOP.findall(frag) == ["3"]
     manifest = json.loads(next(tmp_path.glob("*-loops.json")).read_text())
     assert manifest["light_loops"] is True and manifest["lights"] == {"positional": 3}
+
+
+def test_view_terms_are_computed_once_before_the_loop():
+    """Mesa moves nothing out of a loop: the BRDFs' light-independent terms are computed
+    in main() before it. Unrolled, shade() calls the view functions itself."""
+    mat = s.material("oren_nayar", "cook_torrance")
+    looped = compose(mat, {"positional": 8}, light_loops=True).fragment
+    main = looped[looped.index("void main()"):]
+    for line in ("OrenNayarView viewOrenNayar = orenNayarView(N, V, uOrenNayarSigma2);",
+                 "CookTorranceView viewCookTorrance = cookTorranceView(N, V, "
+                 "uCookTorranceRoughness);"):
+        assert 0 <= main.index(line) < main.index("for (")
+    assert "shade(L, N, V, Kd, viewOrenNayar, viewCookTorrance)" in main
+    unrolled = compose(mat, {"positional": 8}).fragment
+    assert "viewOrenNayar" not in unrolled
+    assert "orenNayar(N, L, V, orenNayarView(N, V, uOrenNayarSigma2))" in unrolled
