@@ -21,7 +21,7 @@ from . import __version__
 from .errors import UserError, unknown_name
 from .lightset import LightCounts, LightsLike, counts_of
 from .material import Material, MaterialStructure
-from .modules import BrdfModule, LightModule, Need, QuantizerModule, camel
+from .modules import BrdfModule, LightModule, Module, Need, QuantizerModule, camel
 from .registry import DEFAULT_REGISTRY, Registry
 from .targets import DEFAULT_TARGET, PRECISIONS, Target, get_target
 from .templating import read_snippet, render, templates_dir
@@ -82,12 +82,20 @@ class PairSpec:
     precision: str
     #: a ``for`` loop over the lights of a kind (two or more) instead of one block each
     light_loops: bool = False
+    #: "" when every module is a built-in; otherwise a digest of the other modules'
+    #: classes and snippet files, so that two registries' same-named modules (or a
+    #: module re-declared with new GLSL) never share a key, nor a runtime program
+    modules: str = ""
 
     @property
     def key(self) -> str:
         fields = asdict(self)
+        # fields at their defaults are left out: the built-ins' unrolled pairs keep
+        # the keys they had before these fields existed
         if not self.light_loops:
-            del fields["light_loops"]  # unrolled pairs keep the keys they had before loops
+            del fields["light_loops"]
+        if not self.modules:
+            del fields["modules"]
         canonical = json.dumps(fields, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
@@ -221,7 +229,8 @@ def compose(
     structure = material.structure if isinstance(material, Material) else material
     counts = counts_of(lights, registry)
     spec = PairSpec(structure, counts, target, precision,
-                    light_loops and _has_loop(structure, counts, registry))
+                    light_loops and _has_loop(structure, counts, registry),
+                    _modules_digest(structure, counts, registry))
     key = spec.key
     cached = _CACHE.get(key)
     if cached is not None and registry is DEFAULT_REGISTRY:
@@ -608,7 +617,45 @@ def spec_of(material: Material | MaterialStructure, lights: LightsLike,
     structure = material.structure if isinstance(material, Material) else material
     counts = counts_of(lights, registry)
     return PairSpec(structure, counts, target, precision,
-                    light_loops and _has_loop(structure, counts, registry))
+                    light_loops and _has_loop(structure, counts, registry),
+                    _modules_digest(structure, counts, registry))
+
+
+def _modules_digest(structure: MaterialStructure, counts: LightCounts,
+                    registry: Registry) -> str:
+    """PairSpec.modules: "" if the pair uses only built-in modules, else a digest of the
+    other modules' qualified class names and of every snippet file they may read."""
+    if registry is DEFAULT_REGISTRY:
+        return ""
+    used: list[tuple[type[Module], list[Path]]] = []
+    for role, term in (("diffuse", structure.diffuse), ("specular", structure.specular)):
+        if term is not None:
+            mod = registry.brdf(role, term[0])
+            used.append((mod, mod.snippet_paths(term[1])))
+    if structure.quantizer:
+        q = registry.quantizer(structure.quantizer)
+        used.append((q, [q.part_path("diffuse"), q.part_path("specular")]))
+    for kind, _ in counts:
+        mod = registry.light(kind)
+        used.append((mod, mod.snippet_paths(())))
+    h = hashlib.sha256()
+    foreign = False
+    for mod, paths in used:
+        if _is_builtin(mod):
+            continue
+        foreign = True
+        h.update(f"{mod.__module__}.{mod.__qualname__}\n".encode())
+        for path in paths:
+            for p in dict.fromkeys((path, precision_path(path, "mediump"))):
+                if p.is_file():
+                    h.update(p.read_bytes())
+    return h.hexdigest()[:16] if foreign else ""
+
+
+def _is_builtin(mod: type[Module]) -> bool:
+    tables = (DEFAULT_REGISTRY.lights, DEFAULT_REGISTRY.diffuse, DEFAULT_REGISTRY.specular,
+              DEFAULT_REGISTRY.quantizers)
+    return any(table.get(mod.name) is mod for table in tables)
 
 
 def _has_loop(structure: MaterialStructure, counts: LightCounts, registry: Registry) -> bool:

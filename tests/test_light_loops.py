@@ -46,14 +46,23 @@ def test_nothing_to_loop_is_the_unrolled_pair():
         assert a is b and not a.spec.light_loops
 
 
-@pytest.mark.parametrize("target", sorted(s.TARGETS))
-def test_loops_validate_with_glslang(target):
+TARGET_PRECISIONS = [(t, "highp") for t in sorted(s.TARGETS)] + [
+    (t, "mediump") for t in sorted(s.TARGETS) if s.TARGETS[t].es]
+
+
+@pytest.mark.parametrize("target,precision", TARGET_PRECISIONS)
+@pytest.mark.parametrize("diffuse,specular", [("oren_nayar", "phong"),
+                                              ("lambert", "cook_torrance"),
+                                              ("minnaert", "blinn_phong")])
+def test_loops_validate_with_glslang(target, precision, diffuse, specular):
     """GLSL ES 1.00 allows a loop only with constant bounds, and indexes uniform arrays
-    only with its counter (its Appendix A): the loop keeps to both, in every dialect."""
+    only with its counter (its Appendix A): the loop keeps to both, in every dialect and,
+    on the ES targets, with the mediump snippets too."""
     from shadergen.glslang import validate_sources
 
-    pair = compose(s.material("oren_nayar", "phong", toon=True), MANY, target,
+    pair = compose(s.material(diffuse, specular, toon=True), MANY, target, precision,
                    light_loops=True)
+    assert LOOP.search(pair.fragment)
     for result in validate_sources([("p.vert", pair.vertex), ("p.frag", pair.fragment)]):
         assert result.ok, result.messages
 

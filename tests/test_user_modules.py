@@ -192,3 +192,39 @@ def test_view_function_must_be_defined_by_the_snippet(tmp_path):
                       **SHEEN_ATTRS)
     with pytest.raises(UserError, match="does not define 'SheenView sheenView"):
         s.Registry().register(missing)
+
+
+def test_same_named_modules_of_two_registries_get_two_keys(tmp_path, gl):
+    """The structure names a module; the key must also tell two registries' modules of
+    that name apart, or the runtime would draw one with the other's program."""
+    from shadergen.runtime.resources import Resources
+
+    pairs = []
+    for folder, glsl in (("a", WRAP), ("b", WRAP.replace("(1.0 + wrap)", "(2.0 + wrap)")),
+                         ("c", WRAP)):
+        (tmp_path / folder).mkdir()
+        wrap = _module(tmp_path / folder, "wrap", glsl, role="diffuse", function="wrapDiffuse",
+                       needs=frozenset({s.Need.N, s.Need.L}),
+                       params=(Param("wrap", "float", 0.5, 0.0, 1.0, "how far light wraps"),))
+        registry = s.Registry()
+        registry.register(wrap, check_glsl=False)
+        registry.register(s.DEFAULT_REGISTRY.lights["directional"], check_glsl=False)
+        pairs.append(s.compose(s.material("wrap", registry=registry), {"directional": 1},
+                               registry=registry))
+    a, b, c = pairs
+    assert a.fragment != b.fragment and a.key != b.key
+    # the digest is of the class's name and files, not of the object: equal modules agree
+    assert a.key == c.key and a.fragment.replace(a.key, "") == c.fragment.replace(c.key, "")
+    resources = Resources(gl)
+    try:
+        assert resources.program(a) is not resources.program(b)
+        assert resources.compilations == 2
+    finally:
+        resources.release()
+    # the built-ins alone keep their keys, in any registry
+    builtin = s.Registry()
+    builtin.register(s.DEFAULT_REGISTRY.diffuse["lambert"], check_glsl=False)
+    builtin.register(s.DEFAULT_REGISTRY.lights["directional"], check_glsl=False)
+    assert (s.compose(s.material("lambert", registry=builtin), {"directional": 1},
+                      registry=builtin).key
+            == s.compose(s.material("lambert"), {"directional": 1}).key)
