@@ -3,12 +3,12 @@
 // course's Lambert carries no 1/pi, so this term is scaled to match it.
 // mediump form: S and its factors can overflow fp16 (cook_torrance.glsl is the highp form).
 
-// What does not depend on the light: computed once per fragment in main()
+// What does not depend on the light: main() computes it once before a light loop
 struct CookTorranceView
 {
     float alpha; // GGX alpha = roughness^2, floored
     float NoV; // N.V clamped to [0, 1]
-    float smithV; // the view's square root in Smith's lambdaL: sqrt(NoV^2 (1 - a^2) + a^2)
+    float smithV; // the view's square root in Smith's lambdaV: sqrt(NoV^2 (1 - a^2) + a^2)
 };
 
 CookTorranceView cookTorranceView(vec3 N, vec3 V, float roughness)

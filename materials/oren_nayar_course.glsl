@@ -1,6 +1,6 @@
 // Oren-Nayar diffuse as the course writes it: acos, a TBN projection, sin and tan.
 
-// What does not depend on the light: computed once per fragment in main()
+// What does not depend on the light: main() computes it once before a light loop
 struct OrenNayarView
 {
     float a; // 1 - 0.5 sigma2 / (sigma2 + 0.57)

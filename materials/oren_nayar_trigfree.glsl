@@ -3,7 +3,7 @@
 // max(0, L*V - NL*NV) / max(NL, NV) (pbrt, Cycles). D = NL*(a + b*gamma*c) is
 // then written a*NL + b*s*NL/max(NL, NV), whose ratio stays in [0, 1].
 
-// What does not depend on the light: computed once per fragment in main()
+// What does not depend on the light: main() computes it once before a light loop
 struct OrenNayarView
 {
     float a; // 1 - 0.5 sigma2 / (sigma2 + 0.57)
