@@ -37,6 +37,32 @@ def add_view_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--gamma", action="store_true",
                    help="sRGB-encode the linear output (gamma-correct); default: linear "
                    "values clamped to [0, 1], as the course's gl_FragColor")
+    p.add_argument("--pipeline", choices=("forward", "deferred"), default="forward",
+                   help="forward: one program per material draws each object lit; "
+                   "deferred: a G-buffer, then the lights added from it (one sample per "
+                   "pixel: --samples does not smooth its edges). Default: forward")
+    p.add_argument("--gbuffer", choices=("precise", "compact"), default="precise",
+                   help="the deferred G-buffer: precise (32-bit float channels) or compact "
+                   "(16-bit channels, the position rebuilt from depth). Default: precise")
+
+
+def check_deferred_frame(description: scene_file.SceneDescription, size: tuple[int, int],
+                         gbuffer: str) -> None:
+    """The G-buffer this scene's materials need and the float light target within the
+    frame memory allowed, before anything is allocated."""
+    from ..deferred import compose_deferred
+    from ..runtime.assemble import runtime_target
+    from ._common import MAX_FRAMEBUFFER_BYTES
+
+    structures = [obj.material.structure for obj in description.objects]
+    layout = compose_deferred(structures, description.lights,
+                              runtime_target(description.target), gbuffer).layout
+    per_pixel = layout.bytes_per_pixel + (16 if gbuffer == "precise" else 8)
+    need = size[0] * size[1] * per_pixel
+    if need > MAX_FRAMEBUFFER_BYTES:
+        raise UserError(f"--size {size[0]}x{size[1]} --pipeline deferred: the G-buffer and "
+                        f"light target would take {need / 2**30:.1f} GiB of memory, more "
+                        f"than the {MAX_FRAMEBUFFER_BYTES >> 30} GiB allowed; lower --size")
 
 
 #: ``WxH`` (the shared validator of commands/_common.py)
@@ -72,6 +98,8 @@ def run(args: argparse.Namespace) -> int:
     if not description.objects:
         raise UserError(f"{show_path(args.scene)}: no [[objects]]: nothing to render")
     size = check_view_args(args, default_size)
+    if args.pipeline == "deferred":
+        check_deferred_frame(description, size, args.gbuffer)
     out = Path(args.output) if args.output else Path(f"{description.name}.png")
     check_output_file(out, "-o" if args.output else "the output (NAME.png from the scene)",
                       (".png",), "a PNG file")
@@ -86,7 +114,9 @@ def run(args: argparse.Namespace) -> int:
     textures = check_scene_files(description)
     ctx = shared_headless()
     check_gl_limits(ctx, size, args.samples, textures)
-    scene = build_scene(ctx, description)
+    scene = build_scene(ctx, description, pipeline=args.pipeline, gbuffer=args.gbuffer)
+    if args.pipeline == "deferred":
+        print(scene.deferred.programs.layout.summary())
     try:
         linear = render_linear(scene, size, args.samples)
     except moderngl.Error as exc:  # the driver refused what its limits allow (memory)

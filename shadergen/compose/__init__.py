@@ -146,6 +146,8 @@ def _compose(p: Plan, registry: Registry) -> ShaderPair:
         "needs_normal": Need.N in p.needs,
         "needs_view": Need.V in p.needs,
         "needs_tangent": Need.TANGENT in p.needs,
+        "ka": "uKa",
+        "inputs": (),  # main reads its inputs from the varyings and uniforms
     })
     options = {role: dict(mod.resolve_options(None))
                for role, mod in (("diffuse", p.diffuse), ("specular", p.specular)) if mod}

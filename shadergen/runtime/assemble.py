@@ -19,12 +19,14 @@ def runtime_target(target: str) -> str:
     return DEFAULT_TARGET if get_target(target).es else target
 
 
-def build_scene(ctx: moderngl.Context, description: SceneDescription) -> Scene:
+def build_scene(ctx: moderngl.Context, description: SceneDescription, *,
+                pipeline: str = "forward", gbuffer: str = "precise") -> Scene:
     """Meshes are made once per name: objects naming the same mesh share it (and its
     buffers), each with its own material and vertex arrays."""
     scene = Scene(ctx, description.lights, description.camera,
                   target=runtime_target(description.target),
-                  background=description.background, folder=description.folder)
+                  background=description.background, folder=description.folder,
+                  pipeline=pipeline, gbuffer=gbuffer)
     meshes: dict[str, Mesh] = {}
     for obj in description.objects:
         mesh = meshes.get(obj.mesh)

@@ -17,7 +17,9 @@ from ..lightset import LightSet
 from ..material import Material
 from ..scene_file import Camera
 from ..targets import DEFAULT_TARGET
+from ..deferred import check_format, check_pipeline
 from .binding import MaterialBinding
+from .deferred import DeferredRenderer
 from .mesh import Mesh
 from .resources import Resources
 from .transforms import look_at, perspective
@@ -55,7 +57,8 @@ class Scene:
     def __init__(self, ctx: moderngl.Context, lights: LightSet, camera: Camera | None = None, *,
                  target: str = DEFAULT_TARGET, background: tuple[float, float, float] =
                  (0.0, 0.0, 0.0), resources: Resources | None = None,
-                 folder: Path | None = None, light_loops: bool = False) -> None:
+                 folder: Path | None = None, light_loops: bool = False,
+                 pipeline: str = "forward", gbuffer: str = "precise") -> None:
         self.ctx = ctx
         self.lights = lights
         self.camera = camera or Camera()
@@ -66,6 +69,10 @@ class Scene:
         self.resources = resources or Resources(ctx)
         self.folder = folder
         self.objects: list[SceneObject] = []
+        #: "forward" (one pair per object) or "deferred" (a G-buffer, then the lights);
+        #: ``gbuffer``: the deferred G-buffer's format, "precise" or "compact"
+        self.pipeline = check_pipeline(pipeline)
+        self.deferred = DeferredRenderer(self, check_format(gbuffer))
 
     @property
     def compilations(self) -> int:
@@ -83,6 +90,9 @@ class Scene:
 
     def draw(self, aspect: float, clear: bool = True) -> None:
         """One frame: clear, then every object with this frame's matrices and lights."""
+        if self.pipeline == "deferred":
+            self.deferred.draw(aspect, clear)
+            return
         if clear:
             self.ctx.clear(*self.background, 1.0, depth=1.0)
         self.ctx.enable(moderngl.DEPTH_TEST)
@@ -98,4 +108,5 @@ class Scene:
         and its programs and textures (the numpy data stays)."""
         for mesh in {id(obj.mesh): obj.mesh for obj in self.objects}.values():
             mesh.release()
+        self.deferred.release()
         self.resources.release()

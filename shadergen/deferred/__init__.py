@@ -1,0 +1,122 @@
+"""Deferred shading composed from the same modules as forward pairs.
+
+A scene's materials draw their values into a G-buffer (``layout``: only what their
+lighting reads), then lighting programs add each light's contribution, read from
+it, into a float target. Lights without a range (ambient, directional, and point
+and spot lights of the course's unbounded form) are one full-screen pass; a light
+with a range is drawn over its screen-space bounds only (a scissor). Each lighting
+program is the forward fragment of one material under its lights, rebound to the
+G-buffer (``programs``): the modules' GLSL is never written twice.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from dataclasses import dataclass
+from typing import Any
+
+from .. import __version__
+from ..compose.pair import _entry
+from ..errors import unknown_name
+from ..lightset import Light, LightCounts, LightSet
+from ..material import MaterialStructure
+from ..registry import DEFAULT_REGISTRY, Registry
+from .layout import FORMATS, Layout, check_format
+from .programs import (DeferredProgram, check_target, geometry_program, layout_for,
+                       lighting_program)
+
+__all__ = ["FORMATS", "PIPELINES", "DeferredProgram", "DeferredSet", "Layout", "check_format",
+           "check_pipeline", "compose_deferred",
+           "light_range", "split_lights"]
+
+
+PIPELINES = ("forward", "deferred")
+
+
+def check_pipeline(name: str) -> str:
+    if name not in PIPELINES:
+        raise unknown_name("pipeline", name, PIPELINES)
+    return name
+
+
+def light_range(light: Light) -> float | None:
+    """A bounded light's range (the distance past which it brings nothing), else None."""
+    name = light.module.range_param
+    return float(light.params[name]) if name else None  # type: ignore[arg-type]
+
+
+def split_lights(lights: LightSet) -> tuple[LightSet | None, tuple[Light, ...]]:
+    """The lights of the full-screen pass (as one set) and the bounded ones."""
+    screen = tuple(item for item in lights.lights if light_range(item) is None)
+    bounded = tuple(item for item in lights.lights if light_range(item) is not None)
+    return (LightSet(screen, lights.registry) if screen else None), bounded
+
+
+@dataclass(frozen=True)
+class DeferredSet:
+    """Every program a scene's deferred frame runs, and the G-buffer they share."""
+
+    layout: Layout
+    structures: tuple[MaterialStructure, ...]
+    geometry: tuple[DeferredProgram, ...]  # by material id
+    #: the full-screen pass of each material (None: it takes nothing from those lights)
+    screen: tuple[DeferredProgram | None, ...]
+    #: per bounded light kind, each material's program for one light of that kind
+    volumes: dict[str, tuple[DeferredProgram | None, ...]]
+
+    def material_id(self, structure: MaterialStructure) -> int:
+        return self.structures.index(structure)
+
+    @property
+    def programs(self) -> list[DeferredProgram]:
+        out = list(self.geometry) + [p for p in self.screen if p is not None]
+        for per in self.volumes.values():
+            out += [p for p in per if p is not None]
+        return out
+
+    def manifest(self, program: DeferredProgram) -> dict[str, Any]:
+        """What another program needs to run ``program`` (docs/manifest.md's shape)."""
+        return {
+            "manifest_version": 2,
+            "shadergen": __version__,
+            "pipeline": "deferred",
+            "name": program.name,
+            "key": program.key,
+            "title": program.title,
+            "role": program.role,
+            "material_id": program.material,
+            "lights": {kind: n for kind, n in program.lights},
+            "gbuffer": self.layout.describe(),
+            "attributes": [_entry(v) for v in program.attributes],
+            "varyings": [_entry(v) for v in program.varyings],
+            "uniforms": [_entry(v) for v in program.uniforms],
+            "outputs": [{"name": v.name, "type": v.glsl_type, "location": v.location,
+                         "meaning": v.meaning} for v in program.outputs],
+            "blending": ("none (depth test LESS)" if program.role == "geometry" else
+                         "additive (ONE, ONE) into an RGBA float target"),
+        }
+
+
+def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
+                     target: str = "glsl330", gbuffer: str = "precise",
+                     registry: Registry = DEFAULT_REGISTRY,
+                     light_loops: bool = False) -> DeferredSet:
+    """The G-buffer layout and programs for ``structures`` (distinct, in the order
+    their material ids take) under ``lights``."""
+    check_format(gbuffer)
+    check_target(target)
+    unique = tuple(dict.fromkeys(structures))
+    counts: LightCounts = lights.counts
+    layout = layout_for(list(unique), counts, target, gbuffer, registry)
+    geometry = tuple(geometry_program(m, i, counts, target, layout, registry)
+                     for i, m in enumerate(unique))
+    screen_set, bounded = split_lights(lights)
+    screen = tuple(lighting_program(m, i, screen_set.counts, target, layout, registry,
+                                    light_loops, "screen") if screen_set else None
+                   for i, m in enumerate(unique))
+    volumes = {}
+    for kind in dict.fromkeys(item.kind for item in bounded):
+        volumes[kind] = tuple(lighting_program(m, i, ((kind, 1),), target, layout,
+                                               registry, False, "volume")
+                              for i, m in enumerate(unique))
+    return DeferredSet(layout, unique, geometry, screen, volumes)

@@ -1,0 +1,266 @@
+"""Drawing a scene by deferred shading (shadergen/deferred): G-buffer, then lights.
+
+Per frame: every object writes its material's values into the G-buffer (one
+geometry program per material structure); the lights are then added into a float
+target, ONE + ONE: the full-screen pass once per material, each bounded light over
+the screen rectangle its sphere of influence covers (a scissor). The target is
+finally copied into whatever framebuffer was bound, through a full-screen pass, so
+that a multisampled target works too.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+from typing import TYPE_CHECKING, Any
+
+import moderngl
+import numpy as np
+
+from ..deferred import DeferredProgram, DeferredSet, compose_deferred, light_range, split_lights
+from ..lightset import LightSet
+from ..templating import render
+from .binding import TEXTURE_UNIT, _write, _write_uniforms
+from .transforms import gl_bytes, normal_matrix
+
+if TYPE_CHECKING:
+    from .scene import Scene
+
+_COPY = """{version}
+// shadergen - the lit image into the bound framebuffer
+uniform sampler2D uImage; // the lighting passes' sum (linear RGB)
+uniform sampler2D uDepth; // the G-buffer's depth: 1 where no surface was drawn
+out vec4 fragColor; // linear RGB, not clamped
+
+void main()
+{{
+    ivec2 texel = ivec2(gl_FragCoord.xy);
+    // no surface: the framebuffer keeps its background
+    if (texelFetch(uDepth, texel, 0).r == 1.0) discard;
+    fragColor = vec4(texelFetch(uImage, texel, 0).rgb, 1.0);
+}}
+"""
+
+
+def screen_bounds(center: np.ndarray, radius: float, mat_p: np.ndarray, near: float,
+                  far: float, size: tuple[int, int]) -> tuple[int, int, int, int] | None:
+    """The pixel rectangle (x, y, w, h) that a camera-space sphere covers, None when it
+    is off screen. The sphere's box is projected; a box that reaches the near plane
+    covers the whole screen (conservative: no pixel it lights is left out)."""
+    w, h = size
+    z = float(center[2])
+    if z - radius > -near or z + radius < -far:  # behind the near plane, past the far one
+        return None
+    if z + radius > -near:
+        return (0, 0, w, h)
+    corners = np.array([[center[0] + sx * radius, center[1] + sy * radius,
+                         z + sz * radius, 1.0]
+                        for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
+    clip = corners @ np.asarray(mat_p, dtype=np.float64).T
+    ndc = clip[:, :2] / clip[:, 3:4]
+    lo = np.clip(ndc.min(axis=0), -1.0, 1.0)
+    hi = np.clip(ndc.max(axis=0), -1.0, 1.0)
+    x0, y0 = int(np.floor((lo[0] + 1) * 0.5 * w)), int(np.floor((lo[1] + 1) * 0.5 * h))
+    x1, y1 = int(np.ceil((hi[0] + 1) * 0.5 * w)), int(np.ceil((hi[1] + 1) * 0.5 * h))
+    if x1 <= x0 or y1 <= y0:
+        return None
+    return (x0, y0, x1 - x0, y1 - y0)
+
+
+class DeferredRenderer:
+    """The deferred frame of ``scene``; its G-buffer follows the viewport's size."""
+
+    def __init__(self, scene: Scene, gbuffer: str = "precise") -> None:
+        self.scene = scene
+        self.gbuffer = gbuffer
+        self._set: DeferredSet | None = None
+        self._set_key: Any = None
+        self._programs: dict[str, moderngl.Program] = {}
+        self._targets: dict[str, Any] = {}
+        self._size: tuple[int, int] | None = None
+        self._vaos: dict[int, moderngl.VertexArray] = {}  # the full-screen passes' (no buffers)
+        self.volume_pixels = 0  # pixels the bounded lights' rectangles covered, last frame
+
+    # -- programs ------------------------------------------------------------------------
+
+    @property
+    def programs(self) -> DeferredSet:
+        scene = self.scene
+        structures = [obj.material.structure for obj in scene.objects]
+        key = (tuple(dict.fromkeys(structures)), scene.lights.counts, scene.target,
+               self.gbuffer, scene.light_loops)
+        if self._set is None or key != self._set_key:
+            registry = scene.objects[0].material.registry if scene.objects else \
+                scene.lights.registry
+            self._set = compose_deferred(structures, scene.lights, scene.target,
+                                         self.gbuffer, registry, scene.light_loops)
+            self._set_key = key
+        return self._set
+
+    def program(self, p: DeferredProgram) -> moderngl.Program:
+        prog = self._programs.get(p.key)
+        if prog is None:
+            prog = self.scene.ctx.program(vertex_shader=p.vertex, fragment_shader=p.fragment)
+            self.scene.resources.compilations += 1
+            self._programs[p.key] = prog
+        return prog
+
+    def _copy_program(self) -> moderngl.Program:
+        prog = self._programs.get("copy")
+        if prog is None:
+            vertex = render("screen_vertex.glsl.j2", {
+                "version_line": "#version 330 core", "es": False, "generator": "shadergen",
+                "title": "copy of the lit image", "key": "-"})
+            prog = self.scene.ctx.program(vertex_shader=vertex,
+                                          fragment_shader=_COPY.format(version="#version 330 core"))
+            self._programs["copy"] = prog
+        return prog
+
+    # -- the G-buffer --------------------------------------------------------------------
+
+    def _ensure_targets(self, size: tuple[int, int]) -> None:
+        if self._size == size and self._targets.get("layout") is self.programs.layout:
+            return
+        self._release_targets()
+        ctx, layout = self.scene.ctx, self.programs.layout
+        colour = [ctx.texture(size, a.components, dtype=a.dtype) for a in layout.attachments]
+        depth = ctx.depth_texture(size)
+        depth.compare_func = ""  # read as a value, not compared
+        for t in colour + [depth]:
+            t.filter = (moderngl.NEAREST, moderngl.NEAREST)
+        light = ctx.texture(size, 4, dtype="f4" if layout.format == "precise" else "f2")
+        self._targets = {"layout": layout, "colour": colour, "depth": depth, "light": light,
+                         "gbuffer": ctx.framebuffer(colour, depth),
+                         "lit": ctx.framebuffer([light])}
+        self._size = size
+
+    def _release_targets(self) -> None:
+        for name in ("gbuffer", "lit"):
+            if name in self._targets:
+                self._targets[name].release()
+        for t in self._targets.get("colour", []):
+            t.release()
+        for name in ("depth", "light"):
+            if name in self._targets:
+                self._targets[name].release()
+        self._targets = {}
+        self._size = None
+
+    @property
+    def textures(self) -> dict[str, Any]:
+        """The G-buffer's textures of the last frame (tests read them back)."""
+        return self._targets
+
+    # -- a frame -------------------------------------------------------------------------
+
+    def draw(self, aspect: float, clear: bool = True) -> None:
+        from .scene import projection_matrix, view_matrix
+
+        scene, ctx = self.scene, self.scene.ctx
+        bound = ctx.fbo
+        viewport = ctx.viewport
+        size = (int(viewport[2]), int(viewport[3]))
+        programs = self.programs
+        self._ensure_targets(size)
+        mat_v = view_matrix(scene.camera)
+        mat_p = projection_matrix(scene.camera, aspect)
+        # geometry: every object's values into the G-buffer
+        gbuffer = self._targets["gbuffer"]
+        gbuffer.use()
+        gbuffer.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        ctx.enable(moderngl.DEPTH_TEST)
+        ctx.disable(moderngl.BLEND)
+        for obj in scene.objects:
+            geo = programs.geometry[programs.material_id(obj.material.structure)]
+            prog = self.program(geo)
+            mat_vm = mat_v @ obj.matM
+            _write(prog, "uMatP", gl_bytes(mat_p))
+            _write(prog, "uMatVM", gl_bytes(mat_vm))
+            if "uMatN" in prog:
+                _write(prog, "uMatN", gl_bytes(normal_matrix(mat_vm)))
+            _write_uniforms(prog, obj.material.uniform_values())
+            if "uKdMap" in prog:
+                _write(prog, "uKdMap", np.int32(TEXTURE_UNIT).tobytes())
+                self._texture(obj.material.texture).use(TEXTURE_UNIT)
+            obj.mesh.vertex_array(prog).render(moderngl.TRIANGLES)
+        # lighting: each pass adds into the float target
+        lit = self._targets["lit"]
+        lit.use()
+        lit.clear(0.0, 0.0, 0.0, 1.0)
+        ctx.disable(moderngl.DEPTH_TEST)
+        ctx.enable(moderngl.BLEND)
+        ctx.blend_func = moderngl.ONE, moderngl.ONE
+        for i, t in enumerate(self._targets["colour"]):
+            t.use(i)
+        depth_unit = len(self._targets["colour"])
+        self._targets["depth"].use(depth_unit)
+        common = {"uInvMatP": np.linalg.inv(mat_p).T.astype(np.float32),
+                  "uViewportSize": (float(size[0]), float(size[1]))}
+        screen, bounded = split_lights(scene.lights)
+        if screen is not None:
+            values = screen.uniform_values(mat_v)
+            for p in programs.screen:
+                if p is not None:
+                    self._light_pass(p, values, common, depth_unit)
+        self.volume_pixels = 0
+        camera = scene.camera
+        for item in bounded:
+            one = LightSet((item,), scene.lights.registry)
+            values = one.uniform_values(mat_v)
+            position = mat_v @ np.array([*item.params["position"], 1.0])  # type: ignore[misc]
+            rect = screen_bounds(position[:3], light_range(item) or 0.0, mat_p, camera.near,
+                                 camera.far, size)
+            if rect is None:
+                continue
+            self.volume_pixels += rect[2] * rect[3]
+            ctx.scissor = rect
+            for p in programs.volumes[item.kind]:
+                if p is not None:
+                    self._light_pass(p, values, common, depth_unit)
+            ctx.scissor = None
+        ctx.disable(moderngl.BLEND)
+        # the sum into the framebuffer that was bound
+        bound.use()
+        ctx.viewport = viewport
+        if clear:
+            ctx.clear(*scene.background, 1.0, depth=1.0)
+        copy = self._copy_program()
+        self._targets["light"].use(0)
+        self._targets["depth"].use(1)
+        _write(copy, "uImage", np.int32(0).tobytes())
+        _write(copy, "uDepth", np.int32(1).tobytes())
+        self._vertex_array(copy).render(moderngl.TRIANGLES, vertices=3)
+
+    def _light_pass(self, p: DeferredProgram, values: dict[str, Any],
+                    common: dict[str, Any], depth_unit: int) -> None:
+        prog = self.program(p)
+        for i in range(len(self._targets["colour"])):
+            if f"uGBuffer{i}" in prog:
+                _write(prog, f"uGBuffer{i}", np.int32(i).tobytes())
+        if "uGDepth" in prog:
+            _write(prog, "uGDepth", np.int32(depth_unit).tobytes())
+        _write_uniforms(prog, common)
+        _write_uniforms(prog, values)
+        self._vertex_array(prog).render(moderngl.TRIANGLES, vertices=3)
+
+    def _vertex_array(self, prog: moderngl.Program) -> moderngl.VertexArray:
+        vao = self._vaos.get(id(prog))
+        if vao is None:
+            vao = self._vaos[id(prog)] = self.scene.ctx.vertex_array(prog, [])
+        return vao
+
+    def _texture(self, path: str | None) -> moderngl.Texture:
+        if path is None:
+            raise ValueError("the material reads Kd from a texture but names no image")
+        p = Path(path)
+        if not p.is_absolute() and self.scene.folder is not None:
+            p = self.scene.folder / p
+        return self.scene.resources.texture(p)
+
+    def release(self) -> None:
+        for vao in self._vaos.values():
+            vao.release()
+        self._vaos.clear()
+        self._release_targets()
+        for prog in self._programs.values():
+            prog.release()
+        self._programs.clear()
