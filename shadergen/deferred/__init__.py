@@ -41,7 +41,7 @@ def check_pipeline(name: str) -> str:
 
 def light_range(light: Light) -> float | None:
     """A bounded light's range (the distance past which it brings nothing), else None."""
-    name = light.module.range_param
+    name = getattr(light.module, "range_param", "")  # "" or absent: it reaches everywhere
     return float(light.params[name]) if name else None  # type: ignore[arg-type]
 
 
