@@ -24,7 +24,7 @@ class Positional(LightModule):
     title = "Positional (omni)"
     summary = "point light (w = 1): radiance = colour / d^2, guarded at d -> 0"
     to_light = Call("positionalL", "P", "position")
-    radiance = Call("positionalRadiance", "P", "L", "position", "color")
+    radiance = Call("positionalRadiance", "P", "position", "color")
     params = (
         Param("position", "vec3", (0.0, 2.0, 2.0), -INF, INF, "light position", kind="point"),
         Param("color", "vec3", (1.0, 1.0, 1.0), 0.0, INF,
@@ -66,8 +66,10 @@ def point_light_error(params: Mapping[str, Value], P: np.ndarray, radiance: np.n
 
     u = p.u
     # point lights: toLight = position - P rounds by u (|position| + |P|), relative to
-    # d that is the subtraction's condition number; d = m |toLight / m| (a division
-    # 5u, dot 2u, sqrt 5u: 12u); 1 / max(d, 1 cm) 5u; (colour inv) inv 2u:
-    # 2 (12u + 5u + cond u) + 2u relative on colour / d^2
+    # d that is the subtraction's condition number. The mediump form (positional_mediump
+    # .glsl) has the most roundings: d = L.toLight with L = toLight |toLight|^-1 (dot 2u,
+    # inversesqrt 5u, dot 5u: 12u); 1 / max(d, 1 cm) 5u; (colour inv) inv 2u:
+    # 2 (12u + 5u + cond u) + 2u relative on colour / d^2. The highp form, colour /
+    # max(toLight.toLight, 1 cm^2), rounds less (dot 3u, division 2.5u: 2 cond u + 6u).
     rel = 36.0 * u + 2.0 * u * subtraction_condition(params, P)
     return np.abs(radiance) * rel[:, None]

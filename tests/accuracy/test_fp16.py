@@ -68,7 +68,7 @@ def test_safe_normalize_fp16_holds_any_length_fp16_can():
 
 
 def radiance_fp16(d: np.ndarray, color: float) -> np.ndarray:
-    """lights/positional.glsl's falloff in float16: min((c inv) inv, MAX_VALUE)."""
+    """lights/positional_mediump.glsl's falloff in float16: min((c inv) inv, MAX_VALUE)."""
     inv = (h(1) / np.maximum(d.astype(h), g("MIN_DISTANCE"))).astype(h)
     with np.errstate(over="ignore"):
         r = ((h(color) * inv).astype(h) * inv).astype(h)
@@ -290,8 +290,8 @@ EMULATED = {
     "templates/library/safe_normalize_mediump.glsl": (
         "vec3 u = v / max(max(max(a.x, a.y), a.z), MIN_MAGNITUDE);",
         "return u * inversesqrt(max(dot(u, u), 1.0));"),
-    "lights/positional.glsl": (
-        "float inv = 1.0 / max(dot(L, position - P), MIN_DISTANCE);",
+    "lights/positional_mediump.glsl": (
+        "float inv = 1.0 / max(dot(safeNormalize(toLight), toLight), MIN_DISTANCE);",
         "return min(color * inv * inv, MAX_VALUE);"),
     "materials/phong.glsl": ("clamp(ns, MIN_EXPONENT, MAX_EXPONENT)",),
     "materials/blinn_phong.glsl": ("clamp(ns, MIN_EXPONENT, MAX_EXPONENT)",),
