@@ -3,10 +3,12 @@
 from __future__ import annotations
 
 from .ambient import Ambient
+from .bounded import PositionalWindowed, SpotWindowed
 from .directional import Directional
 from .positional import Positional
 from .spot import Spot
 
-BUILTIN_LIGHTS = (Ambient, Directional, Positional, Spot)
+BUILTIN_LIGHTS = (Ambient, Directional, Positional, Spot, PositionalWindowed, SpotWindowed)
 
-__all__ = ["Ambient", "Directional", "Positional", "Spot", "BUILTIN_LIGHTS"]
+__all__ = ["Ambient", "Directional", "Positional", "PositionalWindowed", "Spot",
+           "SpotWindowed", "BUILTIN_LIGHTS"]

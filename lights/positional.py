@@ -25,6 +25,7 @@ class Positional(LightModule):
     summary = "point light (w = 1): radiance = colour / d^2, guarded at d -> 0"
     to_light = Call("positionalL", "P", "position")
     radiance = Call("positionalRadiance", "P", "position", "color")
+    bounded_kind = "positional_windowed"
     params = (
         Param("position", "vec3", (0.0, 2.0, 2.0), -INF, INF, "light position", kind="point"),
         Param("color", "vec3", (1.0, 1.0, 1.0), 0.0, INF,

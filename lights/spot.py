@@ -51,6 +51,7 @@ class Spot(LightModule):
     to_light = Call("spotL", "P", "position")
     radiance = Call("spotRadiance", "P", "L", "position", "direction", "cone_scale",
                     "cone_offset", "color")
+    bounded_kind = "spot_windowed"
     params = (
         Param("position", "vec3", (0.0, 3.0, 0.0), -INF, INF, "light position", kind="point"),
         Param("direction", "vec3", (0.0, -1.0, 0.0), -INF, INF, "direction the spot points to",

@@ -75,6 +75,7 @@ HELPERS: dict[str, str] = {
     "safeNormalize": "safe_normalize",
     "unitVector": "unit_vector",
     "saturate": "saturate",
+    "rangeWindow": "range_window",
 }
 
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)

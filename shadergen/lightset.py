@@ -40,10 +40,17 @@ class Light:
 
 
 def light(kind: str, *, registry: Registry = DEFAULT_REGISTRY, **params: object) -> Light:
-    """A checked light: ``light("spot", angle_min=15, angle_max=25)``."""
+    """A checked light: ``light("spot", angle_min=15, angle_max=25)``. A ``range``
+    given to a kind that has a bounded form (positional, spot) makes a light of that
+    form: ``light("positional", range=4)`` is a ``positional_windowed`` light."""
     api_checks.check_name_argument(kind, "light(kind)", allow_none=False)
     api_checks.check_registry_argument(registry)
-    return _checked(registry.light(kind), params)
+    module = registry.light(kind)
+    bounded = module.bounded_kind
+    if bounded and bounded in registry.lights and registry.light(bounded).range_param in params \
+            and registry.light(bounded).range_param not in module.params_by_name():
+        module = registry.light(bounded)  # light("positional", range=4): the bounded kind
+    return _checked(module, params)
 
 
 def _checked(module: type[LightModule], params: Mapping[str, object]) -> Light:

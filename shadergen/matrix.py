@@ -44,12 +44,24 @@ def term_choices(table: dict, with_variants: bool = True) -> list[TermChoice]:
 
 def light_subsets(registry: Registry, counts: Sequence[int] = (1, 3)
                   ) -> list[tuple[tuple[str, int], ...]]:
-    kinds = list(registry.lights)
+    """Every subset of the light kinds, each kind ``n`` times for each ``n`` of
+    ``counts``. A bounded kind (positional_windowed) differs from its unbounded kind
+    only in its radiance call: it is not a kind of its own here, but each subset
+    that has a kind with a bounded form comes again, at the last count only, with
+    every such kind bounded."""
+    bounded = {m.bounded_kind: m.name for m in registry.lights.values()
+               if m.bounded_kind in registry.lights}
+    kinds = [k for k in registry.lights if k not in bounded]
     out = []
     for r in range(1, len(kinds) + 1):
         for subset in itertools.combinations(kinds, r):
+            swapped = tuple(registry.light(k).bounded_kind if registry.light(k).bounded_kind
+                            in bounded else k for k in subset)
             for n in counts:
                 out.append(tuple((k, n) for k in subset))
+                if swapped != subset and n == counts[-1]:
+                    order = sorted(swapped, key=registry.light_order)
+                    out.append(tuple((k, n) for k in order))
     return out
 
 

@@ -240,6 +240,10 @@ class LightModule(Module):
     ambient: ClassVar[bool] = False
     to_light: ClassVar[Call | str | None] = None
     radiance: ClassVar[Call | str]
+    #: the parameter past which the light brings nothing ("": it reaches everywhere)
+    range_param: ClassVar[str] = ""
+    #: the kind ``light(name, range=...)`` makes: this light with a range ("": none)
+    bounded_kind: ClassVar[str] = ""
 
     @classmethod
     def calls(cls) -> tuple[Call | str, ...]:

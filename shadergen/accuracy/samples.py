@@ -21,7 +21,11 @@ from .inputs import Group, f32
 
 SEED = 20240613
 #: the light kinds whose geometry the samples know how to place
-LIGHT_KINDS = ("ambient", "directional", "positional", "spot")
+LIGHT_KINDS = ("ambient", "directional", "positional", "spot", "positional_windowed",
+               "spot_windowed")
+#: the bounded kinds' range: the samples lie 0.5 to 10 from the light, so they fall
+#: before, across and past it
+SAMPLE_RANGE = 6.0
 #: cosine floor of a well-conditioned light or view direction
 MIN_COSINE = 0.1
 
@@ -93,15 +97,17 @@ def _light_geometry(rng: np.random.Generator, kind: str, n: int, registry: Regis
         return lt, P, np.broadcast_to(unit(d), (n, 3))
     centre = P.mean(axis=0)
     position = f32(centre + unit(rng.normal(size=3)) * 2.0)
-    if kind == "positional":
-        lt = light("positional", registry=registry, position=tuple(position),
-                   color=(4.0, 4.0, 4.0))
+    module = registry.light(kind)
+    reach = {module.range_param: SAMPLE_RANGE} if module.range_param else {}
+    if "direction" not in module.params_by_name():  # positional, bounded or not
+        lt = light(kind, registry=registry, position=tuple(position),
+                   color=(4.0, 4.0, 4.0), **reach)
     else:
         # aim at the centre: samples fall inside, across and outside the cone
         direction = f32(unit(centre - position))
-        lt = light("spot", registry=registry, position=tuple(position),
+        lt = light(kind, registry=registry, position=tuple(position),
                    direction=tuple(direction), angle_min=25.0, angle_max=45.0,
-                   color=(4.0, 4.0, 4.0))
+                   color=(4.0, 4.0, 4.0), **reach)
         # spread the samples around the cone's axis, 0.5 to 10 units away
         to_p = around(rng, direction, n, low=float(np.cos(np.radians(60.0))))
         P = f32(position + to_p * rng.uniform(0.5, 10.0, (n, 1)))

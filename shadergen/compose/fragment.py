@@ -123,7 +123,10 @@ def _snippets(p: Plan) -> list[Snippet]:
     out: list[Snippet] = []
 
     def add(title: str, paths: list[Path]) -> None:
-        out.extend(Snippet(title, origin(path), read_snippet(path)) for path in paths)
+        # a file two light kinds share (a bounded kind reads its unbounded kind's) once
+        seen = {s.origin for s in out}
+        out.extend(Snippet(title, origin(path), read_snippet(path)) for path in paths
+                   if origin(path) not in seen)
 
     for mod, _ in p.lights:
         add(f"{mod.title} light", mod.snippet_paths((), precision))
