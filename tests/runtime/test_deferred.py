@@ -1,0 +1,207 @@
+"""Deferred shading against forward, pixel by pixel, on every example and the showcase.
+
+The bound is the G-buffer format's: shadergen/deferred/accuracy.py derives what
+storing P, N, the colours and the parameters (32-bit channels; or half floats, a
+16-bit unorm normal and a position rebuilt from 24-bit depth) can do to the colour,
+through the float64 reference, and adds it to the forward tolerance of the
+accuracy harness. Deferred must stay within forward's tolerance plus its own of
+forward at every interior pixel, and within its own of the reference wherever
+forward is within its own (the harness's reference has known departures, e.g.
+Minnaert at m = 0, where neither pipeline is compared with it).
+"""
+
+from __future__ import annotations
+
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+import shadergen as s
+from shadergen import scene_file
+from shadergen.deferred import compose_deferred
+from shadergen.runtime.assemble import build_scene
+from shadergen.runtime.deferred_check import compare
+from shadergen.runtime.render import render_linear
+
+ROOT = Path(__file__).resolve().parents[2]
+EXAMPLES = sorted(p.name for p in (ROOT / "examples").glob("*.toml"))
+SCENES = ["showcase", *EXAMPLES]
+
+
+def _description(name: str) -> scene_file.SceneDescription:
+    if name == "showcase":
+        from shadergen.runtime import showcase
+
+        return showcase.description()
+    return scene_file.load(ROOT / "examples" / name)
+
+
+def _size(name: str) -> tuple[int, int]:
+    return (96, 120) if name == "showcase" else (120, 90)
+
+
+def _check(c, name: str) -> None:
+    assert c.pixels > 0, name
+    d_f = np.abs(c.deferred - c.forward)
+    over = d_f > c.forward_tolerance + c.deferred_tolerance
+    assert not over.any(), (name, int(over.any(axis=1).sum()), c.worst())
+    allowed = np.all(np.abs(c.forward - c.reference) <= c.forward_tolerance, axis=1)
+    assert allowed.mean() > 0.5, name  # the reference judges most pixels
+    d_r = np.abs(c.deferred - c.reference)[allowed]
+    assert np.all(d_r <= c.deferred_tolerance[allowed]), (name, c.worst())
+
+
+@pytest.mark.parametrize("gbuffer", ["precise", "compact"])
+@pytest.mark.parametrize("name", SCENES)
+def test_deferred_matches_forward_within_the_formats_bound(gl, name, gbuffer):
+    scene = build_scene(gl, _description(name))
+    try:
+        c = compare(scene, _size(name), gbuffer)
+    finally:
+        scene.release()
+    _check(c, f"{name} {gbuffer}")
+    assert np.isfinite(c.deferred).all()
+
+
+def _sabotaged(set_, role: str, old: str, new: str):
+    """``set_`` with ``old`` replaced by ``new`` in the programs of ``role``."""
+    def patch(p):
+        if p is None or p.role != role or old not in p.fragment:
+            return p
+        return replace(p, fragment=p.fragment.replace(old, new), key=p.key + "-sabotaged")
+
+    return replace(set_, geometry=tuple(patch(p) for p in set_.geometry),
+                   screen=tuple(patch(p) for p in set_.screen),
+                   volumes={k: tuple(patch(p) for p in v) for k, v in set_.volumes.items()})
+
+
+SABOTAGES = [
+    # normals in 8 bits where the format promises 16 (or 32)
+    ("geometry", "octEncode(N)", "floor(octEncode(N) * 127.0) / 127.0", "precise"),
+    ("geometry", "octEncode(N)", "floor(octEncode(N) * 127.0) / 127.0", "compact"),
+    # Kd through 8 bits
+    ("geometry", "vec4(uKd,", "vec4(floor(uKd * 255.0) / 255.0,", "precise"),
+    ("geometry", "vec4(min(uKd, MAX_HALF),", "vec4(floor(uKd * 255.0) / 255.0,", "compact"),
+    # the position rebuilt from the pixel's corner instead of its centre
+    ("lighting", "gl_FragCoord.xy / uViewportSize", "(gl_FragCoord.xy - 0.5) / uViewportSize",
+     "compact"),
+]
+
+
+@pytest.mark.parametrize("role,old,new,gbuffer", SABOTAGES)
+def test_a_sabotaged_gbuffer_is_caught(gl, monkeypatch, role, old, new, gbuffer):
+    import shadergen.runtime.deferred as runtime
+
+    real = runtime.compose_deferred
+    touched = []
+
+    def compose(structures, lights, target, format, *args):
+        out = real(structures, lights, target, format, *args)
+        if format != gbuffer:
+            return out  # compare()'s precise read-back of P and N stays honest
+        sabotaged = _sabotaged(out, role, old, new)
+        touched.append(sabotaged != out)
+        return sabotaged
+
+    monkeypatch.setattr(runtime, "compose_deferred", compose)
+    scene = build_scene(gl, _description("course.toml"))
+    try:
+        c = compare(scene, _size("course.toml"), gbuffer)
+    finally:
+        scene.release()
+    assert touched and all(touched), f"nothing to sabotage: {old!r}"
+    with pytest.raises(AssertionError):
+        _check(c, "sabotaged")
+
+
+# -- leave-out ---------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("name", SCENES)
+def test_every_declared_uniform_and_attribute_is_active(gl, name):
+    d = _description(name)
+    structures = [o.material.structure for o in d.objects]
+    for gbuffer in ("precise", "compact"):
+        programs = compose_deferred(structures, d.lights, "glsl330", gbuffer).programs
+        assert programs
+        for p in programs:
+            prog = gl.program(vertex_shader=p.vertex, fragment_shader=p.fragment)
+            try:
+                active = set(prog)
+            finally:
+                prog.release()
+            declared = {v.name for v in p.uniforms} | {v.name for v in p.attributes}
+            assert declared <= active, (p.name, declared - active)
+
+
+def _layout(*materials, lights=("ambient", "directional"), gbuffer="precise"):
+    ls = s.LightSet(tuple(s.light(k) for k in lights))
+    return compose_deferred([m.structure for m in materials], ls, "glsl330", gbuffer)
+
+
+def test_the_layout_holds_only_what_the_materials_read():
+    lambert = _layout(s.material("lambert"), lights=("directional",)).layout
+    assert {sl.field.name for sl in lambert.slots} == {"N", "Kd"}  # no P, Ks, Ka, id
+    specular = _layout(s.material("lambert", "blinn_phong"), lights=("positional",)).layout
+    assert {sl.field.name for sl in specular.slots} == {"P", "N", "Kd", "Ks", "param0"}
+    assert specular.params == (tuple(f for f in specular.params[0]),)
+    assert [f.name for f in specular.params[0]] == ["blinnPhongNs"]
+    minnaert = _layout(s.material("minnaert")).layout
+    assert [f.name for f in minnaert.params[0]] == ["minnaertM"]
+    assert minnaert.has("Ka") and not minnaert.has("Ks")
+    two = _layout(s.material("lambert"), s.material("minnaert")).layout
+    assert two.material_id and not lambert.material_id
+    compact = _layout(s.material("lambert", "phong"), lights=("positional",),
+                      gbuffer="compact").layout
+    assert not compact.stores_position  # rebuilt from depth
+    assert compact.bytes_per_pixel < specular.bytes_per_pixel
+
+
+def test_textured_kd_is_sampled_by_the_geometry_pass(gl, tmp_path):
+    from PIL import Image
+
+    Image.new("RGB", (4, 4), (200, 30, 30)).save(tmp_path / "kd.png")
+    textured = s.material("lambert", texture=str(tmp_path / "kd.png"))
+    d = _layout(textured, lights=("directional",))
+    geometry, = d.geometry
+    assert "vTexcoord" in geometry.vertex and "uKdMap" in geometry.fragment
+    assert not any("exc" in sl.field.name.lower() for sl in d.layout.slots)
+    assert {sl.field.name for sl in d.layout.slots} == {"N", "Kd"}
+    assert all("Texcoord" not in p.fragment for p in d.programs if p.role == "lighting")
+
+
+# -- stiff values --------------------------------------------------------------------------
+
+
+@pytest.mark.parametrize("gbuffer", ["precise", "compact"])
+def test_no_nan_or_inf_on_stiff_values(gl, gbuffer):
+    from shadergen.runtime.primitives import plane, uv_sphere
+
+    lights = s.LightSet((
+        s.light("ambient", color=(1e30, 1e30, 1e30)),
+        s.light("positional", position=(0.0, 1.0, 0.0), color=(1e30, 1.0, 0.0)),  # on the sphere
+        s.light("spot", position=(0.0, 0.0, 0.0), angle_min=30, angle_max=30),  # inside it
+        s.light("directional", direction=(0.0, 0.0, 1.0), color=(0.0, 0.0, 0.0)),
+    ))
+    scene = s_scene(gl, lights, gbuffer)
+    scene.add(uv_sphere(), s.material("lambert", "blinn_phong", kd=(1e30, 0.0, 0.5),
+                                   specular_params={"ns": 1e6}))
+    scene.add(plane(), s.material("oren_nayar", "cook_torrance", ka=(0.0, 0.0, 0.0),
+                                  specular_params={"roughness": 0.0, "f0": 1.0}),
+              np.diag([10.0, 1.0, 10.0, 1.0]) @ np.eye(4))
+    try:
+        image = render_linear(scene, (64, 48), samples=0)
+    finally:
+        scene.release()
+    assert np.isfinite(image).all()
+    assert image.max() > 0.0
+
+
+def s_scene(gl, lights, gbuffer):
+    from shadergen.runtime.scene import Scene
+    from shadergen.scene_file import Camera
+
+    return Scene(gl, lights, Camera(position=(0.0, 2.0, 4.0)), pipeline="deferred",
+                 gbuffer=gbuffer)
