@@ -39,6 +39,12 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--light-loops", action="store_true",
                    help="one for loop over the lights of a kind instead of one block per "
                    "light: smaller code, slower on some drivers (BENCHMARKS.md)")
+    p.add_argument("--pipeline", choices=("forward", "deferred"), default="forward",
+                   help="forward: one pair per material (default); deferred: the G-buffer "
+                   "programs (one per material structure) and the lighting programs")
+    p.add_argument("--gbuffer", choices=("precise", "compact"), default="precise",
+                   help="the deferred G-buffer: precise (32-bit channels, default) or "
+                   "compact (16-bit channels, the position rebuilt from depth)")
     add_target_flags(p, default=None)
     p.set_defaults(run=run)
 
@@ -123,6 +129,14 @@ def run(args: argparse.Namespace) -> int:
     if args.name is not None:
         check_file_name(args.name, "--name")
     check_path_text(args.output, "-o")
+    if args.pipeline == "deferred":
+        from ..deferred.files import deferred_files
+
+        files, summary = deferred_files(args, _light_counts)
+        print(summary)
+        for path in write_all(args.output, files):
+            print(path)
+        return 0
     pairs = _from_scene(args) if args.scene else _from_flags(args)
     files: dict[str, str] = {}
     for name, pair, mat, lights in pairs:

@@ -45,7 +45,8 @@ def run(args: argparse.Namespace) -> int:
 
     check_scene_files(description)
     loader = (lambda: load(args.scene)[0]) if args.scene else None
-    viewer = Viewer(description, size, args.samples, args.gamma, loader)
+    viewer = Viewer(description, size, args.samples, args.gamma, loader,
+                    pipeline=args.pipeline, gbuffer=args.gbuffer)
     try:
         if args.frames is None:
             print(HELP)

@@ -117,6 +117,7 @@ def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
     volumes = {}
     for kind in dict.fromkeys(item.kind for item in bounded):
         volumes[kind] = tuple(lighting_program(m, i, ((kind, 1),), target, layout,
-                                               registry, False, "volume")
+                                               registry, False, "volume",
+                                               registry.light(kind))
                               for i, m in enumerate(unique))
     return DeferredSet(layout, unique, geometry, screen, volumes)

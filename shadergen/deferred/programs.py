@@ -20,7 +20,7 @@ from ..errors import UserError
 from ..glsl import library_for
 from ..lightset import LightCounts
 from ..material import MaterialStructure
-from ..modules import Need
+from ..modules import LightModule, Need
 from ..registry import Registry
 from ..targets import get_target
 from ..templating import read_snippet, render
@@ -280,7 +280,8 @@ def rebind(f: Fragment, renames: dict[str, str], types: dict[str, str]) -> Fragm
 
 def lighting_program(structure: MaterialStructure, index: int, counts: LightCounts,
                      target: str, layout: Layout, registry: Registry, light_loops: bool,
-                     role: str) -> DeferredProgram | None:
+                     role: str, bounded: type[LightModule] | None = None
+                     ) -> DeferredProgram | None:
     """The lighting of material ``index`` under ``counts``, read from the G-buffer;
     None where that material takes nothing from those lights."""
     spec: PairSpec = spec_of(structure, dict(counts), target, "highp", registry, light_loops)
@@ -299,7 +300,7 @@ def lighting_program(structure: MaterialStructure, index: int, counts: LightCoun
         types["Kd"] = "vec3"
     f = fragment(p)
     f = rebind(f, renames, types)
-    lines, samplers, snippets = _inputs(p, layout, index, types)
+    lines, samplers, snippets = _inputs(p, layout, index, types, bounded)
     extra = [Variable("uInvMatP", "mat4", "inverse of the projection matrix matP",
                       stage="fragment", feed={"source": "camera", "how": "inverse_projection"}),
              Variable("uViewportSize", "vec2", "viewport width and height, pixels",
@@ -325,9 +326,13 @@ def lighting_program(structure: MaterialStructure, index: int, counts: LightCoun
                            lights=counts, material=index)
 
 
-def _inputs(p: Plan, layout: Layout, index: int, types: dict[str, str]
+def _inputs(p: Plan, layout: Layout, index: int, types: dict[str, str],
+            bounded: type[LightModule] | None = None
             ) -> tuple[list[str], list[Variable], list[Snippet]]:
-    """main's first lines: the texel fetches and what they decode to."""
+    """main's first lines: the texel fetches and what they decode to. Each attachment
+    is fetched where it is first read: the material id and the position first, so
+    that a pixel another material drew, or one past a bounded light's range, fetches
+    nothing more."""
     want: list[tuple[str, str]] = []  # (field in the layout, local name)
     if layout.material_id:
         want.append(("materialId", ""))
@@ -348,8 +353,24 @@ def _inputs(p: Plan, layout: Layout, index: int, types: dict[str, str]
                          stage="fragment", feed={"source": "gbuffer", "attachment": i})
                 for i in fetched]
     lines = ["ivec2 texel = ivec2(gl_FragCoord.xy);"]
-    lines += [f"vec4 g{i} = texelFetch({layout.attachments[i].sampler}, texel, 0);"
-              for i in fetched]
+    done: set[int] = set()
+
+    def fetch(name: str) -> str:
+        s = layout.slot(name)
+        if s.index not in done:
+            done.add(s.index)
+            lines.append(f"vec4 g{s.index} = texelFetch({layout.attachments[s.index].sampler}, "
+                         "texel, 0);")
+        return f"g{s.index}.{s.swizzle}"
+
+    snippets: list[Snippet] = []
+    for name, local in want:
+        if name == "materialId":
+            value = fetch(name)
+            lines.append("// another material's pixel: its own lighting program adds it")
+            lines.append(f"if ({value} != {float(index)}) discard;")
+        elif name == "P":
+            lines.append(f"vec3 P = {fetch(name)};")
     if position and not layout.stores_position:
         samplers.append(Variable("uGDepth", "sampler2D", "G-buffer depth (window depth)",
                                  stage="fragment", feed={"source": "gbuffer",
@@ -361,20 +382,25 @@ def _inputs(p: Plan, layout: Layout, index: int, types: dict[str, str]
                   "vec4 position = uInvMatP * clip;",
                   "// position.w = -1 / z of a perspective matP: > 0 for any depth in [0, 1]",
                   "vec3 P = position.xyz / position.w;"]
-    snippets: list[Snippet] = []
+    centre = [q.name for q in bounded.params if q.kind == "point"] if bounded else []
+    if position and bounded is not None and bounded.range_param and centre:
+        point, reach = bounded.uniform_name(centre[0]), bounded.uniform_name(bounded.range_param)
+        lines += ["// past its range the light adds nothing (its window is 0 there, and a",
+                  "// range under MIN_DISTANCE counts as MIN_DISTANCE): skip the rest",
+                  f"vec3 toVolume = {point} - P;",
+                  f"float reach = max({reach}, MIN_DISTANCE);",
+                  "if (dot(toVolume, toVolume) > reach * reach) discard;"]
     for name, local in want:
-        s = layout.slot(name)
-        fetch = f"g{s.index}.{s.swizzle}"
-        if name == "materialId":
-            lines.append(f"// another material's pixel: its own lighting program adds it")
-            lines.append(f"if ({fetch} != {float(index)}) discard;")
-        elif name == "N":
-            unorm = layout.attachments[s.index].dtype == "nu2"
-            lines.append(f"vec3 N = octDecode({fetch} * 2.0 - 1.0);" if unorm else
-                         f"vec3 N = octDecode({fetch});")
+        if name in ("materialId", "P"):
+            continue
+        value = fetch(name)
+        if name == "N":
+            unorm = layout.attachments[layout.slot(name).index].dtype == "nu2"
+            lines.append(f"vec3 N = octDecode({value} * 2.0 - 1.0);" if unorm else
+                         f"vec3 N = octDecode({value});")
             snippets.append(_octahedral())
         else:
-            lines.append(f"{types.get(local, 'vec3')} {local} = {fetch};")
+            lines.append(f"{types.get(local, 'vec3')} {local} = {value};")
     if Need.V in p.needs:
         lines.append("vec3 V = -safeNormalize(P);")
     return lines, samplers, snippets

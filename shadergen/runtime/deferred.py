@@ -17,6 +17,7 @@ import moderngl
 import numpy as np
 
 from ..deferred import DeferredProgram, DeferredSet, compose_deferred, light_range, split_lights
+from ..glsl import CONSTANTS_BY_NAME
 from ..lightset import LightSet
 from ..templating import render
 from .binding import TEXTURE_UNIT, _write, _write_uniforms
@@ -24,6 +25,8 @@ from .transforms import gl_bytes, normal_matrix
 
 if TYPE_CHECKING:
     from .scene import Scene
+
+MIN_DISTANCE = float(CONSTANTS_BY_NAME["MIN_DISTANCE"].highp)
 
 _COPY = """{version}
 // shadergen - the lit image into the bound framebuffer
@@ -207,8 +210,9 @@ class DeferredRenderer:
             one = LightSet((item,), scene.lights.registry)
             values = one.uniform_values(mat_v)
             position = mat_v @ np.array([*item.params["position"], 1.0])  # type: ignore[misc]
-            rect = screen_bounds(position[:3], light_range(item) or 0.0, mat_p, camera.near,
-                                 camera.far, size)
+            # the window counts a range under MIN_DISTANCE as MIN_DISTANCE
+            reach = max(light_range(item) or 0.0, MIN_DISTANCE)
+            rect = screen_bounds(position[:3], reach, mat_p, camera.near, camera.far, size)
             if rect is None:
                 continue
             self.volume_pixels += rect[2] * rect[3]

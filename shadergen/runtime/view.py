@@ -4,7 +4,9 @@ Mouse: drag with the left button to orbit around the camera's look-at point,
 scroll to zoom. Keys: Tab / Shift+Tab select the next / previous object, B /
 Shift+B cycle its BRDF, Left / Right pick a parameter, Up / Down change it (a
 uniform write: no recompilation), R resets the camera, F5 reloads the scene
-file, Esc or Q quits. The title shows the selection and the frame time.
+file, D switches between forward and deferred shading, G between the precise and
+compact G-buffers, Esc or Q quits. The title shows the selection, the pipeline and
+the frame time.
 """
 
 from __future__ import annotations
@@ -28,7 +30,7 @@ GL_FRAMEBUFFER_SRGB = 0x8DB9  # writes to an sRGB-capable framebuffer get sRGB-e
 
 HELP = ("drag: orbit   scroll: zoom   Tab: next object   B: cycle BRDF   "
         "Left/Right: pick parameter   Up/Down: change it   R: reset view   F5: reload   "
-        "Esc/Q: quit")
+        "D: forward/deferred   G: G-buffer precise/compact   Esc/Q: quit")
 
 
 class Orbit:
@@ -82,7 +84,8 @@ def _glfw_message(exc: BaseException) -> str:
 class Viewer:
     def __init__(self, description: SceneDescription, size: tuple[int, int],
                  samples: int = 4, gamma: bool = False,
-                 loader: Callable[[], SceneDescription] | None = None) -> None:
+                 loader: Callable[[], SceneDescription] | None = None,
+                 pipeline: str = "forward", gbuffer: str = "precise") -> None:
         #: reads the scene file again (F5); None for the showcase
         self.loader = loader
         glfw = _glfw()
@@ -132,7 +135,7 @@ class Viewer:
             raise
         if gamma:  # the same sRGB curve as `render --gamma`, applied by GL on write
             self.ctx.enable_direct(GL_FRAMEBUFFER_SRGB)
-        self.scene = build_scene(self.ctx, description)
+        self.scene = build_scene(self.ctx, description, pipeline=pipeline, gbuffer=gbuffer)
         self.controls = Controls(self.scene)
         self.orbit = Orbit(description.camera)
         self._drag: tuple[float, float] | None = None
@@ -163,6 +166,19 @@ class Viewer:
             self.orbit.reset()
         elif key == g.KEY_F5:
             self.reload()
+        elif key == g.KEY_D:
+            self.switch_pipeline()
+        elif key == g.KEY_G:
+            self.switch_gbuffer()
+
+    def switch_pipeline(self) -> None:
+        """Forward <-> deferred: the same scene, its programs compiled on first use."""
+        self.scene.pipeline = "deferred" if self.scene.pipeline == "forward" else "forward"
+
+    def switch_gbuffer(self) -> None:
+        """The deferred G-buffer's format: precise <-> compact."""
+        d = self.scene.deferred
+        d.gbuffer = "compact" if d.gbuffer == "precise" else "precise"
 
     def _on_button(self, window: Any, button: int, action: int, mods: int) -> None:
         if button == self.glfw.MOUSE_BUTTON_LEFT:
@@ -183,7 +199,8 @@ class Viewer:
             return False
         try:
             description = self.loader()
-            scene = build_scene(self.ctx, description)
+            scene = build_scene(self.ctx, description, pipeline=self.scene.pipeline,
+                                gbuffer=self.scene.deferred.gbuffer)
         except UserError as exc:
             print(f"shadergen view: reload: {exc}", file=sys.stderr)
             return False
@@ -207,9 +224,11 @@ class Viewer:
         ms = (time.perf_counter() - start) * 1000.0
         # a running average: the title stays readable while frames vary
         self._frame_ms = ms if self._frame_ms == 0.0 else 0.9 * self._frame_ms + 0.1 * ms
+        pipeline = self.scene.pipeline + (f" ({self.scene.deferred.gbuffer})"
+                                          if self.scene.pipeline == "deferred" else "")
         self.glfw.set_window_title(
             self.window, f"shadergen view: {self.name} | {self.controls.status()} | "
-            f"{self._frame_ms:.1f} ms/frame, {self.scene.compilations} programs")
+            f"{pipeline} | {self._frame_ms:.1f} ms/frame, {self.scene.compilations} programs")
 
     def read_framebuffer(self) -> np.ndarray:
         """The back buffer just drawn, 8-bit RGB, (height, width, 3), top row first."""

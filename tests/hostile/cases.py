@@ -710,7 +710,35 @@ def _files() -> list[Case]:
     return out
 
 
-CLI_CASES: list[Case] = README_CASES + _numbers() + _strings() + _scenes() + _limits() + _files()
+def _deferred() -> list[Case]:
+    """The deferred pipeline's flags (generate, render)."""
+    spot = ("--light", "spot")
+    return [
+        Case("deferred on a target without render targets",
+             ("generate", "--pipeline", "deferred", *spot, "--target", "es100"),
+             "--target es100: the deferred pipeline needs several render targets", readme=True),
+        Case("misspelt pipeline", ("render", "--pipeline", "defered"),
+             "invalid choice: 'defered'", readme=True),
+        Case("misspelt G-buffer format", ("generate", "--pipeline", "deferred", *spot,
+                                          "--gbuffer", "tiny"), "invalid choice: 'tiny'"),
+        Case("deferred in mediump", ("generate", "--pipeline", "deferred", *spot,
+                                     "--precision", "mediump", "--target", "es300"),
+             "--precision mediump: the deferred pipeline is highp"),
+        Case("deferred over the limits", ("generate", "--pipeline", "deferred", *spot,
+                                          "--allow-over-limits"),
+             "--allow-over-limits: the deferred pipeline draws one light"),
+        Case("deferred scene file with flags", ("generate", "bad.toml", "--pipeline",
+                                                "deferred", *spot),
+             "--light cannot be combined with a scene file", toml(LIGHT + OBJECT)),
+        Case("a G-buffer too large for memory", ("render", "--pipeline", "deferred",
+                                                 "--size", "7000x7000", "--samples", "0"),
+             "--size 7000x7000 --pipeline deferred: the G-buffer and light target would take",
+             readme=True),
+    ]
+
+
+CLI_CASES: list[Case] = README_CASES + _numbers() + _strings() + _scenes() + _limits() + \
+    _files() + _deferred()
 
 
 # -- the Python API cases ----------------------------------------------------------------
