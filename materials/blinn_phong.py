@@ -5,7 +5,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from shadergen.modules import BrdfModule, Need
+from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
 
 from ._reference import column, dot, half_vector, power
@@ -38,6 +38,7 @@ class BlinnPhong(BrdfModule):
     departures = ("no highlight unless N.L > 0: the textbook (N.H)^ns lights a surface from a "
                   "light behind it",)
     needs = frozenset({Need.N, Need.L, Need.H})
+    lobe_width = Call("blinnPhongWidth", "ns")
     options = {"normalization": ("none", "approx", "exact")}
     params = (Param("ns", "float", 32.0, 0.0, 1e6, "shininess exponent"),)
 

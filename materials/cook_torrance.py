@@ -6,7 +6,7 @@ from typing import TYPE_CHECKING, Any
 import numpy as np
 
 from shadergen.glsl import CONSTANTS_BY_NAME
-from shadergen.modules import BrdfModule, Need
+from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
 
 from ._reference import column, dot, half_vector
@@ -47,6 +47,7 @@ class CookTorrance(BrdfModule):
                   "grazing view", "S = 0 unless N.H > 0 and V.H > 0 (Walter et al.'s characteristic "
                   "functions)", "alpha = max(roughness^2, MIN_GGX_ALPHA)")
     needs = frozenset({Need.N, Need.L, Need.V, Need.H})
+    lobe_width = Call("cookTorranceWidth", "roughness")
     options = {"distribution": ("filament", "plain"), "fresnel": ("schlick", "exact")}
     params = (
         Param("roughness", "float", 0.4, 0.0, 1.0, "perceptual roughness (alpha = roughness^2)"),

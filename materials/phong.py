@@ -5,7 +5,7 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
-from shadergen.modules import BrdfModule, Need
+from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
 
 from ._reference import column, dot, power
@@ -25,6 +25,7 @@ class Phong(BrdfModule):
     departures = ("no highlight unless N.L > 0: the textbook (R.V)^ns lights a surface from a "
                   "light behind it",)
     needs = frozenset({Need.N, Need.L, Need.V})
+    lobe_width = Call("phongWidth", "ns")
     params = (Param("ns", "float", 32.0, 0.0, 1e6, "shininess exponent"),)
 
     @classmethod

@@ -123,7 +123,9 @@ def _check_light(module: type[LightModule], label: str) -> list[tuple[str, objec
                         "parameter")
     uniforms = {p.name for p in module.params if p.uniform} | {d.name for d in module.derived}
     out: list[tuple[str, object]] = []
-    for what, call in (("to_light", module.to_light), ("radiance", radiance)):
+    for what, call in (("to_light", module.to_light), ("radiance", radiance),
+                       ("specular_to_light", module.specular_to_light),
+                       ("specular_radiance", module.specular_radiance)):
         if call is None:
             continue
         if isinstance(call, str):
@@ -136,14 +138,20 @@ def _check_light(module: type[LightModule], label: str) -> list[tuple[str, objec
                             f"got {call!r}")
         out.append((f"{what} function", call.function))
         for arg in call.args:
-            if arg == "L" and what == "to_light":
+            if arg == "L" and what.endswith("to_light"):
                 raise UserError(f"module {label}: to_light cannot take L, it makes it")
-            if arg not in FRAGMENT_ARGUMENTS and arg not in uniforms:
+            own = {"lobe"} if what.startswith("specular") else {"k"} if module.samples else set()
+            if arg not in FRAGMENT_ARGUMENTS and arg not in uniforms and arg not in own:
                 raise UserError(f"module {label}: {what} {call.function} takes {arg!r}, "
                                 "which is neither a fragment quantity ("
                                 f"{', '.join(FRAGMENT_ARGUMENTS)}) nor a uniform parameter")
             if module.ambient and arg == "L":
                 raise UserError(f"module {label}: an ambient light has no L")
+    if (module.specular_to_light is None) != (module.specular_radiance is None):
+        raise UserError(f"module {label}: declare specular_to_light and specular_radiance "
+                        "together (a specular incidence is a direction and its radiance)")
+    if not isinstance(module.samples, int) or not 0 <= module.samples <= 256:
+        raise UserError(f"module {label}: samples = {module.samples!r} must be 0 to 256")
     for d in module.derived:
         for name in d.inputs:
             if name not in module.params_by_name():
@@ -177,6 +185,12 @@ def _check_brdf(module: type[BrdfModule], label: str) -> list[tuple[str, object]
         for name in module.view_params:
             if name not in names:
                 raise UserError(f"module {label}: view_params names unknown param '{name}'")
+    if module.lobe_width is not None:
+        lobe = module.lobe_width
+        if not isinstance(lobe, Call) or any(a not in module.params_by_name() for a in lobe.args):
+            raise UserError(f"module {label}: lobe_width must be a Call of the module's "
+                            f"params, got {lobe!r}")
+        out.append(("lobe_width function", lobe.function))
     return out
 
 

@@ -198,11 +198,11 @@ class Module:
     @classmethod
     def all_snippet_paths(cls) -> list[Path]:
         """Every file any variant or precision of the module may read."""
-        stems = cls.snippet_stems(())
+        stems = cls.snippet_stems(()) + [f"{cls.stem or cls.name}_{x}" for x in ("lobe", "specular")]
         for axis, choices in cls.options.items():
             stems += [f"{cls.stem or cls.name}_{c}" for c in choices]
         folder = cls.folder()
-        paths = [folder / f"{s}{suffix}.glsl" for s in stems
+        paths = [folder / f"{s}{suffix}.glsl" for s in dict.fromkeys(stems)
                  for suffix in ("", "_highp", "_mediump")]
         return [p for p in paths if p.is_file()]
 
@@ -244,16 +244,23 @@ class LightModule(Module):
     range_param: ClassVar[str] = ""
     #: the kind ``light(name, range=...)`` makes: this light with a range ("": none)
     bounded_kind: ClassVar[str] = ""
+    #: extended lights (docs/design.md): the incidence a term with a lobe_width takes,
+    #: calls that may name ``lobe``; ``samples`` > 0: main sums that many (index ``k``)
+    specular_to_light: ClassVar[Call | None] = None
+    specular_radiance: ClassVar[Call | None] = None
+    samples: ClassVar[int] = 0
 
     @classmethod
     def calls(cls) -> tuple[Call | str, ...]:
-        return tuple(c for c in (cls.to_light, cls.radiance) if c is not None)
+        return tuple(c for c in (cls.to_light, cls.radiance, cls.specular_to_light,
+                                 cls.specular_radiance) if c is not None)
 
     @classmethod
-    def requires(cls) -> frozenset[Need]:
-        """The fragment quantities the light's calls read (L excepted: main makes it)."""
+    def requires(cls, specular: bool = False) -> frozenset[Need]:
+        """What the light's calls (``specular``: its specular ones too) read, but L."""
         needs = set(cls.needs)
-        for call in cls.calls():
+        extra = (cls.specular_to_light, cls.specular_radiance) if specular else ()
+        for call in (cls.to_light, cls.radiance, *extra):
             if isinstance(call, Call):
                 needs |= {FRAGMENT_ARGUMENTS[a] for a in call.args if a in FRAGMENT_ARGUMENTS}
         needs.discard(Need.L)
@@ -307,6 +314,8 @@ class BrdfModule(Module):
     #: where the model departs from the textbook formula, one sentence each (listed in
     #: the manifest, so that another engine reproduces the same image)
     departures: ClassVar[tuple[str, ...]] = ()
+    #: a GGX alpha as a Call of params in ``<stem>_lobe.glsl``: takes specular incidences
+    lobe_width: ClassVar[Call | None] = None
 
     @classmethod
     def requires(cls) -> frozenset[Need]:
