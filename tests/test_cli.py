@@ -1,4 +1,5 @@
-"""The command line as a user runs it: real processes, real files."""
+"""The command line as a user runs it: real processes, real files (the matrix of
+modules and targets through the same ``main`` in this process)."""
 
 from __future__ import annotations
 
@@ -25,17 +26,30 @@ MODULE_FLAGS = (
 )
 
 
+def in_process(capsys: pytest.CaptureFixture[str], *args: str) -> tuple[int, str, str]:
+    """``shadergen ARGS`` through :func:`shadergen.cli.main` in this process: the same
+    parser and commands as the real process (which the other tests here start), without
+    a second of interpreter start-up per call."""
+    from shadergen.cli import main
+
+    capsys.readouterr()
+    code = main(list(args))
+    out, err = capsys.readouterr()
+    return code, out, err
+
+
 @pytest.mark.parametrize("target", sorted(TARGETS))
 @pytest.mark.parametrize("flags", MODULE_FLAGS, ids=lambda f: "-".join(f).replace("--", ""))
-def test_generate_from_flags_every_module_and_target(tmp_path, flags, target):
-    done = shadergen("generate", *flags, "--light", "spot=2", "--light", "ambient",
-                     "--target", target, "-o", str(tmp_path))
-    assert done.returncode == 0, done.stderr
-    written = [Path(line) for line in done.stdout.split()]
+def test_generate_from_flags_every_module_and_target(tmp_path, capsys, flags, target):
+    code, out, err = in_process(capsys, "generate", *flags, "--light", "spot=2", "--light",
+                                "ambient", "--target", target, "-o", str(tmp_path))
+    assert code == 0, err
+    written = [Path(line) for line in out.split()]
     assert sorted(p.suffix for p in written) == [".frag", ".json", ".vert"]
     assert all(p.is_file() for p in written)
-    check = shadergen("validate", *[str(p) for p in written if p.suffix != ".json"])
-    assert check.returncode == 0, check.stdout + check.stderr
+    code, out, err = in_process(capsys, "validate",
+                                *[str(p) for p in written if p.suffix != ".json"])
+    assert code == 0, out + err
     manifest = json.loads(next(p for p in written if p.suffix == ".json").read_text())
     assert manifest["target"] == target and manifest["lights"] == {"ambient": 1, "spot": 2}
 
