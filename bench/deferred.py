@@ -4,11 +4,12 @@
     python -m bench.deferred --grid 4 --size 256 --counts 1,16,64 --frames 3   # quick
 
 A GRID x GRID grid of unit spheres on a floor (they overlap in depth from the
-camera's view), lit by an ambient light and N positional lights with a range,
+camera's view), lit by N positional lights with a range and no other light,
 scattered through the grid at a fixed seed. Lambert + Blinn-Phong on every object
 (one material structure). For each N, interleaved in one process: forward in the
 loops form (the unrolled form's compile time explodes past 64 lights), and deferred
-with the precise and the compact G-buffer. First draw is the first frame with its
+with the precise and the compact G-buffer, each with its bounded lights drawn over
+a scissor rectangle or a proxy sphere. First draw is the first frame with its
 program compilations; frame time the median of FRAMES frames after it (glFinish
 after each). llvmpipe is run with one rasteriser thread (LP_NUM_THREADS=1, set here
 before the context exists) so that times do not depend on the machine's load.
@@ -41,7 +42,7 @@ def build(ctx: Any, grid: int, count: int, pipeline: str, gbuffer: str = "precis
     spacing = 2.5
     extent = spacing * grid / 2
     rng = np.random.default_rng(13)
-    lights = [s.light("ambient", color=(0.05, 0.05, 0.05))]
+    lights = []  # N bounded lights and nothing else (a light set holds at most 1,024)
     # each light reaches about one and a half spacings; brighter when there are fewer
     reach = 1.5 * spacing
     for _ in range(count):
@@ -101,22 +102,28 @@ def measure(ctx: Any, scene: Any, size: tuple[int, int], frames: int) -> dict[st
     return out
 
 
-CONTENDERS = (("forward", "forward", "precise"), ("deferred", "deferred", "precise"),
-              ("deferred_compact", "deferred", "compact"))
+#: (name, pipeline, G-buffer, light volumes)
+CONTENDERS = (("forward", "forward", "precise", "scissor"),
+              ("deferred", "deferred", "precise", "scissor"),
+              ("deferred_compact", "deferred", "compact", "scissor"),
+              ("deferred_sphere", "deferred", "precise", "sphere"),
+              ("compact_sphere", "deferred", "compact", "sphere"))
 
 
 def run(counts: tuple[int, ...], grid: int, size: tuple[int, int], frames: int,
-        log: Callable[[str], None], only: tuple[str, ...] = ()) -> list[dict[str, Any]]:
+        log: Callable[[str], None], only: tuple[str, ...] = (),
+        forward_max: int = 1024) -> list[dict[str, Any]]:
     from shadergen.runtime.context import create_headless
 
     ctx = create_headless()
     rows = []
     for count in counts:
         row: dict[str, Any] = {"lights": count}
-        for name, pipeline, gbuffer in CONTENDERS:
-            if only and name not in only:
+        for name, pipeline, gbuffer, volumes in CONTENDERS:
+            if only and name not in only or name == "forward" and count > forward_max:
                 continue
             scene = build(ctx, grid, count, pipeline, gbuffer)
+            scene.deferred.volumes = volumes
             # forward takes seconds a frame past 16 lights: one timed frame after the first
             n = frames if count <= 16 or pipeline == "deferred" else 1
             try:
@@ -130,21 +137,22 @@ def run(counts: tuple[int, ...], grid: int, size: tuple[int, int], frames: int,
 
 
 def table(rows: list[dict[str, Any]], grid: int, size: tuple[int, int]) -> str:
+    names = [c[0] for c in CONTENDERS if any(c[0] in r for r in rows)]
     lines = [f"{grid}x{grid} spheres on a floor, {size[0]}x{size[1]}, llvmpipe "
-             "LP_NUM_THREADS=1; seconds (medians), ratio = forward / deferred",
+             "LP_NUM_THREADS=1; seconds (medians); first draw / frame",
              "",
-             "| N | forward first draw | forward frame | deferred first draw | deferred frame "
-             "| compact frame | forward / deferred | forward / compact |",
-             "| ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |"]
-    missing = {"first_draw_s": float("nan"), "frame_s": float("nan")}
+             "| N | " + " | ".join(names) + " | forward / best deferred |",
+             "| ---: | " + " | ".join("---:" for _ in names) + " | ---: |"]
     for r in rows:
-        f, d, c = (r.get(k, missing) for k in ("forward", "deferred", "deferred_compact"))
-        lines.append(f"| {r['lights']} | {f['first_draw_s']:.3f} | {f['frame_s']:.3f} | "
-                     f"{d['first_draw_s']:.3f} | {d['frame_s']:.3f} | {c['frame_s']:.3f} | "
-                     f"{f['frame_s'] / d['frame_s']:.2f} | {f['frame_s'] / c['frame_s']:.2f} |")
+        cells = [f"{r[n]['first_draw_s']:.2f} / {r[n]['frame_s']:.3f}" if n in r else "-"
+                 for n in names]
+        deferred = [r[n]["frame_s"] for n in names if n != "forward" and n in r]
+        ratio = f"{r['forward']['frame_s'] / min(deferred):.2f}" if "forward" in r and \
+            deferred else "-"
+        lines.append(f"| {r['lights']} | " + " | ".join(cells) + f" | {ratio} |")
     crossing = next((r["lights"] for r in rows if "forward" in r and "deferred" in r
                      and r["deferred"]["frame_s"] < r["forward"]["frame_s"]), None)
-    lines += ["", f"Crossover: deferred is faster from N = {crossing} on"
+    lines += ["", f"Crossover: deferred (precise) is faster from N = {crossing} on"
               if crossing is not None else "Crossover: none in this range"]
     return "\n".join(lines)
 
@@ -158,7 +166,11 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--size", type=int, default=1024, help="square frame side (default 1024)")
     p.add_argument("--frames", type=int, default=5, help="timed frames per case (default 5)")
     p.add_argument("--only", default="", help="contenders to run, comma-separated "
-                   "(forward, deferred, deferred_compact; default: all)")
+                   "(forward, deferred, deferred_compact, deferred_sphere, "
+                   "compact_sphere; default: all)")
+    p.add_argument("--forward-max", type=int, default=256,
+                   help="largest N forward is drawn at (default 256: at 1,024 lights a "
+                   "forward frame takes minutes on llvmpipe)")
     p.add_argument("--json", help="write the rows to this file")
     args = p.parse_args(argv)
     try:
@@ -175,7 +187,7 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         p.error(f"--only {args.only!r}: unknown contender {unknown[0]!r}")
     rows = run(counts, args.grid, size, args.frames,
-               lambda line: print(line, file=sys.stderr, flush=True), only)
+               lambda line: print(line, file=sys.stderr, flush=True), only, args.forward_max)
     print(table(rows, args.grid, size))
     if args.json:
         with open(args.json, "w", encoding="utf-8") as fh:

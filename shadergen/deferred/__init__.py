@@ -12,7 +12,7 @@ G-buffer (``programs``): the modules' GLSL is never written twice.
 from __future__ import annotations
 
 from collections.abc import Sequence
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Any
 
 from .. import __version__
@@ -22,15 +22,18 @@ from ..lightset import Light, LightCounts, LightSet
 from ..material import MaterialStructure
 from ..registry import DEFAULT_REGISTRY, Registry
 from .layout import FORMATS, Layout, check_format
-from .programs import (DeferredProgram, check_target, geometry_program, layout_for,
-                       lighting_program)
+from .geometry import geometry_program
+from .programs import DeferredProgram, check_target, layout_for, lighting_program
 
-__all__ = ["FORMATS", "PIPELINES", "DeferredProgram", "DeferredSet", "Layout", "check_format",
+__all__ = ["FORMATS", "PIPELINES", "VOLUMES", "DeferredProgram", "DeferredSet", "Layout", "check_format",
            "check_pipeline", "compose_deferred",
            "light_range", "split_lights"]
 
 
 PIPELINES = ("forward", "deferred")
+#: how a bounded light's pass covers its pixels: the screen rectangle of its sphere
+#: (a scissor over a full-screen triangle), or a proxy sphere mesh's back faces
+VOLUMES = ("scissor", "sphere")
 
 
 def check_pipeline(name: str) -> str:
@@ -63,6 +66,8 @@ class DeferredSet:
     screen: tuple[DeferredProgram | None, ...]
     #: per bounded light kind, each material's program for one light of that kind
     volumes: dict[str, tuple[DeferredProgram | None, ...]]
+    #: the same, drawn over a proxy sphere (volumes="sphere"; empty otherwise)
+    spheres: dict[str, tuple[DeferredProgram | None, ...]] = field(default_factory=dict)
 
     def material_id(self, structure: MaterialStructure) -> int:
         return self.structures.index(structure)
@@ -70,7 +75,7 @@ class DeferredSet:
     @property
     def programs(self) -> list[DeferredProgram]:
         out = list(self.geometry) + [p for p in self.screen if p is not None]
-        for per in self.volumes.values():
+        for per in (*self.volumes.values(), *self.spheres.values()):
             out += [p for p in per if p is not None]
         return out
 
@@ -100,7 +105,7 @@ class DeferredSet:
 def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
                      target: str = "glsl330", gbuffer: str = "precise",
                      registry: Registry = DEFAULT_REGISTRY,
-                     light_loops: bool = False) -> DeferredSet:
+                     light_loops: bool = False, volumes: str = "scissor") -> DeferredSet:
     """The G-buffer layout and programs for ``structures`` (distinct, in the order
     their material ids take) under ``lights``."""
     check_format(gbuffer)
@@ -114,10 +119,15 @@ def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
     screen = tuple(lighting_program(m, i, screen_set.counts, target, layout, registry,
                                     light_loops, "screen") if screen_set else None
                    for i, m in enumerate(unique))
-    volumes = {}
-    for kind in dict.fromkeys(item.kind for item in bounded):
-        volumes[kind] = tuple(lighting_program(m, i, ((kind, 1),), target, layout,
-                                               registry, False, "volume",
-                                               registry.light(kind))
-                              for i, m in enumerate(unique))
-    return DeferredSet(layout, unique, geometry, screen, volumes)
+    if volumes not in VOLUMES:
+        raise unknown_name("light volume", volumes, VOLUMES)
+    kinds = list(dict.fromkeys(item.kind for item in bounded))
+
+    def per_kind(proxy: bool) -> dict[str, tuple[DeferredProgram | None, ...]]:
+        return {kind: tuple(lighting_program(m, i, ((kind, 1),), target, layout, registry,
+                                             False, "volume", registry.light(kind), proxy)
+                            for i, m in enumerate(unique)) for kind in kinds}
+
+    # the scissor programs also draw a sphere that reaches the camera's near plane
+    return DeferredSet(layout, unique, geometry, screen, per_kind(False),
+                       per_kind(True) if volumes == "sphere" else {})

@@ -105,6 +105,8 @@ class Layout:
     #: material structures (by index, the material id) -> their parameter fields, in
     #: the order of the shared parameter slots ``param0``, ``param1``...
     params: tuple[tuple[Field, ...], ...]
+    #: the lighting rebuilds the position from the depth buffer (compact, P needed)
+    rebuilt: bool = False
 
     @property
     def stores_position(self) -> bool:
@@ -144,8 +146,8 @@ class Layout:
                               for s in self.contents(a)]}
                 for a in self.attachments],
             "depth": {"format": DEPTH_FORMAT, "bytes": DEPTH_BYTES,
-                      "meaning": "window depth" + ("" if self.stores_position else
-                                                   "; the position is rebuilt from it")},
+                      "meaning": "window depth" + ("; the position is rebuilt from it"
+                                                   if self.rebuilt else "")},
             "material_parameters": [[f.name for f in fields] for fields in self.params],
             "bytes_per_pixel": self.bytes_per_pixel,
         }
@@ -157,7 +159,7 @@ class Layout:
             held = ", ".join(f"{s.field.name}.{s.swizzle}" for s in self.contents(a))
             lines.append(f"  {a.sampler} {a.gl_format} ({a.bytes} B): {held}")
         lines.append(f"  depth {DEPTH_FORMAT} ({DEPTH_BYTES} B)" +
-                     ("" if self.stores_position else ": the position is rebuilt from it"))
+                     (": the position is rebuilt from it" if self.rebuilt else ""))
         return "\n".join(lines)
 
 
@@ -167,7 +169,8 @@ def check_format(name: str) -> str:
     return name
 
 
-def pack(format: str, shared: list[Field], params: list[tuple[Field, ...]]) -> Layout:
+def pack(format: str, shared: list[Field], params: list[tuple[Field, ...]],
+         rebuilt: bool = False) -> Layout:
     """``shared`` fields (one meaning for every material) and per-material parameter
     fields, which share slots: material ``i``'s ``j``-th parameter is in ``param j``
     (a pixel holds one material, whose id says how to read its slots)."""
@@ -198,4 +201,4 @@ def pack(format: str, shared: list[Field], params: list[tuple[Field, ...]]) -> L
             slots.append(Slot(f, i, offset))
             offset += f.size
         attachments.append(Attachment(i, 4 if offset == 3 else offset, channel, format))
-    return Layout(format, tuple(attachments), tuple(slots), tuple(params))
+    return Layout(format, tuple(attachments), tuple(slots), tuple(params), rebuilt)

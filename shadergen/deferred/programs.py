@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import hashlib
 import json
-from dataclasses import asdict, dataclass, fields, is_dataclass, replace
+from dataclasses import dataclass, fields, is_dataclass, replace
 from typing import Any
 
 from .. import __version__
@@ -29,7 +29,7 @@ from ..compose.interface import Interface, Variable, interface
 from ..compose.plan import Plan, plan
 from ..compose.spec import PairSpec, pair_name, spec_of
 from ..glsl import library_dir
-from .layout import GLSL_TYPES, Field, Layout, pack
+from .layout import Field, Layout, pack
 
 #: material uniforms of a forward pair that become G-buffer values
 _MATERIAL_OWNERS = ("material", "diffuse", "specular", "quantizer")
@@ -117,7 +117,8 @@ def layout_for(structures: list[MaterialStructure], counts: LightCounts, target:
         Field("Ka", "vec3", "ambient colour Ka (linear RGB)"),
         Field("materialId", "float", "which material structure drew the pixel"),
     ) if wanted[f.name]]
-    return pack(format, shared, [_parameter_fields(interface(p)) for p in plans])
+    rebuilt = format == "compact" and any(Need.POSITION in p.needs for p in plans)
+    return pack(format, shared, [_parameter_fields(interface(p)) for p in plans], rebuilt)
 
 
 def _key(**fields_: Any) -> str:
@@ -136,85 +137,6 @@ def _common(target: str, title: str, key: str) -> dict[str, Any]:
     return {"version_line": t.version_line, "es": t.es, "legacy": False,
             "locations": t.locations, "precision": "highp", "title": title, "key": key,
             "generator": f"shadergen {__version__}", "read": read_snippet}
-
-
-# -- the geometry pass -------------------------------------------------------------------
-
-
-def geometry_program(structure: MaterialStructure, index: int, counts: LightCounts,
-                     target: str, layout: Layout, registry: Registry) -> DeferredProgram:
-    """The program that draws a material's objects into the G-buffer."""
-    p = full_plan(structure, counts, target, registry)
-    needs = set()
-    if layout.has("N") and Need.N in p.needs:
-        needs.add(Need.N)
-    if layout.stores_position and Need.POSITION in p.needs:
-        needs.add(Need.POSITION)
-    if p.kd_source == "texture":
-        needs.add(Need.TEXCOORD)
-    io = interface(replace(p, needs=frozenset(needs)))
-    uniforms = tuple(v for v in material_uniforms(io))
-    values: dict[str, str] = {}  # field name -> the GLSL expression of its value
-    lines: list[str] = []
-    if Need.N in needs:
-        lines.append("vec3 N = safeNormalize(vNormal);")
-        # a unorm channel holds [0, 1]: the square [-1, 1]^2 is moved there
-        values["N"] = "octEncode(N) * 0.5 + 0.5" if layout.format == "compact" else \
-            "octEncode(N)"
-    if Need.POSITION in needs:
-        values["P"] = "vPosition"
-    kd = {"uniform": "uKd", "texture": "texture(uKdMap, vTexcoord).rgb",
-          "vertex": "vColor"}.get(p.kd_source or "")
-    if kd is not None:
-        values["Kd"] = kd
-    for v in uniforms:
-        if v.name in ("uKs", "uKa"):
-            values[_COLOURS[v.name]] = v.name
-    params = dict(zip((f.name for f in layout.params[index]), range(len(layout.params[index]))))
-    for v in uniforms:
-        if v.name not in _COLOURS and v.glsl_type != "sampler2D":
-            values[f"param{params[_local(v)]}"] = v.name
-    if layout.material_id:
-        values["materialId"] = f"{float(index)}"
-    half = layout.format == "compact"
-    if half:
-        lines.append("// min: past MAX_HALF a half-float channel holds inf (inf * 0 is NaN)")
-    outputs = []
-    for a in layout.attachments:
-        parts = []
-        for s in layout.contents(a):
-            value = values.get(s.field.name)
-            if value is None:
-                value = "vec3(0.0)" if s.field.size == 3 else (
-                    "vec2(0.0)" if s.field.size == 2 else "0.0")
-            elif half and s.field.channel == "float":
-                value = f"min({value}, MAX_HALF)"
-            parts.append(value)
-        used = sum(s.field.size for s in layout.contents(a))
-        parts += ["0.0"] * (a.components - used)
-        glsl = GLSL_TYPES[a.components]
-        joined = parts[0] if len(parts) == 1 and a.components == used else \
-            f"{glsl}({', '.join(parts)})"
-        held = ", ".join(f"{s.field.name}.{s.swizzle}" for s in layout.contents(a))
-        outputs.append(Variable(a.output, glsl, f"{a.gl_format}: {held}", location=a.index))
-        lines.append(f"{a.output} = {joined};")
-    snippets = [_octahedral("octahedral_encode")] if Need.N in needs else []
-    library = library_for([s.source for s in snippets] + lines, "highp")
-    name = f"gbuffer-{layout.format}__{pair_name(p.spec, registry).split('__')[0]}__{target}"
-    key = _key(role="geometry", material=asdict(structure), layout=layout.key, target=target,
-               modules=p.spec.modules)
-    title = f"{_material_title(p)}: G-buffer ({layout.format}, {layout.bytes_per_pixel} B/pixel)"
-    common = _common(target, title, key)
-    vertex = render("vertex.glsl.j2", {
-        **common, "attributes": io.attributes, "uniforms": io.vertex_uniforms,
-        "varyings": io.varyings, "varying_names": {v.name for v in io.varyings},
-        "library": library_for(["unitVector" if needs & {Need.N} else ""], "highp")})
-    frag = render("gbuffer.glsl.j2", {
-        **common, "varyings": io.varyings, "uniforms": uniforms, "outputs": outputs,
-        "library": library, "snippets": snippets, "lines": lines, "half": half})
-    return DeferredProgram(name, "geometry", key, title, vertex, frag, io.attributes,
-                           io.varyings, io.vertex_uniforms + uniforms, tuple(outputs),
-                           material=index)
 
 
 def _material_title(p: Plan) -> str:
@@ -280,8 +202,8 @@ def rebind(f: Fragment, renames: dict[str, str], types: dict[str, str]) -> Fragm
 
 def lighting_program(structure: MaterialStructure, index: int, counts: LightCounts,
                      target: str, layout: Layout, registry: Registry, light_loops: bool,
-                     role: str, bounded: type[LightModule] | None = None
-                     ) -> DeferredProgram | None:
+                     role: str, bounded: type[LightModule] | None = None,
+                     proxy: bool = False) -> DeferredProgram | None:
     """The lighting of material ``index`` under ``counts``, read from the G-buffer;
     None where that material takes nothing from those lights."""
     spec: PairSpec = spec_of(structure, dict(counts), target, "highp", registry, light_loops)
@@ -312,18 +234,32 @@ def lighting_program(structure: MaterialStructure, index: int, counts: LightCoun
     f = replace(f, snippets=tuple(snippets) + f.snippets, library=library_for(
         [s.source for s in snippets] + [s.source for s in f.snippets] + lines +
         [" ".join(sorted(names))], "highp"))
+    role = "sphere" if proxy else role
     name = f"light-{role}-{layout.format}__{pair_name(spec, registry)}"
     key = _key(role="lighting", spec=spec.key, layout=layout.key, material=index, pass_=role)
     light_text = ", ".join(f"{n} {k}" for k, n in counts)
     title = f"{_material_title(p)}; lights: {light_text}; from the G-buffer ({layout.format})"
     common = _common(target, title, key)
-    vertex = render("screen_vertex.glsl.j2", common)
+    attributes: tuple[Variable, ...] = ()
+    if proxy:  # a sphere mesh over the light's range instead of a full-screen triangle
+        attributes = (Variable("aPosition", "vec3", "proxy sphere vertex (holds the unit "
+                               "sphere)", mesh="positions"),)
+        uniforms = (Variable("uMatP", "mat4", "projection matrix matP", stage="vertex",
+                             feed={"source": "camera", "field": "projection",
+                                   "how": "matrix"}),
+                    Variable("uVolume", "vec4", "the light's position (camera space) and "
+                             "range", stage="vertex", feed={"source": "light",
+                                                            "how": "volume"})) + uniforms
+        vertex = render("volume_vertex.glsl.j2", {**common, "attributes": attributes,
+                                                  "uniforms": uniforms[:2]})
+    else:
+        vertex = render("screen_vertex.glsl.j2", common)
     frag = render("fragment.glsl.j2", {
-        **common, "varyings": (), "uniforms": uniforms, "f": f,
+        **common, "varyings": (), "uniforms": uniforms[2:] if proxy else uniforms, "f": f,
         "needs_normal": False, "needs_view": False, "needs_tangent": False,
         "ka": "Ka", "inputs": tuple(lines)})
-    return DeferredProgram(name, "lighting", key, title, vertex, frag, (), (), uniforms,
-                           lights=counts, material=index)
+    return DeferredProgram(name, "lighting", key, title, vertex, frag, attributes, (),
+                           uniforms, lights=counts, material=index)
 
 
 def _inputs(p: Plan, layout: Layout, index: int, types: dict[str, str],

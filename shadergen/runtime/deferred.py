@@ -10,6 +10,8 @@ that a multisampled target works too.
 
 from __future__ import annotations
 
+import math
+import time
 from pathlib import Path
 from typing import TYPE_CHECKING, Any
 
@@ -21,6 +23,8 @@ from ..glsl import CONSTANTS_BY_NAME
 from ..lightset import LightSet
 from ..templating import render
 from .binding import TEXTURE_UNIT, _write, _write_uniforms
+from .mesh import Mesh
+from .primitives import uv_sphere
 from .transforms import gl_bytes, normal_matrix
 
 if TYPE_CHECKING:
@@ -69,12 +73,35 @@ def screen_bounds(center: np.ndarray, radius: float, mat_p: np.ndarray, near: fl
     return (x0, y0, x1 - x0, y1 - y0)
 
 
+Rect = tuple[int, int, int, int]
+
+
+def _union(a: Rect | None, b: Rect | None) -> Rect | None:
+    if a is None or b is None:
+        return a or b
+    x0, y0 = min(a[0], b[0]), min(a[1], b[1])
+    return (x0, y0, max(a[0] + a[2], b[0] + b[2]) - x0, max(a[1] + a[3], b[1] + b[3]) - y0)
+
+
+def _intersect(a: Rect | None, b: Rect | None) -> Rect | None:
+    if a is None or b is None:
+        return None
+    x0, y0 = max(a[0], b[0]), max(a[1], b[1])
+    x1, y1 = min(a[0] + a[2], b[0] + b[2]), min(a[1] + a[3], b[1] + b[3])
+    return (x0, y0, x1 - x0, y1 - y0) if x1 > x0 and y1 > y0 else None
+
+
 class DeferredRenderer:
     """The deferred frame of ``scene``; its G-buffer follows the viewport's size."""
 
-    def __init__(self, scene: Scene, gbuffer: str = "precise") -> None:
+    def __init__(self, scene: Scene, gbuffer: str = "precise", volumes: str = "scissor"
+                 ) -> None:
         self.scene = scene
         self.gbuffer = gbuffer
+        #: "scissor" or "sphere": how a bounded light's pass covers its pixels
+        self.volumes = volumes
+        self._proxy: Mesh | None = None
+        self._radii: dict[int, float] = {}  # each mesh's bounding radius about its origin
         self._set: DeferredSet | None = None
         self._set_key: Any = None
         self._programs: dict[str, moderngl.Program] = {}
@@ -82,6 +109,13 @@ class DeferredRenderer:
         self._size: tuple[int, int] | None = None
         self._vaos: dict[int, moderngl.VertexArray] = {}  # the full-screen passes' (no buffers)
         self.volume_pixels = 0  # pixels the bounded lights' rectangles covered, last frame
+        #: measuring: glFinish after each stage, its seconds in ``timings`` (geometry,
+        #: lighting, copy); ``blend`` False draws the lights unblended (a wrong image:
+        #: what blending costs)
+        self.profile = False
+        self.blend = True
+        self.timings: dict[str, float] = {}
+        self._since = 0.0
 
     # -- programs ------------------------------------------------------------------------
 
@@ -90,12 +124,13 @@ class DeferredRenderer:
         scene = self.scene
         structures = [obj.material.structure for obj in scene.objects]
         key = (tuple(dict.fromkeys(structures)), scene.lights.counts, scene.target,
-               self.gbuffer, scene.light_loops)
+               self.gbuffer, scene.light_loops, self.volumes)
         if self._set is None or key != self._set_key:
             registry = scene.objects[0].material.registry if scene.objects else \
                 scene.lights.registry
             self._set = compose_deferred(structures, scene.lights, scene.target,
-                                         self.gbuffer, registry, scene.light_loops)
+                                         self.gbuffer, registry, scene.light_loops,
+                                         self.volumes)
             self._set_key = key
         return self._set
 
@@ -164,12 +199,22 @@ class DeferredRenderer:
         size = (int(viewport[2]), int(viewport[3]))
         programs = self.programs
         self._ensure_targets(size)
+        if self.profile:
+            ctx.finish()
+            self._since = time.perf_counter()
         mat_v = view_matrix(scene.camera)
         mat_p = projection_matrix(scene.camera, aspect)
         # geometry: every object's values into the G-buffer
         gbuffer = self._targets["gbuffer"]
         gbuffer.use()
-        gbuffer.clear(0.0, 0.0, 0.0, 0.0, depth=1.0)
+        # depth only: where no surface is drawn the colour attachments keep what they
+        # held, and nothing reads them there (the copy keeps the background)
+        masks = gbuffer.color_mask
+        off = (False,) * 4
+        count = len(self._targets["colour"])
+        gbuffer.color_mask = off if count == 1 else (off,) * count  # moderngl's two forms
+        gbuffer.clear(depth=1.0)
+        gbuffer.color_mask = masks
         ctx.enable(moderngl.DEPTH_TEST)
         ctx.disable(moderngl.BLEND)
         for obj in scene.objects:
@@ -185,25 +230,30 @@ class DeferredRenderer:
                 _write(prog, "uKdMap", np.int32(TEXTURE_UNIT).tobytes())
                 self._texture(obj.material.texture).use(TEXTURE_UNIT)
             obj.mesh.vertex_array(prog).render(moderngl.TRIANGLES)
+        self._lap("geometry")
         # lighting: each pass adds into the float target
         lit = self._targets["lit"]
         lit.use()
         lit.clear(0.0, 0.0, 0.0, 1.0)
         ctx.disable(moderngl.DEPTH_TEST)
-        ctx.enable(moderngl.BLEND)
-        ctx.blend_func = moderngl.ONE, moderngl.ONE
+        if self.blend:
+            ctx.enable(moderngl.BLEND)
+            ctx.blend_func = moderngl.ONE, moderngl.ONE
         for i, t in enumerate(self._targets["colour"]):
             t.use(i)
         depth_unit = len(self._targets["colour"])
         self._targets["depth"].use(depth_unit)
         common = {"uInvMatP": np.linalg.inv(mat_p).T.astype(np.float32),
                   "uViewportSize": (float(size[0]), float(size[1]))}
+        regions = self._regions(programs, mat_v, mat_p, size)
         screen, bounded = split_lights(scene.lights)
         if screen is not None:
             values = screen.uniform_values(mat_v)
-            for p in programs.screen:
-                if p is not None:
+            for p, region in zip(programs.screen, regions):
+                if p is not None and region is not None:
+                    ctx.scissor = region  # the pixels its objects may cover
                     self._light_pass(p, values, common, depth_unit)
+            ctx.scissor = None
         self.volume_pixels = 0
         camera = scene.camera
         for item in bounded:
@@ -215,13 +265,26 @@ class DeferredRenderer:
             rect = screen_bounds(position[:3], reach, mat_p, camera.near, camera.far, size)
             if rect is None:
                 continue
-            self.volume_pixels += rect[2] * rect[3]
-            ctx.scissor = rect
-            for p in programs.volumes[item.kind]:
-                if p is not None:
-                    self._light_pass(p, values, common, depth_unit)
+            near = position[2] + reach > -camera.near  # the sphere reaches the near plane
+            proxy = bool(programs.spheres) and not near
+            volume = {"uMatP": mat_p.T.astype(np.float32),
+                      "uVolume": (*(float(x) for x in position[:3]), reach)} if proxy else {}
+            if proxy:
+                ctx.enable(moderngl.CULL_FACE)
+                ctx.cull_face = "front"  # back faces: one fragment per pixel
+            kind = (programs.spheres if proxy else programs.volumes)[item.kind]
+            for p, region in zip(kind, regions):
+                both = _intersect(rect, region)
+                if p is None or both is None:
+                    continue
+                self.volume_pixels += both[2] * both[3]
+                ctx.scissor = both
+                self._light_pass(p, {**values, **volume}, common, depth_unit,
+                                 self._sphere_mesh() if proxy else None)
+            ctx.disable(moderngl.CULL_FACE)
             ctx.scissor = None
         ctx.disable(moderngl.BLEND)
+        self._lap("lighting")
         # the sum into the framebuffer that was bound
         bound.use()
         ctx.viewport = viewport
@@ -233,9 +296,47 @@ class DeferredRenderer:
         _write(copy, "uImage", np.int32(0).tobytes())
         _write(copy, "uDepth", np.int32(1).tobytes())
         self._vertex_array(copy).render(moderngl.TRIANGLES, vertices=3)
+        self._lap("copy")
+
+    def _regions(self, programs: DeferredSet, mat_v: np.ndarray, mat_p: np.ndarray,
+                 size: tuple[int, int]) -> list[tuple[int, int, int, int] | None]:
+        """Per material id, the screen rectangle its objects' bounding spheres cover
+        (None: off screen): its lighting passes run there only."""
+        camera = self.scene.camera
+        out: list[tuple[int, int, int, int] | None] = [None] * len(programs.structures)
+        for obj in self.scene.objects:
+            mesh_radius = self._radii.get(id(obj.mesh))
+            if mesh_radius is None:
+                mesh_radius = float(np.linalg.norm(obj.mesh.positions, axis=1).max(initial=0))
+                self._radii[id(obj.mesh)] = mesh_radius
+            mat_vm = mat_v @ obj.matM
+            radius = mesh_radius * float(np.linalg.norm(obj.matM[:3, :3], 2))  # largest stretch
+            rect = screen_bounds(mat_vm[:3, 3], radius, mat_p, camera.near, camera.far, size)
+            i = programs.material_id(obj.material.structure)
+            out[i] = _union(out[i], rect)
+        return out
+
+    def _lap(self, what: str) -> None:
+        """With ``profile`` on, the seconds since the last lap (glFinish first)."""
+        if self.profile:
+            self.scene.ctx.finish()
+            now = time.perf_counter()
+            self.timings[what] = now - self._since
+            self._since = now
+
+    def _sphere_mesh(self) -> Mesh:
+        """A UV sphere that holds the unit sphere: its flat faces lie at least
+        cos(half a segment) cos(half a ring) from the centre, so it is scaled by the
+        inverse."""
+        if self._proxy is None:
+            segments, rings = 16, 8
+            grow = 1.0 / (math.cos(math.pi / segments) * math.cos(math.pi / (2 * rings)))
+            self._proxy = uv_sphere(grow, segments, rings, name="light volume")
+        return self._proxy
 
     def _light_pass(self, p: DeferredProgram, values: dict[str, Any],
-                    common: dict[str, Any], depth_unit: int) -> None:
+                    common: dict[str, Any], depth_unit: int, mesh: Mesh | None = None
+                    ) -> None:
         prog = self.program(p)
         for i in range(len(self._targets["colour"])):
             if f"uGBuffer{i}" in prog:
@@ -244,7 +345,10 @@ class DeferredRenderer:
             _write(prog, "uGDepth", np.int32(depth_unit).tobytes())
         _write_uniforms(prog, common)
         _write_uniforms(prog, values)
-        self._vertex_array(prog).render(moderngl.TRIANGLES, vertices=3)
+        if mesh is not None:
+            mesh.vertex_array(prog).render(moderngl.TRIANGLES)
+        else:
+            self._vertex_array(prog).render(moderngl.TRIANGLES, vertices=3)
 
     def _vertex_array(self, prog: moderngl.Program) -> moderngl.VertexArray:
         vao = self._vaos.get(id(prog))
@@ -265,6 +369,9 @@ class DeferredRenderer:
             vao.release()
         self._vaos.clear()
         self._release_targets()
+        if self._proxy is not None:
+            self._proxy.release()
+            self._proxy = None
         for prog in self._programs.values():
             prog.release()
         self._programs.clear()

@@ -65,6 +65,22 @@ def test_deferred_matches_forward_within_the_formats_bound(gl, name, gbuffer):
     assert np.isfinite(c.deferred).all()
 
 
+@pytest.mark.parametrize("gbuffer", ["precise", "compact"])
+def test_proxy_spheres_match_forward_too(gl, gbuffer):
+    scene = build_scene(gl, _description("bounded.toml"))
+    scene.deferred.volumes = "sphere"
+    drawn = []
+    real = scene.deferred._light_pass
+    scene.deferred._light_pass = lambda p, *a, **k: (drawn.append(len(a) > 3 or "mesh" in k),
+                                                     real(p, *a, **k))
+    try:
+        c = compare(scene, _size("bounded.toml"), gbuffer)
+    finally:
+        scene.release()
+    assert any(drawn), "no light was drawn over a proxy sphere"
+    _check(c, f"bounded.toml spheres {gbuffer}")
+
+
 def _sabotaged(set_, role: str, old: str, new: str):
     """``set_`` with ``old`` replaced by ``new`` in the programs of ``role``."""
     def patch(p):
@@ -124,7 +140,9 @@ def test_every_declared_uniform_and_attribute_is_active(gl, name):
     d = _description(name)
     structures = [o.material.structure for o in d.objects]
     for gbuffer in ("precise", "compact"):
-        programs = compose_deferred(structures, d.lights, "glsl330", gbuffer).programs
+        # the scissor programs and the proxy spheres' (volumes="sphere" has both)
+        programs = compose_deferred(structures, d.lights, "glsl330", gbuffer,
+                                    volumes="sphere").programs
         assert programs
         for p in programs:
             prog = gl.program(vertex_shader=p.vertex, fragment_shader=p.fragment)
@@ -155,7 +173,7 @@ def test_the_layout_holds_only_what_the_materials_read():
     assert two.material_id and not lambert.material_id
     compact = _layout(s.material("lambert", "phong"), lights=("positional",),
                       gbuffer="compact").layout
-    assert not compact.stores_position  # rebuilt from depth
+    assert not compact.stores_position and compact.rebuilt  # from depth
     assert compact.bytes_per_pixel < specular.bytes_per_pixel
 
 

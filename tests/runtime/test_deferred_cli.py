@@ -10,7 +10,6 @@ import textwrap
 from pathlib import Path
 
 import numpy as np
-import pytest
 
 from shadergen.cli import main
 from shadergen.glslang import validate_sources
