@@ -112,26 +112,35 @@ CONTENDERS = (("forward", "forward", "precise", "scissor"),
 
 def run(counts: tuple[int, ...], grid: int, size: tuple[int, int], frames: int,
         log: Callable[[str], None], only: tuple[str, ...] = (),
-        forward_max: int = 1024) -> list[dict[str, Any]]:
+        forward_max: int = 1024, rounds: int = 1) -> list[dict[str, Any]]:
+    """Per N, ``rounds`` rounds of every contender in turn; each figure is the median
+    over the rounds (a shared machine's load drifts between contenders)."""
     from shadergen.runtime.context import create_headless
 
     ctx = create_headless()
     rows = []
     for count in counts:
+        runs: dict[str, list[dict[str, Any]]] = {}
+        for _ in range(rounds):
+            for name, pipeline, gbuffer, volumes in CONTENDERS:
+                if only and name not in only or name == "forward" and count > forward_max:
+                    continue
+                scene = build(ctx, grid, count, pipeline, gbuffer)
+                scene.deferred.volumes = volumes
+                # forward takes seconds a frame past 16 lights: one timed frame after
+                # the first
+                n = frames if count <= 16 or pipeline == "deferred" else 1
+                try:
+                    m = measure(ctx, scene, size, n)
+                finally:
+                    scene.release()
+                runs.setdefault(name, []).append(m)
+                log(f"N={count:5d} {name:17s} first {m['first_draw_s']:8.3f} s  "
+                    f"frame {m['frame_s']:8.3f} s")
         row: dict[str, Any] = {"lights": count}
-        for name, pipeline, gbuffer, volumes in CONTENDERS:
-            if only and name not in only or name == "forward" and count > forward_max:
-                continue
-            scene = build(ctx, grid, count, pipeline, gbuffer)
-            scene.deferred.volumes = volumes
-            # forward takes seconds a frame past 16 lights: one timed frame after the first
-            n = frames if count <= 16 or pipeline == "deferred" else 1
-            try:
-                row[name] = measure(ctx, scene, size, n)
-            finally:
-                scene.release()
-            log(f"N={count:5d} {name:17s} first {row[name]['first_draw_s']:8.3f} s  "
-                f"frame {row[name]['frame_s']:8.3f} s")
+        for name, ms in runs.items():
+            row[name] = {**ms[-1], **{k: statistics.median(m[k] for m in ms)
+                                      for k in ("first_draw_s", "frame_s")}}
         rows.append(row)
     return rows
 
@@ -171,6 +180,8 @@ def main(argv: list[str] | None = None) -> int:
     p.add_argument("--forward-max", type=int, default=256,
                    help="largest N forward is drawn at (default 256: at 1,024 lights a "
                    "forward frame takes minutes on llvmpipe)")
+    p.add_argument("--rounds", type=int, default=1,
+                   help="rounds of every contender per N; figures are medians over them")
     p.add_argument("--json", help="write the rows to this file")
     args = p.parse_args(argv)
     try:
@@ -187,7 +198,8 @@ def main(argv: list[str] | None = None) -> int:
     if unknown:
         p.error(f"--only {args.only!r}: unknown contender {unknown[0]!r}")
     rows = run(counts, args.grid, size, args.frames,
-               lambda line: print(line, file=sys.stderr, flush=True), only, args.forward_max)
+               lambda line: print(line, file=sys.stderr, flush=True), only, args.forward_max,
+               max(1, args.rounds))
     print(table(rows, args.grid, size))
     if args.json:
         with open(args.json, "w", encoding="utf-8") as fh:
