@@ -49,12 +49,17 @@ class Resources:
         if tex is None:
             from PIL import Image, UnidentifiedImageError
 
+            from .loading import texture_size
+
+            # the header first, as the CLI's scene check: a missing file, a folder, an
+            # unreadable image or one past Pillow's decoding budget is one line, not a trace
+            texture_size(path)
             try:
                 with Image.open(key) as img:
                     rgba = np.asarray(img.convert("RGBA"))[::-1]
             except FileNotFoundError:
                 raise UserError(f"texture not found: {path}") from None
-            except (OSError, UnidentifiedImageError) as exc:
+            except (OSError, UnidentifiedImageError, Image.DecompressionBombError) as exc:
                 raise UserError(f"cannot read texture {path}: {exc}") from None
             tex = self.ctx.texture((rgba.shape[1], rgba.shape[0]), 4,
                                    np.ascontiguousarray(rgba).tobytes(),

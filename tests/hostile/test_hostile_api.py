@@ -42,3 +42,20 @@ def test_api_errors_are_documented_in_the_readme():
     readme = (Path(__file__).resolve().parents[2] / "README.md").read_text(encoding="utf-8")
     api = readme[readme.index("## Python API"):readme.index("### Your own module")]
     assert "UserError" in api
+
+
+def test_a_texture_past_the_decoding_budget_through_the_runtime_api(tmp_path):
+    """Resources.texture (the Python runtime's path, which no scene check precedes) reads
+    the header first: a PNG claiming 20000 x 20000 is one line, not Pillow's
+    DecompressionBombError."""
+    from shadergen.runtime.resources import Resources
+
+    from .cases import BOMB
+
+    path = tmp_path / "bomb.png"
+    path.write_bytes(BOMB)
+    with pytest.raises(s.UserError, match="is 20000x20000") as info:
+        Resources(None).texture(path)  # type: ignore[arg-type]  # refused before any GL call
+    assert "\n" not in str(info.value)
+    with pytest.raises(s.UserError, match="texture not found"):
+        Resources(None).texture(tmp_path / "missing.png")  # type: ignore[arg-type]
