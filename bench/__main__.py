@@ -11,12 +11,6 @@ from dataclasses import replace
 from pathlib import Path
 
 
-def build_parser(prog: str = "python -m bench") -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog=prog, description=__doc__.splitlines()[0])
-    add_arguments(p)
-    return p
-
-
 def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--smoke", action="store_true",
                    help="tiny sizes (64x64, 3 frames, no whole-matrix validation): checks "
@@ -33,9 +27,12 @@ def add_arguments(p: argparse.ArgumentParser) -> None:
     p.add_argument("--quiet", action="store_true", help="no progress lines on stderr")
 
 
-def main(argv: Sequence[str] | None = None, prog: str = "python -m bench") -> int:
-    args = build_parser(prog).parse_args(argv)
-    return run(args)
+def main(argv: Sequence[str] | None = None) -> int:
+    """``python -m bench ARGS`` is ``shadergen bench ARGS``: the same flag checks
+    (commands/_common.py), one-line errors with exit status 2, Ctrl-C handling."""
+    from shadergen.cli import main as shadergen_main
+
+    return shadergen_main(["bench", *(sys.argv[1:] if argv is None else argv)])
 
 
 def run(args: argparse.Namespace) -> int:

@@ -60,3 +60,15 @@ def test_markdown_update_keeps_the_prose_round_the_tables():
     assert new.startswith("# Title\n\nprose\n\n") and new.endswith(f"{END}\n\nfindings\n")
     assert "new | table" in new and "old table" not in new
     assert update("no markers", "tables") == "tables"
+
+
+def test_python_m_bench_checks_its_flags_as_shadergen_bench_does(tmp_path):
+    """`python -m bench` goes through the same parser and checks as `shadergen bench`:
+    a bad value is one line with exit status 2 before any measuring."""
+    for flags, said in ((["--frames", "0"], "--frames 0"), (["--size", "1e9"], "'1e9'"),
+                        (["--json", str(tmp_path / "no" / "x.json")], "does not exist")):
+        done = subprocess.run([sys.executable, "-m", "bench", *flags], cwd=ROOT,
+                              capture_output=True, text=True, timeout=120)
+        assert done.returncode == 2, (flags, done.stderr)
+        lines = done.stderr.strip().splitlines()
+        assert len(lines) == 1 and said in lines[0], (flags, done.stderr)
