@@ -7,6 +7,7 @@ one, never silently ignored. The schema is documented in the README.
     target = "glsl330"                  # optional
     background = [0.02, 0.02, 0.03]     # optional, linear RGB behind the objects
     modules = ["wrap.py"]               # optional: user light/BRDF modules, beside the file
+    light_form = "auto"                 # optional: auto, unrolled, loops or loopsK
 
     [camera]                            # optional
     position = [0, 1, 5]
@@ -51,6 +52,7 @@ from pathlib import Path
 from typing import Any
 
 from .api_checks import MAX_LIGHTS, check_texture_argument
+from .compose.forms import parse_form
 from .errors import UserError, show, show_path, unknown_name
 from .files import check_file_name, check_path_text
 from .lightset import Light, LightSet, light
@@ -114,6 +116,8 @@ class SceneDescription:
     objects: tuple[SceneObject, ...]
     folder: Path = field(default_factory=Path.cwd)
     background: tuple[float, float, float] = (0.0, 0.0, 0.0)
+    #: how several lights of a kind are written (compose's light_form)
+    light_form: str = "auto"
 
 
 #: the largest scene file read, in bytes (a scene is a few kB; a mesh goes in its own file)
@@ -150,8 +154,8 @@ def load(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> SceneDescri
 
 def parse(data: Mapping[str, Any], name: str = "scene", folder: Path | None = None,
           where: str = "scene", registry: Registry = DEFAULT_REGISTRY) -> SceneDescription:
-    _only(data, ("name", "target", "background", "modules", "camera", "lights", "objects"),
-          where)
+    _only(data, ("name", "target", "background", "modules", "light_form", "camera", "lights",
+                 "objects"), where)
     _load_modules(data.get("modules", []), folder, where, registry)
     if "name" in data:
         scene_name = check_file_name(_string(data["name"], f"{where}: name"), f"{where}: name")
@@ -159,6 +163,7 @@ def parse(data: Mapping[str, Any], name: str = "scene", folder: Path | None = No
         scene_name = check_file_name(name, f"{where}: the scene's name (from the file name)")
     target = _string(data.get("target", DEFAULT_TARGET), f"{where}: target")
     get_target(target)
+    light_form = parse_form(data.get("light_form", "auto"), f"{where}: light_form")
     with _prefixed(where):
         background = BACKGROUND.check("scene", data.get("background", BACKGROUND.default))
     camera = _camera(data.get("camera", {}), where)
@@ -175,7 +180,7 @@ def parse(data: Mapping[str, Any], name: str = "scene", folder: Path | None = No
                     for i, t in enumerate(objects_data))
     check_camera_space(camera, lights, objects, where)
     return SceneDescription(scene_name, target, camera, lights, objects, folder or Path.cwd(),
-                            background)  # type: ignore[arg-type]
+                            background, light_form)  # type: ignore[arg-type]
 
 
 def _load_modules(files: object, folder: Path | None, where: str, registry: Registry) -> None:

@@ -25,7 +25,7 @@ LOOP = re.compile(r"for \(int i = 0; i < (\d+); \+\+i\)")
 def test_one_loop_per_incident_kind_with_two_or_more_lights():
     mat = s.material("lambert", "blinn_phong")
     loops = compose(mat, MANY, light_loops=True)
-    unrolled = compose(mat, MANY)
+    unrolled = compose(mat, MANY, light_form="unrolled")
     assert LOOP.findall(loops.fragment) == ["3", "2", "4"]  # ambient lights add, no loop
     assert "[i]" in loops.fragment and "uSpotConeScale[3]" not in loops.fragment
     assert not LOOP.search(unrolled.fragment) and "uSpotConeScale[3]" in unrolled.fragment
@@ -126,6 +126,6 @@ def test_view_terms_are_computed_once_before_the_loop():
                  "uCookTorranceRoughness);"):
         assert 0 <= main.index(line) < main.index("for (")
     assert "(uKd * orenNayar(N, L, V, viewOrenNayar) + uKs * cookTorrance(N, L, V, H, viewCookTorrance, uCookTorranceF0))" in main
-    unrolled = compose(mat, {"positional": 8}).fragment
+    unrolled = compose(mat, {"positional": 8}, light_form="unrolled").fragment
     assert "viewOrenNayar" not in unrolled
     assert "orenNayar(N, L, V, orenNayarView(N, V, uOrenNayarSigma2))" in unrolled

@@ -17,10 +17,10 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from shadergen.compose.interface import Interface, Variable, interface
+from shadergen.compose.light_budget import check_light_counts, light_vectors
 from shadergen.compose.limits import (
     BUDGETS, DEVICE_CEILING_VECTORS, GUARANTEED, _blocks, _fits, attribute_slots,
-    check_light_counts, check_limits, fits, light_vectors, limits, packing_shape,
-    uniform_vectors)
+    check_limits, fits, limits, packing_shape, uniform_vectors)
 from shadergen.compose.plan import plan
 from shadergen.compose.spec import spec_of
 from shadergen.errors import UserError
@@ -206,8 +206,8 @@ def test_five_spots_on_webgl1_are_refused():
     with pytest.raises(UserError) as e:
         check_limits(io, "es100", "Lambert + Blinn-Phong under 5 spot")
     assert str(e.value) == ("es100 guarantees 16 fragment uniform vectors; Lambert + "
-                            "Blinn-Phong under 5 spot needs 17: use fewer lights (light loops "
-                            "declare the same uniforms), or target es300 (224)")
+                            "Blinn-Phong under 5 spot needs 17: use fewer lights (every light "
+                            "form declares the same uniforms), or target es300 (224)")
     check_limits(io, "es100", "x", allow_over=True)  # a device known to hold it
     check_limits(io, "es300", "x")
     check_limits(io_of("lambert", "blinn_phong", {"spot": 4}), "es100", "x")

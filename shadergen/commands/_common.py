@@ -83,6 +83,34 @@ def add_target_flags(parser: argparse.ArgumentParser, default: str | None = DEFA
                         help=f"float precision on ES targets: {', '.join(PRECISIONS)}")
 
 
+def add_light_form_flags(parser: argparse.ArgumentParser, loops_flag: bool = False,
+                         scene_default: bool = False) -> None:
+    """``--light-form`` (and, where it existed, the older ``--light-loops``)."""
+    default = "the scene file's light_form, else auto" if scene_default else "auto"
+    parser.add_argument("--light-form", metavar="FORM",
+                        help="how several lights of a kind are written: auto (by cost), "
+                        "unrolled, loops, or loopsK (a loop of K lights per pass); "
+                        f"default {default} (README: Light forms)")
+    if loops_flag:
+        parser.add_argument("--light-loops", action="store_true",
+                            help="the same as --light-form loops")
+
+
+def light_form_of(args: argparse.Namespace, scene_form: str | None = None) -> str:
+    """The light form the flags ask for, checked: --light-form, --light-loops, the
+    scene file's, or auto."""
+    from ..compose.forms import parse_form
+
+    form = getattr(args, "light_form", None)
+    if getattr(args, "light_loops", False):
+        if form is not None and form != "loops":
+            raise UserError(f"--light-loops and --light-form {show(form)} disagree: give one")
+        form = "loops"
+    if form is None:
+        return scene_form or "auto"
+    return parse_form(form, "--light-form")
+
+
 # -- argparse types: the form of a value ------------------------------------------------
 
 def whole_number(text: str) -> int:

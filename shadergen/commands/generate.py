@@ -12,7 +12,7 @@ from ..files import check_file_name, check_path_text, write_all
 from ..lightset import LightSet
 from ..material import Material
 from ..registry import DEFAULT_REGISTRY
-from ._common import add_target_flags, key_values
+from ._common import add_light_form_flags, add_target_flags, key_values, light_form_of
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -36,9 +36,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--allow-over-limits", action="store_true",
                    help="write a pair that needs more uniforms, varyings or samplers than "
                    "its target guarantees (for a device known to offer more)")
-    p.add_argument("--light-loops", action="store_true",
-                   help="one for loop over the lights of a kind instead of one block per "
-                   "light: smaller code, slower on some drivers (BENCHMARKS.md)")
+    add_light_form_flags(p, loops_flag=True, scene_default=True)
     p.add_argument("--pipeline", choices=("forward", "deferred"), default="forward",
                    help="forward: one pair per material (default); deferred: the G-buffer "
                    "programs (one per material structure) and the lighting programs")
@@ -98,7 +96,7 @@ def _from_flags(args: argparse.Namespace) -> list[Generated]:
         table["variants"] = variants
     mat = scene_file.material_from_table(table, "--param")
     pair = compose(mat, _light_counts(args.light), args.target or "glsl330", args.precision,
-                   light_loops=args.light_loops, allow_over_limits=args.allow_over_limits)
+                   light_form=light_form_of(args), allow_over_limits=args.allow_over_limits)
     return [(args.name, pair, mat, None)]
 
 
@@ -116,7 +114,8 @@ def _from_scene(args: argparse.Namespace) -> list[Generated]:
     pairs: dict[str, tuple[ShaderPair, Material]] = {}
     for obj in scene.objects:
         pair = compose(obj.material, scene.lights, target, args.precision,
-                       light_loops=args.light_loops, allow_over_limits=args.allow_over_limits)
+                       light_form=light_form_of(args, scene.light_form),
+                       allow_over_limits=args.allow_over_limits)
         # the manifest's values: the scene's lights, and the first object of the structure
         pairs.setdefault(pair.key, (pair, obj.material))
     if args.name and len(pairs) > 1:
@@ -126,6 +125,7 @@ def _from_scene(args: argparse.Namespace) -> list[Generated]:
 
 
 def run(args: argparse.Namespace) -> int:
+    light_form_of(args)  # a wrong --light-form before anything is read
     if args.name is not None:
         check_file_name(args.name, "--name")
     check_path_text(args.output, "-o")

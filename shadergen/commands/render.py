@@ -8,8 +8,8 @@ from pathlib import Path
 from .. import scene_file
 from ..errors import UserError, show_path
 from ..files import write_all
-from ._common import (check_framebuffer, check_output_file, check_samples, check_size,
-                      whole_number, wxh)
+from ._common import (add_light_form_flags, check_framebuffer, check_output_file,
+                      check_samples, check_size, light_form_of, whole_number, wxh)
 
 DEFAULT_SCENE_SIZE = (800, 600)
 
@@ -44,6 +44,7 @@ def add_view_flags(p: argparse.ArgumentParser) -> None:
     p.add_argument("--gbuffer", choices=("precise", "compact"), default="precise",
                    help="the deferred G-buffer: precise (32-bit float channels) or compact "
                    "(16-bit channels, the position rebuilt from depth). Default: precise")
+    add_light_form_flags(p, scene_default=True)
 
 
 def check_deferred_frame(description: scene_file.SceneDescription, size: tuple[int, int],
@@ -89,12 +90,14 @@ def load(scene: str | None) -> tuple[scene_file.SceneDescription, tuple[int, int
 
 
 def run(args: argparse.Namespace) -> int:
+    light_form_of(args)  # a wrong --light-form before the scene is read
     if args.output is not None:  # before the scene is read: a wrong -o is the quickest no
         check_output_file(args.output, "-o", (".png",), "a PNG file")
     check_samples(args.samples)
     if args.size is not None:
         check_size(args.size)
     description, default_size, is_showcase = load(args.scene)
+    form = light_form_of(args, description.light_form)
     if not description.objects:
         raise UserError(f"{show_path(args.scene)}: no [[objects]]: nothing to render")
     size = check_view_args(args, default_size)
@@ -114,7 +117,8 @@ def run(args: argparse.Namespace) -> int:
     textures = check_scene_files(description)
     ctx = shared_headless()
     check_gl_limits(ctx, size, args.samples, textures)
-    scene = build_scene(ctx, description, pipeline=args.pipeline, gbuffer=args.gbuffer)
+    scene = build_scene(ctx, description, pipeline=args.pipeline, gbuffer=args.gbuffer,
+                        light_form=form)
     if args.pipeline == "deferred":
         print(scene.deferred.programs.layout.summary())
     try:

@@ -3,11 +3,14 @@
 from __future__ import annotations
 
 import argparse
+from dataclasses import replace
 from pathlib import Path
 
 from ..errors import UserError, show_path
 from ..files import write_all
-from ._common import check_frames, check_output_file, check_samples, check_size, whole_number
+from ..scene_file import SceneDescription
+from ._common import (check_frames, check_output_file, check_samples, check_size,
+                      light_form_of, whole_number)
 from .render import add_view_flags, check_view_args, load
 
 
@@ -26,6 +29,11 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.set_defaults(run=run)
 
 
+def _with_form(description: SceneDescription, args: argparse.Namespace) -> SceneDescription:
+    """The scene with --light-form's form, where the flag is given (reloads keep it)."""
+    return replace(description, light_form=light_form_of(args, description.light_form))
+
+
 def run(args: argparse.Namespace) -> int:
     check_frames(args.frames)
     if args.screenshot and args.frames is None:
@@ -35,6 +43,8 @@ def run(args: argparse.Namespace) -> int:
     if args.size is not None:
         check_size(args.size)
     description, default_size, _ = load(args.scene)
+    light_form_of(args)  # the flag's form checked before any window opens
+    description = _with_form(description, args)
     if not description.objects:
         raise UserError(f"{show_path(args.scene)}: no [[objects]]: nothing to view")
     size = check_view_args(args, default_size)
@@ -44,7 +54,7 @@ def run(args: argparse.Namespace) -> int:
     from ..runtime.view import HELP, Viewer
 
     check_scene_files(description)
-    loader = (lambda: load(args.scene)[0]) if args.scene else None
+    loader = (lambda: _with_form(load(args.scene)[0], args)) if args.scene else None
     viewer = Viewer(description, size, args.samples, args.gamma, loader,
                     pipeline=args.pipeline, gbuffer=args.gbuffer)
     try:

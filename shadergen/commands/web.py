@@ -14,6 +14,7 @@ from .. import scene_file
 from ..errors import UserError, show_path
 from ..files import TEMP_PREFIX, check_path_text, folder_lock
 from ..targets import PRECISIONS
+from ._common import add_light_form_flags, light_form_of
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -33,8 +34,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="es300 (WebGL2, default) or es100 (WebGL1)")
     p.add_argument("--precision", default="highp", metavar="PRECISION",
                    help=f"float precision: {', '.join(PRECISIONS)}")
-    p.add_argument("--light-loops", action="store_true",
-                   help="one for loop over the lights of a kind instead of one block each")
+    add_light_form_flags(p, loops_flag=True, scene_default=True)
     p.set_defaults(run=run)
 
 
@@ -42,6 +42,7 @@ def run(args: argparse.Namespace) -> int:
     from ..web.page import build, check_target
 
     check_target(args.target)
+    light_form_of(args)  # a wrong --light-form before the scene is read
     if args.precision not in PRECISIONS:
         from ..errors import unknown_name
 
@@ -61,7 +62,8 @@ def run(args: argparse.Namespace) -> int:
     from ..runtime.loading import check_scene_files
 
     check_scene_files(description)
-    files = build(description, args.target, args.precision, args.light_loops)
+    files = build(description, args.target, args.precision,
+                  light_form=light_form_of(args, description.light_form))
     write_folder(out, files)
     print(out / "index.html")
     return 0

@@ -11,9 +11,9 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from .. import __version__
-from ..api_checks import check_compose_arguments
+from ..api_checks import check_bool_argument, check_compose_arguments
 from ..errors import unknown_name
-from ..lightset import LightsLike
+from ..lightset import LightsLike, counts_of
 from ..material import Material, MaterialStructure
 from ..modules import Need
 from ..registry import DEFAULT_REGISTRY, Registry
@@ -23,7 +23,8 @@ from ..glsl import library_for
 from .defaults import defaults
 from .fragment import fragment
 from .interface import Interface, Variable, interface
-from . import limits
+from . import light_budget, limits
+from .forms import form_of, parse_form
 from .pair import ShaderPair
 from .plan import Plan, plan
 from .spec import PairSpec, pair_name, spec_of
@@ -38,15 +39,20 @@ def compose(
     target: str = DEFAULT_TARGET,
     precision: str = "highp",
     registry: Registry | None = None,
-    light_loops: bool = False,
+    light_loops: bool | None = None,
     allow_over_limits: bool = False,
+    light_form: str = "auto",
 ) -> ShaderPair:
     """The GLSL pair of ``material`` under ``lights``, cached by structural key.
 
     ``lights`` may be a LightSet, a list of lights, or counts such as
-    ``{"directional": 1, "spot": 2}``: values never change the source. Two or more
-    lights of a kind are unrolled, one block each, unless ``light_loops``: then one
-    ``for`` loop runs over their uniform arrays (smaller code, the same image).
+    ``{"directional": 1, "spot": 2}``: values never change the source. ``light_form``
+    says how two or more lights of a kind are written (the same image in each):
+    ``unrolled``, one block each; ``loops``, one ``for`` loop over their uniform
+    arrays; ``loopsK``, a loop whose body handles K of them; ``auto`` (the default)
+    picks by cost (shadergen/compose/forms.py: unrolled while the driver's compile
+    stays short, then a partial unroll). ``light_loops`` is the older spelling:
+    True is ``loops``, False ``unrolled``.
     ``registry`` defaults to the material's own (the default registry for a bare
     structure).
 
@@ -55,14 +61,19 @@ def compose(
     is refused with a UserError naming the count, the limit and a remedy, unless
     ``allow_over_limits`` (for a device known to offer more). Light counts no target
     can hold are refused before anything is composed."""
-    material, lights, target, precision, registry, light_loops = check_compose_arguments(
-        material, lights, target, precision, registry, light_loops)
+    name = parse_form(light_form)
+    if light_loops is not None:
+        name = "loops" if check_bool_argument(light_loops, "light_loops") else "unrolled"
+    material, lights, target, precision, registry, _ = check_compose_arguments(
+        material, lights, target, precision, registry)
     if registry is None:
         registry = material.registry if isinstance(material, Material) else DEFAULT_REGISTRY
     get_target(target)
     if precision not in PRECISIONS:
         raise unknown_name("precision", precision, PRECISIONS)
-    return compose_spec(spec_of(material, lights, target, precision, registry, light_loops),
+    structure = material.structure if isinstance(material, Material) else material
+    loops, step = form_of(name, structure, counts_of(lights, registry), target, registry)
+    return compose_spec(spec_of(material, lights, target, precision, registry, loops, step),
                         registry, allow_over_limits)
 
 
@@ -72,7 +83,8 @@ def compose_spec(spec: PairSpec, registry: Registry = DEFAULT_REGISTRY,
     if pair is None:
         # before composing: light counts no target holds spend no memory
         lit = spec.material.diffuse is not None or spec.material.specular is not None
-        limits.check_light_counts(spec.lights, registry, spec.target, allow_over_limits, lit)
+        light_budget.check_light_counts(spec.lights, registry, spec.target, allow_over_limits,
+                                        lit)
         pair = _compose(plan(spec, registry), registry)
         registry.remember(pair)
     if not allow_over_limits and any(b["used"] > b["guaranteed"] for b in pair.limits.values()):

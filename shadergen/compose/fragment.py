@@ -86,6 +86,7 @@ class Block:
     title: str
     ambient: tuple[Expr, ...] = ()  # radiances added once, times Ka
     loop: int = 0  # a for loop over this many lights
+    step: int = 1  # lights per pass of the loop: ``lights`` are i, i + 1, ...
     lights: tuple[Light, ...] = ()
 
 
@@ -191,7 +192,9 @@ def fragment(p: Plan) -> Fragment:
     kd_source = p.kd_source
     kd_main = kd_source if kd_source in ("texture", "vertex") else None
     kd = ref("uKd") if kd_source == "uniform" else ref("Kd")
-    evaluations = sum(1 if p.loop(n) else n for _, n in p.incident) if p.lit else 0
+    step = p.spec.light_step
+    evaluations = sum(step + n % step if p.loop(n) else n for _, n in p.incident) \
+        if p.lit else 0
     inline = evaluations == 1
     brdf: Brdf | None = None
     views: tuple[View, ...] = ()
@@ -220,9 +223,11 @@ def fragment(p: Plan) -> Fragment:
                 _light_expr(mod, mod.radiance, i if count > 1 else None) for i in range(count))))
             continue
         loop = p.loop(count)
+        step = p.spec.light_step if loop else 1
         lights = []
-        for i in range(1 if loop else count):
-            index: int | str | None = "i" if loop else i if count > 1 else None
+        for i in range(step if loop else count):
+            index: int | str | None = (f"i + {i}" if i else "i") if loop else \
+                i if count > 1 else None
             assert mod.to_light is not None
             to_light = _light_expr(mod, mod.to_light, index)
             direct = isinstance(mod.to_light, str)
@@ -236,7 +241,13 @@ def fragment(p: Plan) -> Fragment:
             if brdf is not None and shade is None:
                 terms = tuple(replace(t, value=t.value.substitute("L", L)) for t in brdf.terms)
             lights.append(Light(None if direct else to_light, L, radiance, shade, terms))
-        blocks.append(Block(title, loop=count if loop else 0, lights=tuple(lights)))
+        passes = count - count % step
+        blocks.append(Block(title, loop=passes if loop else 0, step=step,
+                            lights=tuple(lights)))
+        if passes < count:  # the lights after the loop's last pass, unrolled
+            first = lights[:len(lights) // step]
+            blocks.append(Block(f"{title} after the loop", lights=tuple(
+                _at(light, i) for i in range(passes, count) for light in first)))
     snippets = _snippets(p)
     named = {"safeNormalize"} if p.needs & {Need.N, Need.V, Need.TANGENT, Need.H} else set()
     if p.spec.precision == "mediump":
@@ -244,3 +255,19 @@ def fragment(p: Plan) -> Fragment:
     library = library_for([s.source for s in snippets] + [" ".join(sorted(named))],
                           p.spec.precision)
     return Fragment(library, tuple(snippets), brdf, views, tuple(blocks), kd_main)
+
+
+def _indexed(e: Expr, index: int) -> Expr:
+    """``e`` with the loop index ``i`` replaced by the constant ``index``."""
+    if e.args is None:
+        return replace(e, index=index) if e.index == "i" else e
+    return replace(e, args=tuple(_indexed(a, index) for a in e.args))
+
+
+def _at(light: Light, index: int) -> Light:
+    """A loop body's evaluation of light ``i``, written for light ``index``."""
+    return replace(light, to_light=light.to_light and _indexed(light.to_light, index),
+                   L=_indexed(light.L, index), radiance=_indexed(light.radiance, index),
+                   shade=light.shade and _indexed(light.shade, index),
+                   terms=tuple(replace(t, value=_indexed(t.value, index))
+                               for t in light.terms))

@@ -42,7 +42,7 @@ from __future__ import annotations
 
 import math
 import re
-from collections.abc import Iterable, Mapping, Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass
 from typing import TYPE_CHECKING
 
@@ -50,7 +50,6 @@ from ..errors import UserError
 from ..targets import TARGETS, Target, get_target
 
 if TYPE_CHECKING:
-    from ..registry import Registry
     from .interface import Interface, Variable
 
 # -- the packing algorithm -------------------------------------------------------------
@@ -320,8 +319,8 @@ def check_limits(io: Interface, target: str | Target, pair_title: str,
 
 def _remedy(budget: str, n: int, target: str) -> str:
     first = {"vertex_uniform_vectors": "use fewer vertex uniforms",
-             "fragment_uniform_vectors": "use fewer lights (light loops declare the same "
-                                         "uniforms)",
+             "fragment_uniform_vectors": "use fewer lights (every light form declares the "
+                                         "same uniforms)",
              "varying_vectors": "use fewer vertex streams (texture, vertex colours, tangents)",
              "vertex_attributes": "use fewer vertex streams (texture, vertex colours, "
                                   "tangents)",
@@ -344,56 +343,6 @@ def _most(budget: str) -> int:
     return max(g[budget] for g in GUARANTEED.values())
 
 
-# -- the pre-check on light counts -------------------------------------------------------
-
-
-def light_vectors(counts: Mapping[str, int] | Iterable[tuple[str, int]],
-                  registry: Registry, lit: bool = True) -> int:
-    """The fragment uniform vectors the light uniforms alone take (their modules'
-    ``uniforms()``, one array element per light), packed by the algorithm: the least any
-    pair with these lights needs, whatever its material adds (adding variables never
-    lowers the count; the tests check it on random sets). Past DEVICE_CEILING_VECTORS
-    this is the cheap lower bound instead, so that a million lights build no grid.
-    ``lit=False`` counts only ambient lights (all a material without a BRDF keeps)."""
-    items = counts.items() if isinstance(counts, Mapping) else counts
-    blocks: list[tuple[Shape, int]] = []
-    for kind, count in items:
-        module = registry.light(kind)
-        if count <= 0 or not (lit or module.ambient):
-            continue
-        for u in module.uniforms():
-            shape = packing_shape(u.glsl_type)
-            if shape is not None:
-                blocks.append((shape, shape.rows * count))
-    blocks.sort(key=lambda b: (b[0].order, -b[1]))
-    bound = _lower_bound(blocks)
-    return bound if bound > DEVICE_CEILING_VECTORS else _min_rows(blocks)
-
-
-def check_light_counts(counts: Mapping[str, int] | Iterable[tuple[str, int]],
-                       registry: Registry, target: str | Target, allow_over: bool = False,
-                       lit: bool = True) -> None:
-    """Refuse, before anything is composed, light counts whose uniforms alone do not fit
-    ``target``'s fragment uniform guarantee (with ``allow_over``: the most any driver
-    offers). O(light kinds) and no memory per light; never a refusal that check_limits
-    would not make on the composed pair."""
-    items = list(counts.items() if isinstance(counts, Mapping) else counts)
-    need = light_vectors(items, registry, lit)
-    name = target if isinstance(target, str) else target.name
-    limit = guaranteed(name)["fragment_uniform_vectors"]
-    said = ", ".join(f"{n} {kind}" for kind, n in items if n)
-    if need > DEVICE_CEILING_VECTORS:
-        raise UserError(f"lights {said} need at least {need} fragment uniform vectors; no GL "
-                        f"implementation offers more than {DEVICE_CEILING_VECTORS}, no target "
-                        f"guarantees more than {_most('fragment_uniform_vectors')}: use fewer "
-                        "lights")
-    if need > limit and not allow_over:
-        raise UserError(f"{name} guarantees {limit} fragment uniform vectors; lights {said} "
-                        f"need at least {need}: "
-                        f"{_remedy('fragment_uniform_vectors', need, name)}")
-
-
 __all__ = ["BUDGETS", "DEVICE_CEILING_VECTORS", "GUARANTEED", "SAMPLERS_PACKED", "Shape",
-           "attribute_slots", "check_light_counts", "check_limits", "fits", "guaranteed",
-           "light_vectors", "limits", "packing_shape", "sampler_count", "uniform_vectors",
-           "used"]
+           "attribute_slots", "check_limits", "fits", "guaranteed", "limits", "packing_shape",
+           "sampler_count", "uniform_vectors", "used"]

@@ -51,8 +51,9 @@ class Plan:
         return self.spec.material.kd_source if self.uses_kd else None
 
     def loop(self, count: int) -> bool:
-        """Whether ``count`` incident lights of a kind are written as one loop."""
-        return count > 1 and self.spec.light_loops
+        """Whether ``count`` incident lights of a kind are written as one loop (with
+        ``light_step`` lights per pass: only a kind with that many or more)."""
+        return count >= max(2, self.spec.light_step) and self.spec.light_loops
 
 
 def plan(spec: PairSpec, registry: Registry) -> Plan:

@@ -33,6 +33,9 @@ class PairSpec:
     #: other modules' declarations and snippet files (Registry.digest), so a changed
     #: module never shares a key, nor a runtime program, with its old self
     modules: str = ""
+    #: lights per pass of that loop: k > 1 writes k lights in its body (a partial
+    #: unroll), the count's remainder after it, unrolled
+    light_step: int = 1
 
     @cached_property
     def key(self) -> str:
@@ -43,17 +46,23 @@ class PairSpec:
             del fields["light_loops"]
         if not self.modules:
             del fields["modules"]
+        if self.light_step == 1:
+            del fields["light_step"]
         canonical = json.dumps(fields, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
 
 def spec_of(material: Material | MaterialStructure, lights: LightsLike, target: str,
-            precision: str, registry: Registry, light_loops: bool = False) -> PairSpec:
+            precision: str, registry: Registry, light_loops: bool = False,
+            light_step: int = 1) -> PairSpec:
+    """The spec of a pair; ``light_loops`` and ``light_step`` are kept only where they
+    change the source (a kind with enough lights to loop over), so that one source has
+    one key."""
     structure = material.structure if isinstance(material, Material) else material
     counts = counts_of(lights, registry)
-    return PairSpec(structure, counts, target, precision,
-                    light_loops and has_loop(structure, counts, registry),
-                    modules_digest(structure, counts, registry))
+    loops = light_loops and has_loop(structure, counts, registry, light_step)
+    return PairSpec(structure, counts, target, precision, loops,
+                    modules_digest(structure, counts, registry), light_step if loops else 1)
 
 
 def modules_digest(structure: MaterialStructure, counts: LightCounts,
@@ -72,11 +81,14 @@ def modules_digest(structure: MaterialStructure, counts: LightCounts,
     return hashlib.sha256("\n".join(digests).encode()).hexdigest()[:16]
 
 
-def has_loop(structure: MaterialStructure, counts: LightCounts, registry: Registry) -> bool:
+def has_loop(structure: MaterialStructure, counts: LightCounts, registry: Registry,
+             step: int = 1) -> bool:
     """Whether ``light_loops`` changes anything: a BRDF, and two or more incident lights
-    of a kind. Otherwise the spec says unrolled, so that one source has one key."""
+    of a kind (``step`` or more for a loop of ``step`` lights per pass). Otherwise the
+    spec says unrolled, so that one source has one key."""
     lit = structure.diffuse is not None or structure.specular is not None
-    return lit and any(n > 1 and not registry.light(kind).ambient for kind, n in counts)
+    return lit and any(n >= max(2, step) and not registry.light(kind).ambient
+                       for kind, n in counts)
 
 
 def pair_name(spec: PairSpec, registry: Registry) -> str:
@@ -90,7 +102,9 @@ def pair_name(spec: PairSpec, registry: Registry) -> str:
         terms.append(f"kd{m.kd_source}")
     lights = "+".join(f"{kind}{count}" for kind, count in spec.lights)
     precision = "" if spec.precision == "highp" else f"-{spec.precision}"
-    loops = "-loops" if spec.light_loops else ""
+    loops = ""
+    if spec.light_loops:
+        loops = "-loops" + (str(spec.light_step) if spec.light_step > 1 else "")
     return f"{'+'.join(terms)}__{lights}__{spec.target}{precision}{loops}"
 
 

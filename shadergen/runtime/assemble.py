@@ -20,13 +20,15 @@ def runtime_target(target: str) -> str:
 
 
 def build_scene(ctx: moderngl.Context, description: SceneDescription, *,
-                pipeline: str = "forward", gbuffer: str = "precise") -> Scene:
+                pipeline: str = "forward", gbuffer: str = "precise",
+                light_form: str | None = None) -> Scene:
     """Meshes are made once per name: objects naming the same mesh share it (and its
     buffers), each with its own material and vertex arrays."""
     scene = Scene(ctx, description.lights, description.camera,
                   target=runtime_target(description.target),
                   background=description.background, folder=description.folder,
-                  pipeline=pipeline, gbuffer=gbuffer)
+                  light_form=light_form or description.light_form, pipeline=pipeline,
+                  gbuffer=gbuffer)
     meshes: dict[str, Mesh] = {}
     for obj in description.objects:
         mesh = meshes.get(obj.mesh)

@@ -18,6 +18,7 @@ import moderngl
 import numpy as np
 
 from ..compose import ShaderPair, compose
+from ..compose.forms import parse_form
 from ..lightset import LightSet
 from ..material import Material
 from ..targets import DEFAULT_TARGET
@@ -33,11 +34,12 @@ class MaterialBinding:
 
     def __init__(self, resources: Resources, material: Material, lights: LightSet, *,
                  target: str = DEFAULT_TARGET, folder: Path | None = None,
-                 light_loops: bool = False) -> None:
+                 light_loops: bool = False, light_form: str = "auto") -> None:
         self.resources = resources
         self.target = target
-        #: compose(..., light_loops=): a loop over the lights of a kind, not one block each
-        self.light_loops = light_loops
+        #: compose(..., light_form=): how several lights of a kind are written
+        #: (``light_loops``, the older spelling, is the form ``loops``)
+        self.light_form = "loops" if light_loops else parse_form(light_form)
         #: where a relative texture path is looked for (a scene file's folder)
         self.folder = folder
         self._material = material
@@ -76,7 +78,7 @@ class MaterialBinding:
     def pair(self) -> ShaderPair:
         if self._pair is None:
             self._pair = compose(self._material, self._lights, self.target,
-                                 light_loops=self.light_loops)
+                                 light_form=self.light_form)
         return self._pair
 
     @property

@@ -13,6 +13,7 @@ from pathlib import Path
 import moderngl
 import numpy as np
 
+from ..compose.forms import parse_form
 from ..lightset import LightSet
 from ..material import Material
 from ..scene_file import Camera
@@ -58,13 +59,15 @@ class Scene:
                  target: str = DEFAULT_TARGET, background: tuple[float, float, float] =
                  (0.0, 0.0, 0.0), resources: Resources | None = None,
                  folder: Path | None = None, light_loops: bool = False,
-                 pipeline: str = "forward", gbuffer: str = "precise") -> None:
+                 light_form: str = "auto", pipeline: str = "forward", gbuffer: str = "precise") -> None:
         self.ctx = ctx
         self.lights = lights
         self.camera = camera or Camera()
         self.target = target
-        #: every object's pair loops over the lights of a kind (compose's light_loops)
-        self.light_loops = light_loops
+        #: how every object's pair writes several lights of a kind (compose's light_form;
+        #: ``light_loops``, the older spelling, is the form ``loops``)
+        self.light_form = "loops" if light_loops else parse_form(light_form)
+        self.light_loops = self.light_form == "loops"
         self.background = background
         self.resources = resources or Resources(ctx)
         self.folder = folder
@@ -82,7 +85,7 @@ class Scene:
     def add(self, mesh: Mesh, material: Material, matM: np.ndarray | None = None,
             name: str = "") -> SceneObject:
         binding = MaterialBinding(self.resources, material, self.lights, target=self.target,
-                                  folder=self.folder, light_loops=self.light_loops)
+                                  folder=self.folder, light_form=self.light_form)
         obj = SceneObject(name or f"object{len(self.objects)}", mesh, binding,
                           np.eye(4) if matM is None else np.asarray(matM, dtype=np.float64))
         self.objects.append(obj)

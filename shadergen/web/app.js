@@ -80,7 +80,7 @@ class Page {
     const modes = [...new Set(this.scene.textures.map((t) => t.mode))];
     this.info.textContent = `${DATA.scene.name}: ${DATA.scene.objects.length} objects, ` +
       `${programCount(gl)} programs, ${webgl2 ? "WebGL2" : "WebGL1"} (${DATA.scene.target}` +
-      `${DATA.scene.light_loops ? ", light loops" : ""})${modes.length ? `, textures ${modes.join(", ")}` : ""}` +
+      `${DATA.scene.light_loops ? `, lights as ${DATA.scene.light_forms.join(" and ")}` : ""})${modes.length ? `, textures ${modes.join(", ")}` : ""}` +
       " · drag to orbit, wheel to zoom, double-click to reset";
   }
 

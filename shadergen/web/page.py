@@ -31,6 +31,7 @@ import numpy as np
 
 from .. import __version__
 from ..compose import ShaderPair, compose
+from ..compose.forms import form_name
 from ..errors import ComposeError, UserError, show, show_path
 from ..material import Material
 from ..scene_file import SceneDescription
@@ -54,8 +55,11 @@ WIDTHS = {"positions": 3, "normals": 3, "texcoords": 2, "colors": 3, "tangents":
 
 
 def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
-          precision: str = "highp", light_loops: bool = False) -> dict[str, bytes]:
-    """Every file of the page, by path relative to the output folder."""
+          precision: str = "highp", light_loops: bool = False,
+          light_form: str | None = None) -> dict[str, bytes]:
+    """Every file of the page, by path relative to the output folder. ``light_form``
+    (compose's; default the scene file's) or, the older way, ``light_loops``."""
+    form = light_form or ("loops" if light_loops else description.light_form)
     check_target(target)
     if not description.objects:
         raise UserError(f"scene {show(description.name)} has no [[objects]]: nothing to draw")
@@ -67,7 +71,7 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
     objects = []
     for obj in description.objects:
         pair = compose(obj.material, description.lights, target, precision,
-                       light_loops=light_loops)
+                       light_form=form)
         name = by_key.get(pair.key)
         if name is None:
             name = pair.name if pair.name not in pairs else f"{pair.name}-{pair.key}"
@@ -106,7 +110,10 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
         files[meshes[mesh_id]["file"]] = data
     scene = {
         "shadergen": __version__, "name": description.name, "target": target,
-        "precision": precision, "light_loops": light_loops,
+        "precision": precision, "light_form": form,
+        "light_loops": any(p.spec.light_loops for p in pairs.values()),
+        "light_forms": sorted({form_name((p.spec.light_loops, p.spec.light_step))
+                               for p in pairs.values()}),
         "background": [float(x) for x in description.background],
         "camera": _plain(asdict(description.camera)),
         "lights": [{"kind": lt.kind, "params": _plain(dict(lt.params))}

@@ -737,8 +737,51 @@ def _deferred() -> list[Case]:
     ]
 
 
+def most_positional(target: str = "glsl330") -> int:
+    """The most positional lights whose uniforms alone fit ``target``'s fragment budget."""
+    from shadergen.compose import light_budget, limits
+    from shadergen.registry import DEFAULT_REGISTRY
+
+    n = 1
+    budget = limits.guaranteed(target)["fragment_uniform_vectors"]
+    while light_budget.light_vectors({"positional": n + 1}, DEFAULT_REGISTRY) <= budget:
+        n += 1
+    return n
+
+
+def _light_forms() -> list[Case]:
+    """Light counts past a target's uniform budget, refused before the driver sees a
+    program, and light forms that do not exist."""
+    n = most_positional() + 1
+    said = f"lights {n} positional need at least"
+    room = f"leave room for at most {n - 1} positional"
+    many = "".join(f"[[lights]]\nkind = 'positional'\nposition = [{i % 7}, {i // 7}, 2]\n"
+                   for i in range(n))
+    out = [Case(f"{n} positional lights for glsl330 (render)", ("render", "many.toml"), room,
+                (("many.toml", many + OBJECT),), readme=True,
+                note=f"many.toml: {n} positional [[lights]] and one object"),
+           Case(f"{n} positional lights for glsl330 (generate)",
+                ("generate", "--light", f"positional={n}"), said),
+           Case(f"{n} positional lights in a scene (generate)", ("generate", "bad.toml"), room,
+                toml(many + OBJECT))]
+    for command in ("render", "generate", "web"):
+        out.append(Case(f"{command} --light-form fast", (command, "--light-form", "fast"),
+                        "--light-form = 'fast' is not a light form", readme=command == "render"))
+    out += [Case("--light-form loops1", ("generate", "--light", "spot=2", "--light-form",
+                                         "loops1"), "'loops1' is not a light form"),
+            Case("--light-loops against --light-form", ("generate", "--light", "spot=2",
+                 "--light-loops", "--light-form", "loops4"), "--light-loops and --light-form "
+                 "'loops4' disagree"),
+            Case("light_form = 4 in a scene", ("generate", "bad.toml"),
+                 "light_form = 4 is not a light form", scene(top="light_form = 4\n")),
+            Case("light_form = 'loops65' in a scene", ("render", "bad.toml"),
+                 "light_form = 'loops65' is not a light form",
+                 scene(top="light_form = 'loops65'\n"))]
+    return out
+
+
 CLI_CASES: list[Case] = README_CASES + _numbers() + _strings() + _scenes() + _limits() + \
-    _files() + _deferred()
+    _files() + _deferred() + _light_forms()
 
 
 # -- the Python API cases ----------------------------------------------------------------
@@ -774,6 +817,13 @@ def _api() -> list[ApiCase]:
                 "unknown precision 'lowp'"),
         ApiCase("compose(light_loops='yes')", lambda: s.compose(mat, one, light_loops="yes"),
                 "light_loops = 'yes' must be True or False"),
+        ApiCase("compose(light_form='fast')", lambda: s.compose(mat, one, light_form="fast"),
+                "light_form = 'fast' is not a light form"),
+        ApiCase("compose(light_form=4)", lambda: s.compose(mat, one, light_form=4),
+                "light_form = 4 is not a light form"),
+        ApiCase("compose past glsl330's budget",
+                lambda: s.compose(mat, {"positional": most_positional() + 1}, "glsl330"),
+                f"at most {most_positional()} positional"),
         ApiCase("compose(registry=5)", lambda: s.compose(mat, one, registry=5),
                 "registry = 5 must be a Registry"),
         ApiCase("counts {'spot': True}", lambda: s.compose(mat, {"spot": True}),
