@@ -20,6 +20,11 @@ from .render import render_linear
 from .scene import Scene, projection_matrix, view_matrix
 
 
+#: samples per call of the float64 reference (an area light's holds a quadrature per
+#: sample and perturbation)
+CHUNK = 128
+
+
 @dataclass
 class Comparison:
     """Interior pixels of every object, stacked: (n, 3) arrays."""
@@ -105,11 +110,14 @@ def compare(scene: Scene, size: tuple[int, int], gbuffer: str) -> Comparison:
         n = int(inner.sum())
         positions = P[inner] if P is not None else np.zeros((n, 3))
         normals = N[inner] if N is not None else np.tile([0.0, 0.0, 1.0], (n, 1))
-        group = Group(positions, normals, obj.material, lights)
-        ref, tol_f, tol_d = deferred_tolerance(group, gbuffer, mat_p, _passes(scene))
-        for key, value in (("f", forward[inner]), ("d", deferred[inner]), ("r", ref),
-                           ("tf", tol_f), ("td", tol_d)):
-            parts[key].append(value)
+        parts["f"].append(forward[inner])
+        parts["d"].append(deferred[inner])
+        for at in range(0, n, CHUNK):  # a reference may hold large arrays per sample
+            group = Group(positions[at:at + CHUNK], normals[at:at + CHUNK], obj.material,
+                          lights)
+            ref, tol_f, tol_d = deferred_tolerance(group, gbuffer, mat_p, _passes(scene))
+            for key, value in (("r", ref), ("tf", tol_f), ("td", tol_d)):
+                parts[key].append(value)
     stack = {k: np.concatenate(v) if v else np.zeros((0, 3)) for k, v in parts.items()}
     return Comparison(stack["f"], stack["d"], stack["r"], stack["tf"], stack["td"],
                       len(stack["f"]))

@@ -21,6 +21,7 @@ import pytest
 import shadergen as s
 from shadergen import scene_file
 from shadergen.deferred import compose_deferred
+from shadergen.errors import UserError
 from shadergen.runtime.assemble import build_scene
 from shadergen.runtime.deferred_check import compare
 from shadergen.runtime.render import render_linear
@@ -59,6 +60,8 @@ def test_deferred_matches_forward_within_the_formats_bound(gl, name, gbuffer):
     scene = build_scene(gl, _description(name))
     try:
         c = compare(scene, _size(name), gbuffer)
+    except UserError as exc:  # a module without a float64 reference or error budget
+        pytest.skip(f"the accuracy harness gives no tolerance here: {exc}")
     finally:
         scene.release()
     _check(c, f"{name} {gbuffer}")
@@ -193,8 +196,7 @@ def test_textured_kd_is_sampled_by_the_geometry_pass(gl, tmp_path):
 # -- stiff values --------------------------------------------------------------------------
 
 
-@pytest.mark.parametrize("gbuffer", ["precise", "compact"])
-def test_no_nan_or_inf_on_stiff_values(gl, gbuffer):
+def _stiff_image(gl, gbuffer: str) -> np.ndarray:
     from shadergen.runtime.primitives import plane, uv_sphere
 
     lights = s.LightSet((
@@ -210,9 +212,14 @@ def test_no_nan_or_inf_on_stiff_values(gl, gbuffer):
                                   specular_params={"roughness": 0.0, "f0": 1.0}),
               np.diag([10.0, 1.0, 10.0, 1.0]) @ np.eye(4))
     try:
-        image = render_linear(scene, (64, 48), samples=0)
+        return render_linear(scene, (64, 48), samples=0)
     finally:
         scene.release()
+
+
+@pytest.mark.parametrize("gbuffer", ["precise", "compact"])
+def test_no_nan_or_inf_on_stiff_values(gl, gbuffer):
+    image = _stiff_image(gl, gbuffer)
     assert np.isfinite(image).all()
     assert image.max() > 0.0
 
