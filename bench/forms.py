@@ -186,7 +186,7 @@ def fit(measures: list[Measure], target: str) -> str:
         size = forms.code_size(structure, (("positional", m.n),), DEFAULT_REGISTRY)
         rows.append([1.0, m.n, m.n * size, m.n * m.n])
         times.append(m.first_draw)
-    if len(rows) < 3:
+    if len(rows) < 4:  # four coefficients
         return "too few unrolled first draws to fit"
     a, t = np.array(rows), np.array(times)
     coef, *_ = np.linalg.lstsq(a / t[:, None], np.ones_like(t), rcond=None)
