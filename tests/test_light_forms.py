@@ -166,3 +166,24 @@ def test_scene_file_and_cli_forms(tmp_path):
     assert [p.name.endswith("-loops2.frag") for p in out.glob("*.frag")] == [True]
     assert main(["generate", str(path), "-o", str(out / "b"), "--light-form", "unrolled"]) == 0
     assert [p.name.endswith("__glsl330.frag") for p in (out / "b").glob("*.frag")] == [True]
+
+
+@pytest.mark.parametrize("target", sorted(s.TARGETS))
+def test_partial_loops_leave_nothing_inactive(gl, target):
+    """GL introspection, as tests/test_leave_out_gl.py does for the matrix: every uniform
+    a loopsK pair declares is active (each array element is read by the loop or by the
+    remainder), and the linked arrays are as long as the light counts."""
+    lights = {"directional": 2, "positional": 5} if target == "es100" else \
+        {"directional": 3, "positional": 11, "spot": 6}
+    pair = compose(s.material("lambert", "blinn_phong" if target != "es100" else None),
+                   lights, target, light_form="loops2" if target == "es100" else "loops4")
+    assert pair.spec.light_step > 1
+    program = gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+    try:
+        declared = {v.name for v in pair.uniforms} | {v.name for v in pair.attributes}
+        assert declared == set(program)
+        for kind, n in lights.items():
+            name = DEFAULT_REGISTRY.light(kind).uniform_name("color")
+            assert program[name].array_length == n
+    finally:
+        program.release()
