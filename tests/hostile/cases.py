@@ -777,6 +777,20 @@ def _light_forms() -> list[Case]:
             Case("light_form = 'loops65' in a scene", ("render", "bad.toml"),
                  "light_form = 'loops65' is not a light form",
                  scene(top="light_form = 'loops65'\n"))]
+    # bounded lights: a range must be a number > 0, and only point lights have one
+    for what, light, expect in (
+            ("range = 0", "kind = 'positional'\nrange = 0\n",
+             "positional_windowed.range = 0 is outside (0, inf]"),
+            ("range = -2 on a spot", "kind = 'spot'\nrange = -2\n",
+             "spot_windowed.range = -2 is outside (0, inf]"),
+            ("range as a word", "kind = 'spot'\nrange = 'far'\n",
+             "spot_windowed.range = 'far' must be a number"),
+            ("range = nan", "kind = 'positional'\nrange = nan\n",
+             "positional_windowed.range = nan must be finite"),
+            ("range on a directional light", "kind = 'directional'\nrange = 3\n",
+             "unknown directional parameter 'range'")):
+        out.append(Case(f"{what} in a scene", ("generate", "bad.toml"), expect,
+                        toml(f"[[lights]]\n{light}")))
     return out
 
 
