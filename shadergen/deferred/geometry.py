@@ -19,6 +19,8 @@ from ..modules import Need
 from ..registry import Registry
 from ..templating import render
 from .layout import GLSL_TYPES, Layout
+
+HALF_MAX = 65504.0  # the largest half float
 from .programs import (_COLOURS, DeferredProgram, _common, _key, _local, _material_title,
                        _octahedral, full_plan, material_uniforms)
 
@@ -53,12 +55,24 @@ def geometry_program(structure: MaterialStructure, index: int, counts: LightCoun
         if v.name in ("uKs", "uKa"):
             values[_COLOURS[v.name]] = v.name
     params = dict(zip((f.name for f in layout.params[index]), range(len(layout.params[index]))))
+    # values that may pass the largest half float: colours (unbounded), parameters
+    # whose declared range goes past it (ns up to 1e6); not Kd from a texture (<= 1)
+    unbounded = {"Kd", "Ks", "Ka"} - ({"Kd"} if p.kd_source == "texture" else set())
+    owners = {m.role: m for m in p.terms}
+    if p.quantizer is not None:
+        owners["quantizer"] = p.quantizer
     for v in uniforms:
         if v.name not in _COLOURS and v.glsl_type != "sampler2D":
-            values[f"param{params[_local(v)]}"] = v.name
+            field = f"param{params[_local(v)]}"
+            values[field] = v.name
+            assert v.param is not None
+            declared = owners[v.param[0]].params_by_name().get(v.param[1])
+            if declared is None or declared.high > HALF_MAX:
+                unbounded.add(field)
     if layout.material_id:
         values["materialId"] = f"{float(index)}"
-    half = layout.format == "compact"
+    half = layout.format == "compact" and any(
+        values.get(s.field.name) and s.field.name in unbounded for s in layout.slots)
     if half:
         lines.append("// min: past MAX_HALF a half-float channel holds inf (inf * 0 is NaN)")
     outputs = []
@@ -69,7 +83,7 @@ def geometry_program(structure: MaterialStructure, index: int, counts: LightCoun
             if value is None:
                 value = "vec3(0.0)" if s.field.size == 3 else (
                     "vec2(0.0)" if s.field.size == 2 else "0.0")
-            elif half and s.field.channel == "float":
+            elif half and s.field.name in unbounded:
                 value = f"min({value}, MAX_HALF)"
             parts.append(value)
         used = sum(s.field.size for s in layout.contents(a))
