@@ -8,10 +8,12 @@ remainder unrolled after it. ``auto`` picks one by cost (:func:`choose`).
 from __future__ import annotations
 
 import re
+from functools import lru_cache
 
 from ..errors import UserError
 from ..lightset import LightCounts
 from ..material import MaterialStructure
+from ..modules import BrdfModule, LightModule
 from ..registry import DEFAULT_REGISTRY, Registry
 from ..templating import read_snippet
 
@@ -80,8 +82,10 @@ def choose(structure: MaterialStructure, counts: LightCounts, target: str,
     the same driver; it bounds N through its uniform budget (limits.py)."""
     registry = registry or DEFAULT_REGISTRY
     lit = structure.diffuse is not None or structure.specular is not None
-    evaluations = sum(n for kind, n in counts if not registry.light(kind).ambient) if lit else 0
-    if unrolled_first_draw(evaluations, code_size(structure, counts, registry)) \
+    incident = [n for kind, n in counts if not registry.light(kind).ambient] if lit else []
+    if max(incident, default=0) < LOOP_STEP:
+        return (False, 1)  # no kind to loop over: loops4 would be the unrolled pair
+    if unrolled_first_draw(sum(incident), code_size(structure, counts, registry)) \
             <= FIRST_DRAW_BUDGET:
         return (False, 1)
     return (True, LOOP_STEP)
@@ -98,10 +102,24 @@ def unrolled_first_draw(evaluations: int, size: int) -> float:
 def code_size(structure: MaterialStructure, counts: LightCounts, registry: Registry) -> int:
     """GLSL tokens (names, numbers, operators) of the snippets a pair's lights and BRDF
     terms read: what the driver inlines once per unrolled light."""
+    lights = tuple(registry.light(kind) for kind, _ in counts)
+    terms = tuple((registry.brdf(role, term[0]), term[1]) for role, term in
+                  (("diffuse", structure.diffuse), ("specular", structure.specular)) if term)
+    return _size(lights, terms)
+
+
+@lru_cache(maxsize=256)
+def _size(lights: tuple[type[LightModule], ...],
+          terms: tuple[tuple[type[BrdfModule], tuple[tuple[str, str], ...]], ...]) -> int:
+    """code_size of these module classes (a module changed on disk keeps its estimate)."""
     paths = set()
-    for kind, _ in counts:
-        paths.update(registry.light(kind).snippet_paths((), "highp"))
-    for role, term in (("diffuse", structure.diffuse), ("specular", structure.specular)):
-        if term is not None:
-            paths.update(registry.brdf(role, term[0]).snippet_paths(term[1], "highp"))
-    return sum(len(_TOKEN.findall(_COMMENT.sub(" ", read_snippet(p)))) for p in sorted(paths))
+    for light in lights:
+        paths.update(light.snippet_paths((), "highp"))
+    for module, options in terms:
+        paths.update(module.snippet_paths(options, "highp"))
+    return sum(_tokens(read_snippet(p)) for p in sorted(paths))
+
+
+@lru_cache(maxsize=256)
+def _tokens(source: str) -> int:
+    return len(_TOKEN.findall(_COMMENT.sub(" ", source)))
