@@ -3,6 +3,15 @@
 ``unrolled``: one block per light. ``loops``: one ``for`` loop over the kind's uniform
 arrays. ``loopsK``: a loop whose body handles K lights (a partial unroll), the count's
 remainder unrolled after it. ``auto`` picks one by cost (:func:`choose`).
+
+The cost model, fitted to ``python -m bench.forms`` on llvmpipe (BENCHMARKS.md, "Light
+forms against N"): an unrolled pair's first draw (the driver compiles at the first draw)
+is FIXED + E (PER_LIGHT + PER_TOKEN s) + PER_PAIR E^2 seconds, E the light evaluations it
+writes out and s the tokens of the code each one inlines; a loop's stays at 0.3-0.8 s
+whatever N. Per frame the unrolled form is the fastest (a plain loop 1.5-1.7x its time
+under Cook-Torrance, loops4 1.2-1.25x), so ``auto`` unrolls while the model predicts a
+first draw within FIRST_DRAW_BUDGET (up to 11-14 positional lights) and writes loops4
+past it, where unrolling costs seconds to minutes before the first frame.
 """
 
 from __future__ import annotations
