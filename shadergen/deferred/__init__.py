@@ -16,6 +16,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from .. import __version__
+from ..compose.forms import parse_form
 from ..compose.pair import _entry
 from ..errors import unknown_name
 from ..lightset import Light, LightCounts, LightSet
@@ -105,9 +106,14 @@ class DeferredSet:
 def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
                      target: str = "glsl330", gbuffer: str = "precise",
                      registry: Registry = DEFAULT_REGISTRY,
-                     light_loops: bool = False, volumes: str = "scissor") -> DeferredSet:
+                     light_loops: bool = False, volumes: str = "scissor",
+                     light_form: str | None = None) -> DeferredSet:
     """The G-buffer layout and programs for ``structures`` (distinct, in the order
-    their material ids take) under ``lights``."""
+    their material ids take) under ``lights``. ``light_form`` (compose's; default
+    ``auto``, or ``loops`` with ``light_loops``) writes the full-screen pass's lights;
+    a volume program has one light."""
+    form = parse_form(light_form) if light_form is not None else \
+        "loops" if light_loops else "auto"
     check_format(gbuffer)
     check_target(target)
     unique = tuple(dict.fromkeys(structures))
@@ -117,7 +123,7 @@ def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
                      for i, m in enumerate(unique))
     screen_set, bounded = split_lights(lights)
     screen = tuple(lighting_program(m, i, screen_set.counts, target, layout, registry,
-                                    light_loops, "screen") if screen_set else None
+                                    form, "screen") if screen_set else None
                    for i, m in enumerate(unique))
     if volumes not in VOLUMES:
         raise unknown_name("light volume", volumes, VOLUMES)
@@ -125,7 +131,7 @@ def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
 
     def per_kind(proxy: bool) -> dict[str, tuple[DeferredProgram | None, ...]]:
         return {kind: tuple(lighting_program(m, i, ((kind, 1),), target, layout, registry,
-                                             False, "volume", registry.light(kind), proxy)
+                                             "unrolled", "volume", registry.light(kind), proxy)
                             for i, m in enumerate(unique)) for kind in kinds}
 
     # the scissor programs also draw a sphere that reaches the camera's near plane

@@ -56,8 +56,12 @@ def deferred_files(args: argparse.Namespace,
         counts = light_counts(args.light)
         lights = LightSet(tuple(light(kind) for kind, n in counts.items() for _ in range(n)))
         target = args.target or "glsl330"
+    from ..commands._common import light_form_of
+
     programs = compose_deferred(structures, lights, target, args.gbuffer,
-                                light_loops=bool(getattr(args, "light_loops", False)))
+                                light_form=light_form_of(args, getattr(scene, "light_form",
+                                                                       None)
+                                                         if args.scene else None))
     files: dict[str, str] = {}
     for p in programs.programs:
         base = check_file_name(f"{args.name}-{p.name}" if args.name else p.name, "--name")

@@ -24,6 +24,7 @@ from ..modules import LightModule, Need
 from ..registry import Registry
 from ..targets import get_target
 from ..templating import read_snippet, render
+from ..compose.forms import form_of
 from ..compose.fragment import Expr, Fragment, Snippet, call, fragment, origin, ref
 from ..compose.interface import Interface, Variable, interface
 from ..compose.plan import Plan, plan
@@ -201,12 +202,13 @@ def rebind(f: Fragment, renames: dict[str, str], types: dict[str, str]) -> Fragm
 
 
 def lighting_program(structure: MaterialStructure, index: int, counts: LightCounts,
-                     target: str, layout: Layout, registry: Registry, light_loops: bool,
+                     target: str, layout: Layout, registry: Registry, light_form: str,
                      role: str, bounded: type[LightModule] | None = None,
                      proxy: bool = False) -> DeferredProgram | None:
     """The lighting of material ``index`` under ``counts``, read from the G-buffer;
     None where that material takes nothing from those lights."""
-    spec: PairSpec = spec_of(structure, dict(counts), target, "highp", registry, light_loops)
+    loops, step = form_of(light_form, structure, counts, target, registry)
+    spec: PairSpec = spec_of(structure, dict(counts), target, "highp", registry, loops, step)
     probe = [(registry.light(k), n) for k, n in counts]
     lit = structure.diffuse is not None or structure.specular is not None
     if not any(m.ambient for m, _ in probe) and not (lit and any(not m.ambient

@@ -124,15 +124,20 @@ class DeferredRenderer:
         scene = self.scene
         structures = [obj.material.structure for obj in scene.objects]
         key = (tuple(dict.fromkeys(structures)), scene.lights.counts, scene.target,
-               self.gbuffer, scene.light_loops, self.volumes)
+               self.gbuffer, self._light_form(), self.volumes)
         if self._set is None or key != self._set_key:
             registry = scene.objects[0].material.registry if scene.objects else \
                 scene.lights.registry
             self._set = compose_deferred(structures, scene.lights, scene.target,
-                                         self.gbuffer, registry, scene.light_loops,
-                                         self.volumes)
+                                         self.gbuffer, registry, volumes=self.volumes,
+                                         light_form=self._light_form())
             self._set_key = key
         return self._set
+
+    def _light_form(self) -> str:
+        """The scene's light form (compose's), for the full-screen pass."""
+        scene = self.scene
+        return getattr(scene, "light_form", "loops" if scene.light_loops else "unrolled")
 
     def program(self, p: DeferredProgram) -> moderngl.Program:
         prog = self._programs.get(p.key)

@@ -116,8 +116,8 @@ def test_a_sabotaged_gbuffer_is_caught(gl, monkeypatch, role, old, new, gbuffer)
     real = runtime.compose_deferred
     touched = []
 
-    def compose(structures, lights, target, format, *args):
-        out = real(structures, lights, target, format, *args)
+    def compose(structures, lights, target, format, *args, **kwargs):
+        out = real(structures, lights, target, format, *args, **kwargs)
         if format != gbuffer:
             return out  # compare()'s precise read-back of P and N stays honest
         sabotaged = _sabotaged(out, role, old, new)
