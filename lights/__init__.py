@@ -6,9 +6,11 @@ from .ambient import Ambient
 from .bounded import PositionalWindowed, SpotWindowed
 from .directional import Directional
 from .positional import Positional
+from .sphere import SPHERE_LIGHTS
 from .spot import Spot
 
-BUILTIN_LIGHTS = (Ambient, Directional, Positional, Spot, PositionalWindowed, SpotWindowed)
+BUILTIN_LIGHTS = (Ambient, Directional, Positional, Spot, PositionalWindowed, SpotWindowed,
+                  *SPHERE_LIGHTS)
 
 __all__ = ["Ambient", "Directional", "Positional", "PositionalWindowed", "Spot",
            "SpotWindowed", "BUILTIN_LIGHTS"]

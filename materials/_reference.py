@@ -40,3 +40,14 @@ def power(x: np.ndarray, y: np.ndarray | float) -> np.ndarray:
 def column(value: np.ndarray | float, n: int) -> np.ndarray:
     """A parameter (scalar or one value per sample) as n float64 values."""
     return np.broadcast_to(np.asarray(value, dtype=np.float64), (n,))
+
+
+def lobe_planes(N: np.ndarray, V: np.ndarray, width: np.ndarray | float
+                ) -> list[tuple[np.ndarray, np.ndarray]]:
+    """Where an integral of a peaked lobe over L is cut (a BRDF's ``kinks``): the rings
+    around the mirror direction R = 2 N (N.V) - V at 1 and 3 lobe widths (radians),
+    so that the peak lies inside panels of its own size."""
+    N, V = np.asarray(N, np.float64), np.asarray(V, np.float64)
+    R = 2.0 * N * dot(N, V)[:, None] - V
+    w = column(width, len(N))
+    return [(R, np.cos(np.minimum(k * w, np.pi))) for k in (1.0, 3.0)]

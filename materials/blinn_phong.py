@@ -8,7 +8,7 @@ import numpy as np
 from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
 
-from ._reference import column, dot, half_vector, power
+from ._reference import column, dot, half_vector, lobe_planes, power
 
 if TYPE_CHECKING:
     from shadergen.accuracy.budget import Precision
@@ -50,6 +50,13 @@ class BlinnPhong(BrdfModule):
         if option == "approx":
             return (ns + 8.0) / (8.0 * np.pi)
         return (ns + 2.0) * (ns + 4.0) / (8.0 * np.pi * (np.exp2(-0.5 * ns) + ns))
+
+    @classmethod
+    def kinks(cls, N: np.ndarray, V: np.ndarray, **params: Any
+              ) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Where S changes fast in L: rings around R at 1 and 3 lobe widths, 2 / sqrt(ns + 2)
+        (an extended light's reference cuts its integral there)."""
+        return lobe_planes(N, V, 2.0 / np.sqrt(np.asarray(params["ns"], np.float64) + 2.0))
 
     @classmethod
     def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,

@@ -9,7 +9,7 @@ from shadergen.glsl import CONSTANTS_BY_NAME
 from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
 
-from ._reference import column, dot, half_vector
+from ._reference import column, dot, half_vector, lobe_planes
 
 if TYPE_CHECKING:
     from shadergen.accuracy.budget import Precision
@@ -73,6 +73,14 @@ class CookTorrance(BrdfModule):
             f = 0.5 * (g - c) ** 2 / (g + c) ** 2 * (1.0 + t * t)
         # F0 = 1 (eta = inf) reflects everything; F0 = 0 (eta = 1) nothing
         return np.where(r >= 1.0, 1.0, np.where(r <= 0.0, 0.0, f))
+
+    @classmethod
+    def kinks(cls, N: np.ndarray, V: np.ndarray, **params: Any
+              ) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Where S changes fast in L: rings around R at 1 and 3 lobe widths, 2 alpha (an
+        extended light's reference cuts its integral there)."""
+        alpha = np.maximum(np.asarray(params["roughness"], np.float64) ** 2, 1e-4)
+        return lobe_planes(N, V, 2.0 * alpha)
 
     @classmethod
     def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,

@@ -43,6 +43,16 @@ class OrenNayar(BrdfModule):
     params = (Param("sigma2", "float", 0.3, 0.0, 1.0, "roughness sigma^2 (0: Lambert)"),)
 
     @classmethod
+    def kinks(cls, N: np.ndarray, V: np.ndarray, **params: Any
+              ) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Where D is not smooth in L: theta_L = theta_V (alpha and beta swap, N.L = N.V)
+        and gamma = 0 (L's projection at right angles to V's); an extended light's
+        reference cuts its integral there."""
+        nv = dot(N, V)
+        return [(np.asarray(N, np.float64), nv), (unit_or_zero(V - N * nv[:, None]),
+                                                  np.zeros(len(nv)))]
+
+    @classmethod
     def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,
                   options: Mapping[str, str] | None = None, precision: str = "highp",
                   sigma2: np.ndarray | float = 0.3) -> np.ndarray:

@@ -8,7 +8,7 @@ import numpy as np
 from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
 
-from ._reference import column, dot, power
+from ._reference import column, dot, lobe_planes, power
 
 if TYPE_CHECKING:
     from shadergen.accuracy.budget import Precision
@@ -27,6 +27,14 @@ class Phong(BrdfModule):
     needs = frozenset({Need.N, Need.L, Need.V})
     lobe_width = Call("phongWidth", "ns")
     params = (Param("ns", "float", 32.0, 0.0, 1e6, "shininess exponent"),)
+
+    @classmethod
+    def kinks(cls, N: np.ndarray, V: np.ndarray, **params: Any
+              ) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Where S is not smooth in L (R.L = 0) or changes fast: rings around R at 1 and 3
+        lobe widths, 1 / sqrt(ns) (an extended light's reference cuts its integral there)."""
+        planes = lobe_planes(N, V, 1.0 / np.sqrt(np.maximum(params["ns"], 1e-4)))
+        return [(planes[0][0], np.zeros(len(N))), *planes]
 
     @classmethod
     def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,

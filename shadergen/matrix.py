@@ -51,8 +51,14 @@ def light_subsets(registry: Registry, counts: Sequence[int] = (1, 3)
     every such kind bounded."""
     bounded = {m.bounded_kind: m.name for m in registry.lights.values()
                if m.bounded_kind in registry.lights}
-    kinds = [k for k in registry.lights if k not in bounded]
-    out = []
+    # an extended light (sphere: samples or a specular incidence) comes alone, and with
+    # one light of every other kind: its code is apart from theirs (docs/design.md)
+    extended = [k for k, m in registry.lights.items()
+                if m.samples or m.specular_to_light is not None]
+    kinds = [k for k in registry.lights if k not in bounded and k not in extended]
+    out = [((k, n),) for k in extended for n in counts]
+    out += [tuple(sorted([(k, 1)] + [(o, 1) for o in kinds],
+                         key=lambda kv: registry.light_order(kv[0]))) for k in extended]
     for r in range(1, len(kinds) + 1):
         for subset in itertools.combinations(kinds, r):
             swapped = tuple(registry.light(k).bounded_kind if registry.light(k).bounded_kind

@@ -84,11 +84,15 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
         if light.module.ambient:
             ambient += ka * ref(P, light.params)
             continue
-        L, radiance = ref(P, light.params)
-        if dL is not None:
-            L = L + dL
-        D = term_value(m.diffuse, N, L, V, precision) if m.diffuse else None
-        S = term_value(m.specular, N, L, V, precision) if m.specular else None
+        if extended(light.module):
+            nodes = ref(P, light.params, N=N, planes=kinks(m, N, V))
+            D, S, L, radiance = _integrated(group, nodes, N, V, precision)
+        else:
+            L, radiance = ref(P, light.params)
+            if dL is not None:
+                L = L + dL
+            D = term_value(m.diffuse, N, L, V, precision) if m.diffuse else None
+            S = term_value(m.specular, N, L, V, precision) if m.specular else None
         if precision == "mediump":
             # fp16 saturates: the guards stop radiance, D and S at 65504 (MAX_VALUE)
             radiance = np.minimum(radiance, MEDIUMP.max)
@@ -96,6 +100,44 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
             S = None if S is None else np.minimum(S, MEDIUMP.max)
         lights.append(LightTerms(radiance, L, D, S))
     return Terms(P, N, V, ambient, lights)
+
+
+def extended(module: type) -> bool:
+    """An extended light: its reference is quadrature nodes over the emitter."""
+    return bool(getattr(module, "samples", 0) or getattr(module, "specular_to_light", None))
+
+
+def kinks(m: Material, N: np.ndarray, V: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+    """The planes c.L = value across which the material's terms are not smooth in L (a
+    BRDF's optional ``kinks(N, V, **params)``), where an integral over L is cut."""
+    out = []
+    for term in (m.diffuse, m.specular):
+        hook = getattr(term.module, "kinks", None) if term is not None else None
+        if hook is not None:
+            out += hook(N, V, **term.params)
+    return out
+
+
+def _integrated(group: Group, nodes: tuple[np.ndarray, np.ndarray, np.ndarray], N: np.ndarray,
+                V: np.ndarray, precision: str
+                ) -> tuple[np.ndarray | None, np.ndarray | None, np.ndarray, np.ndarray]:
+    """D and S integrated over an extended light's nodes (directions (n, k, 3), weights
+    (n, k), colour (n, 3)), with the light's colour as the radiance; L: the nodes' mean."""
+    Lk, w, radiance = nodes
+    n, k = w.shape
+    m = group.material
+    flat = Lk.reshape(-1, 3)
+    Nk, Vk = np.repeat(N, k, axis=0), np.repeat(V, k, axis=0)
+
+    def integral(term: Term | None) -> np.ndarray | None:
+        if term is None:
+            return None
+        params = {name: (np.repeat(v, k) if np.ndim(v) else v) for name, v in term.params.items()}
+        ref = reference_of(term.module)
+        value = ref(Nk, flat, Vk, options=dict(term.options), precision=precision, **params)
+        return np.einsum("nk,nk->n", w, np.asarray(value).reshape(n, k))
+
+    return integral(m.diffuse), integral(m.specular), unit_or_zero(Lk.mean(axis=1)), radiance
 
 
 def lit(material: Material) -> bool:

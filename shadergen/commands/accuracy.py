@@ -22,7 +22,9 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--cases stiff runs the stiff-case catalogue on every target and precision "
         "instead. Exit status 1 if any sample is NaN/Inf or outside its tolerance.")
     p.add_argument("--cases", default="random", metavar="SET",
-                   help="random (the variant table, default), stiff (the catalogue) or all")
+                   help="random (the variant table, default), stiff (the catalogue), all, "
+                   "or area (every extended light kind x BRDF against the float64 integral "
+                   "over the emitter, with frame times; --plot FILE.svg: error against time)")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
     p.add_argument("--csv", metavar="FILE", help="write the variant table as CSV")
     p.add_argument("--plot", metavar="FILE", help="scatter plot PNG of error against time")
@@ -62,12 +64,63 @@ def _need_matplotlib() -> None:
                         "pip install 'shadergen[plot]'") from None
 
 
+def _area(args: argparse.Namespace) -> int:
+    """--cases area: the extended lights' error against run time (shadergen/accuracy/area.py)."""
+    import csv
+    import dataclasses
+
+    from ..accuracy import area, area_plot
+    from ..accuracy import report as rep
+
+    check_size(args.size)
+    check_frames(args.frames, low=0)
+    check_count(args.samples, "--samples", 1, MAX_ACCURACY_SAMPLES)
+    size = _positive("size", args.size, 256, 1)
+    check_framebuffer(size)
+    frames = _positive("frames", args.frames, 15, 0)
+    n = _positive("samples", args.samples, 512, 1)
+    for flag, suffixes in (("json", ()), ("csv", ()), ("plot", (".svg",))):
+        check_output_file(getattr(args, flag), f"--{flag}", suffixes, "an SVG image")
+    if args.plot and frames == 0:
+        raise UserError("--plot needs frame times: --frames must be at least 1")
+    from ..runtime.context import check_gl_limits, shared_headless
+
+    ctx = shared_headless()
+    check_gl_limits(ctx, (size, size))
+
+    def progress(what: str) -> None:
+        if not args.no_progress:
+            print(f"  {what}", file=sys.stderr, flush=True)
+
+    rows = area.measure(ctx, n=n, size=size, frames=frames, progress=progress,
+                        registry=DEFAULT_REGISTRY)
+    print(area.table(rows))
+    renderer = str(ctx.info.get("GL_RENDERER", ""))
+    if args.json:
+        rep.write_json(Path(args.json), {"renderer": renderer, "size": size, "frames": frames,
+                                         "rows": [dataclasses.asdict(r) for r in rows]})
+    if args.csv and rows:
+        with open(args.csv, "w", newline="", encoding="utf-8") as f:
+            w = csv.DictWriter(f, fieldnames=list(dataclasses.asdict(rows[0])))
+            w.writeheader()
+            w.writerows(dataclasses.asdict(r) for r in rows)
+    if args.plot:
+        area_plot.write_svg(rows, Path(args.plot), renderer)
+    bad = sum(r.nonfinite for r in rows)
+    if bad:
+        print(f"shadergen accuracy: {bad} samples NaN/Inf", file=sys.stderr)
+        return 1
+    return 0
+
+
 def run(args: argparse.Namespace) -> int:
     from ..accuracy import cases as catalogue
     from ..accuracy import report, samples, timing
 
-    if args.cases not in ("random", "stiff", "all"):
-        raise UserError(f"--cases {args.cases!r}: choose random, stiff or all")
+    if args.cases not in ("random", "stiff", "all", "area"):
+        raise UserError(f"--cases {args.cases!r}: choose random, stiff, all or area")
+    if args.cases == "area":
+        return _area(args)
     check_size(args.size)  # the validators render, view and bench use too
     check_frames(args.frames, low=0)
     check_count(args.samples, "--samples", 1, MAX_ACCURACY_SAMPLES)

@@ -14,7 +14,7 @@ from pathlib import Path
 from ..glsl import Library, library_for
 from ..modules import VECTOR_ORDER, BrdfModule, Call, LightModule, Module, Need
 from ..templating import read_snippet
-from .plan import Plan
+from .plan import Plan, takes_specular
 
 #: what each fragment quantity is called in main() and shade()
 NAMES = {Need.N: "N", Need.TANGENT: "T", Need.L: "L", Need.V: "V", Need.H: "H",
@@ -79,6 +79,8 @@ class Light:
     shade: Expr | None  # the call of shade(), or None when the BRDF is inlined
     #: the BRDF written in place, with L standing for what it is (inlined only)
     terms: tuple[Term, ...] = ()
+    half: bool = False  # the terms read H
+    samples: int = 0  # > 0: a loop over k sums this many evaluations
 
 
 @dataclass(frozen=True)
@@ -131,6 +133,9 @@ def _snippets(p: Plan) -> list[Snippet]:
 
     for mod, _ in p.lights:
         add(f"{mod.title} light", mod.snippet_paths((), precision))
+        if p.lit and takes_specular(p.specular) and mod.specular_to_light is not None:
+            # an extended light's specular incidence, where a term takes it
+            add(f"{mod.title} light", [mod.folder() / f"{mod.stem or mod.name}_specular.glsl"])
     if p.lit:
         for mod, options in ((p.diffuse, p.diffuse_options), (p.specular, p.specular_options)):
             if mod is not None:
@@ -138,6 +143,10 @@ def _snippets(p: Plan) -> list[Snippet]:
                 if options:
                     label += " (" + ", ".join(f"{a}: {o}" for a, o in options) + ")"
                 add(label, mod.snippet_paths(options, precision))
+        spec = p.specular
+        if spec is not None and spec.lobe_width is not None and any(
+                m.specular_to_light for m, _ in p.incident):
+            add(f"{spec.title} lobe width", [spec.folder() / f"{spec.stem or spec.name}_lobe.glsl"])
         q = p.quantizer
         if q is not None:
             for part, present in (("diffuse", p.diffuse), ("specular", p.specular)):
@@ -195,7 +204,7 @@ def fragment(p: Plan) -> Fragment:
     step = p.spec.light_step
     evaluations = sum(step + n % step if p.loop(n) else n for _, n in p.incident) \
         if p.lit else 0
-    inline = evaluations == 1
+    inline = evaluations == 1 or p.extended
     brdf: Brdf | None = None
     views: tuple[View, ...] = ()
     if p.lit:
@@ -238,9 +247,13 @@ def fragment(p: Plan) -> Fragment:
                                         for _, name in brdf.params))
             radiance = _light_expr(mod, mod.radiance, index).substitute("L", L)
             terms: tuple[Term, ...] = ()
+            if brdf is not None and p.extended:
+                lights += _extended(p, mod, index, brdf)
+                continue
             if brdf is not None and shade is None:
                 terms = tuple(replace(t, value=t.value.substitute("L", L)) for t in brdf.terms)
-            lights.append(Light(None if direct else to_light, L, radiance, shade, terms))
+            lights.append(Light(None if direct else to_light, L, radiance, shade, terms,
+                                brdf is not None and brdf.half_vector))
         passes = count - count % step
         blocks.append(Block(title, loop=passes if loop else 0, step=step,
                             lights=tuple(lights)))
@@ -271,3 +284,45 @@ def _at(light: Light, index: int) -> Light:
                    shade=light.shade and _indexed(light.shade, index),
                    terms=tuple(replace(t, value=_indexed(t.value, index))
                                for t in light.terms))
+
+
+def _area_expr(mod: LightModule, what: Call, index: int | str | None, lobe: Expr | None) -> Expr:
+    """A call of an extended light: ``lobe`` is the term's width, ``k`` the sample index."""
+    def arg(a: str) -> Expr:
+        if a == "lobe" and lobe is not None:
+            return lobe
+        return ref("k") if a == "k" else _light_arg(mod, a, index)
+    return call(what.function, *(arg(a) for a in what.args))
+
+
+def _extended(p: Plan, mod: type[LightModule], index: int | str | None, brdf: Brdf
+              ) -> list[Light]:
+    """The evaluations of one light in a pair with extended lights, the BRDF in place: one
+    per incidence (the specular term apart where it takes the light's specular one), or
+    one summed over the light's samples."""
+    assert isinstance(mod.to_light, (Call, str))
+    L = ref("L") if isinstance(mod.to_light, Call) else _light_expr(mod, mod.to_light, index)
+    to_light = None if isinstance(mod.to_light, str) else _area_expr(mod, mod.to_light, index,
+                                                                       None)
+    radiance = (_light_expr(mod, mod.radiance, index) if isinstance(mod.radiance, str)
+                else _area_expr(mod, mod.radiance, index, None)).substitute("L", L)
+
+    def place(terms: tuple[Term, ...]) -> tuple[Term, ...]:
+        return tuple(replace(t, value=t.value.substitute("L", L)) for t in terms)
+
+    spec = p.specular
+    if spec is None or spec.lobe_width is None or mod.specular_to_light is None:
+        return [Light(to_light, L, radiance, None, place(brdf.terms), brdf.half_vector,
+                      mod.samples)]
+    assert mod.specular_radiance is not None
+    lobe = call(spec.lobe_width.function,
+                *(ref(spec.uniform_name(a)) for a in spec.lobe_width.args))
+    split = 1 if p.diffuse is not None else 0
+    out = []
+    if split:
+        out.append(Light(to_light, L, radiance, None, place(brdf.terms[:split]),
+                         Need.H in p.diffuse.needs))  # type: ignore[union-attr]
+    out.append(Light(_area_expr(mod, mod.specular_to_light, index, lobe), L,
+                     _area_expr(mod, mod.specular_radiance, index, lobe).substitute("L", L),
+                     None, place(brdf.terms[split:]), Need.H in spec.needs))
+    return out

@@ -42,6 +42,14 @@ class Plan:
         return tuple((m, n) for m, n in self.lights if m.ambient)
 
     @property
+    def extended(self) -> bool:
+        """Some light is written apart per term or as a sum of samples: the BRDF is
+        then written in place for each light, never as shade()."""
+        return self.lit and any(m.samples or (m.specular_to_light is not None
+                                              and takes_specular(self.specular))
+                                for m, _ in self.incident)
+
+    @property
     def uses_kd(self) -> bool:
         return self.lit and self.diffuse is not None
 
@@ -54,6 +62,11 @@ class Plan:
         """Whether ``count`` incident lights of a kind are written as one loop (with
         ``light_step`` lights per pass: only a kind with that many or more)."""
         return count >= max(2, self.spec.light_step) and self.spec.light_loops
+
+
+def takes_specular(term: type[BrdfModule] | None) -> bool:
+    """Whether a term takes an extended light's specular incidence (it has a lobe width)."""
+    return term is not None and term.lobe_width is not None
 
 
 def plan(spec: PairSpec, registry: Registry) -> Plan:
@@ -72,7 +85,7 @@ def plan(spec: PairSpec, registry: Registry) -> Plan:
     lights = tuple((mod, n) for mod, n in every if mod.ambient or lit)
     needs: set[Need] = set()
     for mod, _ in lights:
-        needs |= mod.requires()
+        needs |= mod.requires(specular=lit and takes_specular(specular))
     if lit:
         needs |= {Need.N, Need.L}
         for term in (diffuse, specular):
