@@ -100,6 +100,9 @@ def test_light_loop_pairs_declare_only_what_is_active(gl, composed_matrix):
                 problems.append(f"{pair.name}: {name} has {length} active elements")
         checked += 1
     assert not problems, "\n".join(problems[:20])
-    # (4 diffuse x 4 specular choices, less none + none) x toon on/off x 15 light subsets
-    # x 2 targets
-    assert checked == 15 * 2 * 15 * 2
+    # (diffuse x specular choices in their default variants, less none + none) x toon on
+    # and off x the light subsets at 3 per kind x 2 targets, from the registry
+    r = DEFAULT_REGISTRY
+    structures = (len(term_choices(r.diffuse, False)) * len(term_choices(r.specular, False))
+                  - 1) * (1 + len(r.quantizers))
+    assert checked == structures * len(light_subsets(r, (3,))) * 2
