@@ -15,5 +15,6 @@ vec3 sphereSpecularRadiance(vec3 P, float alpha, vec3 position, float radius, ve
     float inv = sphereInvDistance(P, position, radius);
     // alpha > 0 (every lobe width is floored), so alpha' >= alpha > 0
     float widen = alpha / saturate(alpha + 0.5 * radius * inv);
+    // min: an overflow stops at MAX_VALUE, so radiance * 0 stays 0 (inf * 0 is NaN)
     return min(color * (widen * widen) * inv * inv, MAX_VALUE);
 }

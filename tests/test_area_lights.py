@@ -266,10 +266,25 @@ def test_stiff_cases_are_finite(gl, kind, target, prec):
     gs = _stiff_groups(kind)
     gpu = np.concatenate(ProbeCache(gl).evaluate(gs, target, prec))
     assert np.all(np.isfinite(gpu)) and np.all(gpu >= 0.0)
-    ref = np.concatenate([reference(g, precision_of(prec)) for g in gs])
-    assert np.all(np.isfinite(ref)) and np.all(ref >= 0.0)
     assert np.max(gpu) > 0.0  # not a black image
+    # the float64 reference is SphereLight's, the same integral for every sphere kind and
+    # both ES targets: checked once per precision, not fifteen times
+    if kind == KINDS[0] and target != "es100":
+        ref = np.concatenate([reference(g, precision_of(prec)) for g in gs])
+        assert np.all(np.isfinite(ref)) and np.all(ref >= 0.0)
 
 
 def test_area_kinds_are_listed():
     assert set(area.area_kinds(DEFAULT_REGISTRY)) == set(KINDS)
+
+
+def test_every_area_kind_and_brdf_has_an_accuracy_row(gl):
+    """`shadergen accuracy --cases area` has a row per area kind x BRDF (at 8 samples and
+    no timing here: the rows, their finite errors, not the table's numbers)."""
+    from shadergen.accuracy import area as area_table
+
+    rows = area_table.measure(gl, n=8, frames=0, precisions=(("glsl330", "highp"),))
+    want = {(k, name) for k in area_table.area_kinds(DEFAULT_REGISTRY)
+            for name, _ in area_table.brdf_materials(DEFAULT_REGISTRY)}
+    assert want and {(r.kind, r.brdf) for r in rows} == want
+    assert all(np.isfinite(r.max_abs) and r.nonfinite == 0 for r in rows)

@@ -103,12 +103,14 @@ def _errors(gpu: Sequence[np.ndarray], ref: Sequence[np.ndarray]) -> tuple[float
     err = np.concatenate([np.abs(g.astype(np.float64) - r) for g, r in zip(gpu, ref)])
     rel = []
     for g, r in zip(gpu, ref):
-        mask = np.abs(r) >= 0.01 * np.max(np.abs(r))
+        # > 0: a group whose reference is all 0 (a light below the horizon) has no
+        # relative error, not 0/0
+        mask = (np.abs(r) >= 0.01 * np.max(np.abs(r))) & (np.abs(r) > 0.0)
         rel.append(np.abs(g.astype(np.float64) - r)[mask] / np.abs(r[mask]))
     bad = int(sum(np.count_nonzero(~np.isfinite(g)) for g in gpu))
     finite = np.where(np.isfinite(err), err, np.inf)
     return (float(np.max(finite)), float(np.mean(finite)),
-            float(np.max(np.concatenate(rel))), bad)
+            float(np.max(np.concatenate(rel), initial=0.0)), bad)
 
 
 def chunked(g: Group, p: Precision, size: int = 16) -> np.ndarray:

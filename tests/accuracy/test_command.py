@@ -35,7 +35,7 @@ def test_variant_table_csv_json_and_plot(tmp_path, capsys, gl):
 
 
 @pytest.mark.parametrize("argv, message", [
-    (["--cases", "hard"], "choose random, stiff or all"),
+    (["--cases", "hard"], "choose random, stiff, all or area"),
     (["--size", "0"], "--size 0: each side must be 1 to 16384 pixels"),
     (["--frames", "-1"], "--frames -1: must be 0 to 1000000"),
     (["--cases", "stiff", "--plot", "x.png"], "--plot needs the variant table"),

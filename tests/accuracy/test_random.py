@@ -32,8 +32,14 @@ def test_every_module_and_option_has_a_row():
                 for option in options:
                     assert any(lbl.startswith(name) and f"{axis}={option}" in lbl
                                for lbl in labels), (name, axis, option)
+    from shadergen.accuracy.area import area_kinds
+
+    # an area light's rows are `shadergen accuracy --cases area` (tests/test_area_lights.py)
+    extended = set(area_kinds(DEFAULT_REGISTRY))
+    assert extended, "no area light kind: the exception below would hide nothing"
     for kind in DEFAULT_REGISTRY.lights:
-        assert f"{kind} light (lambert)" in labels
+        if kind not in extended:
+            assert f"{kind} light (lambert)" in labels
     assert {v.precision for v in VARIANTS} == {"highp", "mediump"}
 
 

@@ -616,7 +616,7 @@ def _limits() -> list[Case]:
             ("--samples", "0", "--samples 0: must be 1 to"),
             ("--samples", "100000000", "--samples 100000000: must be 1 to"),
             ("--samples", "x", "'x' is not a whole number"),
-            ("--cases", "weird", "--cases 'weird': choose random, stiff or all")):
+            ("--cases", "weird", "--cases 'weird': choose random, stiff, all or area")):
         out.append(Case(f"accuracy {flag} {value}", ("accuracy", flag, value), expect))
     for flag, value, expect in (
             ("--frames", "-1", "--frames -1: must be 1 to"),
