@@ -264,3 +264,16 @@ def test_bench_outside_a_checkout_says_so_in_one_line(args):
     assert done.returncode == 2, done.stdout + done.stderr
     assert "source checkout" in one_line(done.stderr)
     assert done.stdout == ""
+
+
+def test_every_package_folder_is_in_pyproject():
+    """A plain `pip install .` ships only the packages pyproject.toml lists: a new
+    subpackage left out (shadergen/deferred was) installs a shadergen that cannot
+    import it."""
+    import tomllib
+
+    root = Path(__file__).resolve().parents[1]
+    listed = set(tomllib.loads((root / "pyproject.toml").read_text(encoding="utf-8"))
+                 ["tool"]["setuptools"]["packages"])
+    folders = {"shadergen." + p.parent.name for p in (root / "shadergen").glob("*/__init__.py")}
+    assert folders and folders <= listed, sorted(folders - listed)
