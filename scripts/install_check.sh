@@ -99,13 +99,16 @@ check_venv() {
     grep -q "2 files: 2 valid, 0 failed" "$TMP/out" || { cat "$TMP/out"; fail "$name: validate"; }
     expect 0 "$name: render" "$sg" render -o "$out/x.png" --size 64x64
     [ -s "$out/x.png" ] || fail "$name: render wrote no PNG"
+    expect 0 "$name: render --pipeline deferred" "$sg" render -o "$out/d.png" --size 64x64 \
+        --pipeline deferred
+    [ -s "$out/d.png" ] || fail "$name: the deferred render wrote no PNG"
     printf '#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0) + x; }\n' >"$out/bad.frag"
     expect 1 "$name: validate of a broken shader" "$sg" validate "$out/bad.frag" "${shaders[1]}"
     grep -q "FAIL $out/bad.frag" "$TMP/out" && grep -q "1 valid, 1 failed" "$TMP/out" \
         || { cat "$TMP/out"; fail "$name: the broken shader's verdict"; }
     expect 2 "$name: bench outside a checkout" "$sg" bench
     one_line "runs from a source checkout"
-    say "$name: generate, validate, render, broken shader (1), bench (2): ok ($(elapsed))"
+    say "$name: generate, validate, render (forward, deferred), broken shader (1), bench (2): ok ($(elapsed))"
 }
 
 # --- 1. plain `pip install .`, no extras -----------------------------------------------------
