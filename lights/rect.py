@@ -25,6 +25,7 @@ from collections.abc import Mapping
 import numpy as np
 
 from shadergen.errors import UserError
+from shadergen.glsl import CONSTANTS_BY_NAME
 from shadergen.modules import Call, LightModule
 from shadergen.params import Param, Value
 
@@ -32,6 +33,10 @@ from . import _area
 from ._area import Plane
 from ._geometry import INF
 from ._rect import MAX_AXES_COSINE, rect_reference
+
+#: the shortest half-axis: a highp shader's safeNormalize takes a vector shorter than
+#: MIN_MAGNITUDE (1e-15, shadergen/glsl.py) for zero
+MIN_AXIS = float(CONSTANTS_BY_NAME["MIN_MAGNITUDE"].highp)
 
 PARAMS = (
     Param("position", "vec3", (0.0, 2.0, 2.0), -INF, INF, "centre of the rectangle",
@@ -61,7 +66,7 @@ class RectLight(LightModule):
     params = PARAMS
     #: the files after rect.glsl
     method_stems: tuple[str, ...] = ()
-    specular_stems = ("rect_nearest", "rect_specular")
+    specular_stems = ("rect_extent", "rect_nearest", "rect_specular")
 
     @classmethod
     def snippet_stems(cls, options: tuple[tuple[str, str], ...]) -> list[str]:
@@ -75,6 +80,9 @@ class RectLight(LightModule):
             if not float(np.dot(a, a)) > 0.0:
                 raise UserError(f"{cls.name}.{name} = {_show(a)} has no length: a rectangle "
                                 "needs two half-axes")
+            if not float(np.linalg.norm(a)) >= MIN_AXIS:
+                raise UserError(f"{cls.name}.{name} = {_show(a)} is shorter than {MIN_AXIS:g}: "
+                                "a shader takes no direction from it (its square underflows)")
         cosine = float(np.dot(u, v) / (np.linalg.norm(u) * np.linalg.norm(v)))
         if abs(cosine) > MAX_AXES_COSINE:
             raise UserError(f"{cls.name}.axis_v = {_show(v)} is not perpendicular to axis_u "
@@ -113,7 +121,7 @@ class Rect(RectLight):
     title = "Rectangle (horizon-clipped, representative point)"
     summary = ("rectangle light: diffuse from the horizon-clipped edge sum (exact for "
                "Lambert), specular from the representative point with its lobe widened")
-    method_stems = ("rect_horizon",)
+    method_stems = ("rect_extent", "rect_horizon")
     to_light = Call("rectHorizonL", "P", "N", "position", "axis_u", "axis_v")
     radiance = Call("rectHorizonRadiance", "P", "N", "position", "axis_u", "axis_v", "color")
     specular_to_light = Call("rectSpecularL", "P", "N", "V", "position", "axis_u", "axis_v")
@@ -126,7 +134,7 @@ class RectKaris(RectLight):
     title = "Rectangle (representative points)"
     summary = ("rectangle light: diffuse from the point nearest the ray along N, specular "
                "from the point nearest the reflected ray (Karis 2013)")
-    method_stems = ("rect_nearest", "rect_karis")
+    method_stems = ("rect_extent", "rect_nearest", "rect_karis")
     to_light = Call("rectKarisL", "P", "N", "position", "axis_u", "axis_v")
     radiance = Call("rectKarisRadiance", "P", "position", "axis_u", "axis_v", "color")
     specular_to_light = Rect.specular_to_light

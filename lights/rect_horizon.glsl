@@ -51,13 +51,20 @@ vec3 rectVectorIrradiance(vec3 P, vec3 N, vec3 position, vec3 u, vec3 v)
     return F * (-0.5 * float(dot(c, cross(u, v)) < 0.0));
 }
 
-vec3 rectHorizonL(vec3 P, vec3 N, vec3 position, vec3 u, vec3 v) { return safeNormalize(rectVectorIrradiance(P, N, position, u, v)); }
+// F's direction; a rectangle small enough to be a point lights along the way to its centre
+vec3 rectHorizonL(vec3 P, vec3 N, vec3 position, vec3 u, vec3 v)
+{
+    vec3 c = position - P;
+    return safeNormalize(rectIsPoint(c, u, v) ? c : rectVectorIrradiance(P, N, position, u, v));
+}
 
 // colour / area x |F|, so that radiance x N.L is the irradiance (the same arithmetic as
-// rectHorizonL's, which compilers do once); max: a tiny rectangle's area rounds to 0 in fp16; min: radiance
-// * 0 stays 0 (inf * 0 is NaN)
+// rectHorizonL's, which compilers do once); a point-sized rectangle's |F| / area is its
+// solid angle over its area. max: a small rectangle's area may round to 0 in fp16; min:
+// radiance * 0 stays 0 (inf * 0 is NaN)
 vec3 rectHorizonRadiance(vec3 P, vec3 N, vec3 position, vec3 u, vec3 v, vec3 color)
 {
-    float area = 4.0 * dot(rectNormal(u, v), cross(u, v));
-    return min(color * (length(rectVectorIrradiance(P, N, position, u, v)) / max(area, MIN_DIVISOR)), MAX_VALUE);
+    vec3 c = position - P;
+    float ratio = rectIsPoint(c, u, v) ? rectPointRatio(c, rectNormal(u, v)) : length(rectVectorIrradiance(P, N, position, u, v)) / max(rectArea(u, v), MIN_DIVISOR);
+    return min(color * ratio, MAX_VALUE);
 }

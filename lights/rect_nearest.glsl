@@ -31,12 +31,13 @@ float rectAtanRatio(float y, float x)
 // The rectangle's solid angle seen from P over its area (two triangles, Van Oosterom and
 // Strackee 1983: tan(omega / 2) = a.(b x c) / (1 + a.b + a.c + b.c) for unit corners, where
 // a.(b x c) = area h / (|a| |b| |c|) at height h): no division by an area that may round to 0;
-// 0 behind the emitting side. max: a corner at P has no direction (1 cm, a point light's floor)
+// 0 behind the emitting side; a point-sized rectangle's is cos(theta_e) / d^2. max: a corner
+// at P has no direction (1 cm, a point light's floor)
 float rectSolidAngleRatio(vec3 P, vec3 position, vec3 u, vec3 v)
 {
     vec3 c = position - P;
     vec3 m = rectNormal(u, v);
-    float area = 4.0 * dot(m, cross(u, v));
+    float area = rectArea(u, v);
     vec3 p0 = c - u - v;
     vec3 p1 = c + u - v;
     vec3 p2 = c + u + v;
@@ -52,5 +53,5 @@ float rectSolidAngleRatio(vec3 P, vec3 position, vec3 u, vec3 v)
     float i3 = 1.0 / max(dot(a3, p3), MIN_DISTANCE);
     float x1 = 1.0 + dot(a0, a1) + dot(a0, a2) + dot(a1, a2);
     float x3 = 1.0 + dot(a0, a2) + dot(a0, a3) + dot(a2, a3);
-    return k * (i1 * rectAtanRatio(area * k * i1, x1) + i3 * rectAtanRatio(area * k * i3, x3));
+    return rectIsPoint(c, u, v) ? rectPointRatio(c, m) : k * (i1 * rectAtanRatio(area * k * i1, x1) + i3 * rectAtanRatio(area * k * i3, x3));
 }

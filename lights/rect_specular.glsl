@@ -7,7 +7,7 @@ vec3 rectSpecularL(vec3 P, vec3 N, vec3 V, vec3 position, vec3 u, vec3 v) { retu
 vec3 rectSpecularRadiance(vec3 P, float alpha, vec3 position, vec3 u, vec3 v, vec3 color)
 {
     float ratio = rectSolidAngleRatio(P, position, u, v);
-    float omega = ratio * (4.0 * dot(rectNormal(u, v), cross(u, v)));
+    float omega = ratio * rectArea(u, v);
     // alpha > 0 (every lobe width is floored), so alpha' >= alpha > 0
     float widen = alpha / saturate(alpha + 0.5 * sqrt(omega * INV_PI));
     // min: an overflow stops at MAX_VALUE, so radiance * 0 stays 0 (inf * 0 is NaN)

@@ -62,6 +62,11 @@ CONSTANTS: tuple[Constant, ...] = (
     Constant("MIN_GGX_ALPHA", "0.002025", "0.007921",
              "GGX alpha floor (Filament): alpha = 0 makes D = 0/0",
              "alpha = max(roughness^2, the value)"),
+    Constant("POINT_EMITTER_SIZE", "0.01", "0.2",
+             "an area light smaller than this times its distance is shaded as a point: "
+             "its edge sum would cancel to rounding",
+             "an emitter whose half-axes sum to less than the value times its distance "
+             "brings cos / d^2 from its centre"),
     Constant("MAX_VALUE", "3.4e38", "65504.0",
              "largest float: an overflow stops there, so a product with 0 stays 0 "
              "(inf * 0 is NaN)"),

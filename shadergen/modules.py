@@ -10,7 +10,7 @@ from __future__ import annotations
 
 import inspect
 import re
-from collections.abc import Callable, Mapping
+from collections.abc import Mapping
 from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING, Any, ClassVar
 import numpy as np
 
 from .errors import UserError, unknown_name
-from .params import Param, Value, resolve
+from .params import Derived, Param, Value, resolve
 from .spaces import to_camera
 
 if TYPE_CHECKING:  # the accuracy hooks' types; shadergen.accuracy imports this module
@@ -62,23 +62,6 @@ class Call:
     def __init__(self, function: str, *args: str) -> None:
         object.__setattr__(self, "function", function)
         object.__setattr__(self, "args", tuple(args))
-
-
-@dataclass(frozen=True)
-class Derived:
-    """A uniform computed on the CPU from parameters (a spot's cone from its angles).
-
-    ``compute`` takes the ``inputs`` values in order; ``components`` says the same as
-    one closed expression per component over those names (the manifest's grammar,
-    docs/manifest.md: numbers, names, + - * /, cos, sin, radians, max, min, sqrt), so
-    that another engine computes it without reading Python."""
-
-    name: str
-    glsl_type: str
-    meaning: str
-    inputs: tuple[str, ...]
-    compute: Callable[..., Value]
-    components: tuple[str, ...]
 
 
 @dataclass(frozen=True)
@@ -249,6 +232,14 @@ class LightModule(Module):
     #: ``<stem>_specular``); a file the pair already has is read once
     specular_stems: ClassVar[tuple[str, ...]] = ()
     samples: ClassVar[int] = 0
+
+    @classmethod
+    def specular_paths(cls) -> list[Path]:
+        """The files the specular incidence reads (none without one)."""
+        if cls.specular_to_light is None:
+            return []
+        stems = cls.specular_stems or (f"{cls.stem or cls.name}_specular",)
+        return [cls.folder() / f"{s}.glsl" for s in stems]
 
     @classmethod
     def calls(cls) -> tuple[Call | str, ...]:

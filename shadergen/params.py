@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import math
 import numbers as numbers_
-from collections.abc import Mapping
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Union
 
@@ -119,3 +119,20 @@ def resolve(owner: str, params: tuple[Param, ...], given: Mapping[str, object]) 
                 raise UserError(f"{owner} takes no parameters, got {show(name)}")
             raise unknown_name(f"{owner} parameter", name, known)
     return {p.name: p.check(owner, given.get(p.name, p.default)) for p in params}
+
+
+@dataclass(frozen=True)
+class Derived:
+    """A uniform computed on the CPU from parameters (a spot's cone from its angles).
+
+    ``compute`` takes the ``inputs`` values in order; ``components`` says the same as
+    one closed expression per component over those names (the manifest's grammar,
+    docs/manifest.md: numbers, names, + - * /, cos, sin, radians, max, min, sqrt), so
+    that another engine computes it without reading Python."""
+
+    name: str
+    glsl_type: str
+    meaning: str
+    inputs: tuple[str, ...]
+    compute: Callable[..., Value]
+    components: tuple[str, ...]

@@ -34,6 +34,8 @@ def snippet_sets(module: type[Module], precision: str) -> list[list[Path]]:
     for axis, choices in module.options.items():
         for choice in choices[1:]:
             sets.append(module.snippet_paths(module.resolve_options({axis: choice}), precision))
+    if issubclass(module, LightModule):  # an extended light's specular incidence, after its own
+        sets = [paths + [p for p in module.specular_paths() if p not in paths] for paths in sets]
     return sets
 
 

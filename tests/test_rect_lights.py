@@ -284,32 +284,78 @@ def test_tiny_rectangle_is_the_point_light():
     assert np.max(np.abs(reference(big, p) - cos_e * ref_point) / scale) > 1e-6
 
 
-@pytest.mark.parametrize("kind", KINDS)
-def test_small_rectangle_on_the_gpu_is_the_point_light(gl, kind):
-    """Half-axes of 1e-3 at distances 0.5 to 3 on highp: every kind is the point light of
-    colour cos(t) within its model's own term (the lobe widening, 1 - O(sqrt(omega) /
-    alpha), ~1e-3 / d here, and quadrature's cell offsets, O(1e-3 / d)) and its rounding:
-    the edge sum's terms are ~1e-3 / d and cancel to ~1e-6 / d^2, so its 8-ulp roundings
-    weigh 8 x 2^-24 d / 1e-3 ~ 1.5e-3 relative at d = 3: 1e-2 relative bounds them all."""
+def _point_samples(position):
     rng = np.random.default_rng(7)
-    position = np.array([0.1, -0.2, -3.0])
-    u, v = np.array([1e-3, 0.0, 0.0]), np.array([0.0, 1e-3, 0.0])
     P = position + rng.normal(size=(64, 3))
     P[:, 2] = np.maximum(P[:, 2], position[2] + 0.5)
     P = f32(P)
     Ld = (position - P) / np.linalg.norm(position - P, axis=1, keepdims=True)
     N = Ld + 0.3 * rng.normal(size=P.shape)
     N /= np.linalg.norm(N, axis=1, keepdims=True)
-    cos_e = -Ld[:, 2:3]
-    scale = 1.0 / np.sum((position - P) ** 2, axis=1, keepdims=True)
-    cache = ProbeCache(gl)
-    for mat in (material("lambert", None), material("oren_nayar", "cook_torrance"),
-                material("lambert", "phong")):
-        g = _group(mat, kind, P, N, position, u, v)
-        point = Group(g.positions, N, mat, (light("positional", position=tuple(f32(position))),))
-        gpu, gpu_point = cache.evaluate([g, point], "glsl330", "highp")
+    return P, N, -Ld[:, 2:3], 1.0 / np.sum((position - P) ** 2, axis=1, keepdims=True)
+
+
+def _point_error(cache, kind, half, target, prec, registry=DEFAULT_REGISTRY) -> float:
+    """max |rectangle - cos(t) x positional light| / (colour / d^2) on the GPU, square
+    half-axes ``half`` at distances 0.5 to 3, three BRDF pairs."""
+    position = np.array([0.1, -0.2, -3.0])
+    P, N, cos_e, scale = _point_samples(position)
+    worst = 0.0
+    for diffuse, specular in (("lambert", None), ("oren_nayar", "cook_torrance"),
+                              ("minnaert", "blinn_phong")):
+        mat = material(diffuse, specular, registry=registry)
+        g = Group(P, N, mat, (light(kind, registry=registry, position=tuple(f32(position)),
+                                    axis_u=(half, 0.0, 0.0), axis_v=(0.0, half, 0.0),
+                                    color=(1.0,) * 3),))
+        point = Group(P, N, mat, (light("positional", position=tuple(f32(position))),))
+        gpu, gpu_point = cache.evaluate([g, point], target, prec)
         assert np.all(np.isfinite(gpu))
-        assert np.max(np.abs(gpu - cos_e * gpu_point) / scale) < 1e-2, _names(mat)
+        worst = max(worst, float(np.max(np.abs(gpu - cos_e * gpu_point) / scale)))
+    return worst
+
+
+# (target, precision, half-axes, bound on the difference over colour / d^2):
+# - highp, 1e-6: the issue's limit, the point light within 1e-6 (17 fp32 units): below
+#   POINT_EMITTER_SIZE the rectangle is shaded as colour cos / d^2 from its centre, the
+#   point light's own arithmetic but for the cosine; rect_karis's representative points
+#   are off the centre by up to |u| + |v|, moving cos / d^2 by up to 2 (|u| + |v|) / d more;
+# - highp, 1e-3: the models' own terms, ~1e-3 / d (the specular lobe widening, 1 -
+#   O(sqrt(omega) / alpha); the representative point's and the cells' offsets): 1e-2;
+# - mediump, 1e-3 (fp16's normal numbers start at 6.1e-5: 1e-6 is not one): the two sides
+#   differ by about 16 fp16 operations (the distance, the cosines, the products), each
+#   within GLSL ES's relative 2^-10: 16 x 2^-10.
+POINT_CASES = [("glsl330", "highp", 1e-6, {"rect_karis": 1e-6 + 2 * 2e-6 / 0.5}, 1e-6),
+               ("glsl330", "highp", 1e-3, {}, 1e-2),
+               ("es300", "mediump", 1e-3, {}, 16 * 2.0 ** -10)]
+
+
+@pytest.mark.parametrize("kind", KINDS)
+@pytest.mark.parametrize("target, prec, half, special, bound", POINT_CASES)
+def test_point_sized_rectangle_on_the_gpu_is_the_point_light(gl, kind, target, prec, half,
+                                                             special, bound):
+    assert _point_error(ProbeCache(gl), kind, half, target, prec) < special.get(kind, bound)
+
+
+def test_point_sized_rectangle_sabotaged(gl, tmp_path):
+    """Without the point form (rectIsPoint always false) the edge sum of a point-sized
+    rectangle cancels to rounding: far from the point light on highp at 1e-6 and on
+    mediump at 1e-3, so the bounds above would catch its loss."""
+    import shutil
+
+    from shadergen.lights.rect import Rect
+
+    for path in Rect.folder().glob("rect*.glsl"):
+        shutil.copy(path, tmp_path / path.name)
+    extent = tmp_path / "rect_extent.glsl"
+    text = extent.read_text()
+    assert "< POINT_EMITTER_SIZE" in text
+    extent.write_text(text.replace("< POINT_EMITTER_SIZE", "< 0.0"))
+    registry = DEFAULT_REGISTRY.copy()
+    registry.register(type("Rect", (Rect,), {"snippet_dir": tmp_path,
+                                             "__module__": __name__}))
+    cache = ProbeCache(gl)
+    for target, prec, half, _, bound in (POINT_CASES[0], POINT_CASES[2]):
+        assert _point_error(cache, "rect", half, target, prec, registry) > 10 * bound
 
 
 def _stiff_groups(kind: str) -> list[Group]:

@@ -135,8 +135,7 @@ def _snippets(p: Plan) -> list[Snippet]:
         add(f"{mod.title} light", mod.snippet_paths((), precision))
         if p.lit and takes_specular(p.specular) and mod.specular_to_light is not None:
             # an extended light's specular incidence, where a term takes it
-            stems = mod.specular_stems or (f"{mod.stem or mod.name}_specular",)
-            add(f"{mod.title} light", [mod.folder() / f"{s}.glsl" for s in stems])
+            add(f"{mod.title} light", mod.specular_paths())
     if p.lit:
         for mod, options in ((p.diffuse, p.diffuse_options), (p.specular, p.specular_options)):
             if mod is not None:
