@@ -53,6 +53,12 @@ def light(kind: str, *, registry: Registry = DEFAULT_REGISTRY, **params: object)
     return _checked(module, params)
 
 
+def no_lights(registry: Registry = DEFAULT_REGISTRY) -> UserError:
+    """The error for a command given no light, naming every kind it could have."""
+    return UserError("no lights: give --light KIND[=COUNT] or a scene file (KIND: "
+                     f"{', '.join(registry.lights)})")
+
+
 def _checked(module: type[LightModule], params: Mapping[str, object]) -> Light:
     values = module.resolve_params(params)
     module.check_params(values)

@@ -185,3 +185,14 @@ def test_validate_all_passes_and_counts(capsys):
     lit = every - refused
     assert line.startswith(f"validate --all: {every} pairs, {2 * lit} sources checked by "
                            f"glslang: {lit} valid, 0 failed, {refused} refused as unlit"), line
+
+
+@pytest.mark.parametrize("pipeline", ["forward", "deferred"])
+def test_no_lights_names_every_light_kind(tmp_path, pipeline):
+    """generate without a light names every kind the registry holds (the area lights too:
+    the message listed only the four point kinds), in one line."""
+    done = shadergen("generate", "--pipeline", pipeline, "-o", str(tmp_path / "out"))
+    assert done.returncode == 2
+    line, = done.stderr.strip().splitlines()
+    kinds = line.split("(KIND: ", 1)[1].rstrip(")").split(", ")
+    assert kinds == list(DEFAULT_REGISTRY.lights)

@@ -9,7 +9,7 @@ from ..compose import ShaderPair, compose
 from ..api_checks import MAX_LIGHTS
 from ..errors import UserError, show, show_path
 from ..files import check_file_name, check_path_text, write_all
-from ..lightset import LightSet
+from ..lightset import LightSet, no_lights
 from ..material import Material
 from ..registry import DEFAULT_REGISTRY
 from ._common import add_light_form_flags, add_target_flags, key_values, light_form_of
@@ -81,8 +81,7 @@ Generated = tuple[str | None, ShaderPair, Material, LightSet | None]
 
 def _from_flags(args: argparse.Namespace) -> list[Generated]:
     if not args.light:
-        raise UserError("no lights: give --light KIND[=COUNT] (ambient, directional, "
-                        "positional, spot) or a scene file")
+        raise no_lights()
     table: dict[str, object] = {"diffuse": args.diffuse or "lambert",
                                 "specular": args.specular, "toon": args.toon}
     if args.kd_source:

@@ -10,7 +10,7 @@ from .. import scene_file
 from . import compose_deferred
 from ..errors import UserError
 from ..files import check_file_name
-from ..lightset import LightSet, light
+from ..lightset import LightSet, light, no_lights
 from ..material import MaterialStructure
 
 
@@ -39,8 +39,7 @@ def deferred_files(args: argparse.Namespace,
         lights, target = scene.lights, args.target or scene.target
     else:
         if not args.light:
-            raise UserError("no lights: give --light KIND[=COUNT] (ambient, directional, "
-                            "positional, spot) or a scene file")
+            raise no_lights()
         table: dict[str, object] = {"diffuse": args.diffuse or "lambert",
                                     "specular": args.specular, "toon": args.toon}
         if args.kd_source:
