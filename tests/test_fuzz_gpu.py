@@ -14,6 +14,7 @@ from hypothesis import strategies as st
 import shadergen as s
 from shadergen.accuracy.inputs import Group
 from shadergen.accuracy.probe import ProbeCache
+from shadergen.lights.rect import MIN_AXIS
 from shadergen.registry import DEFAULT_REGISTRY as R
 
 #: HDR values are allowed (colours have no upper bound); 1e4 is the issue's extreme
@@ -34,12 +35,16 @@ def _value(draw, p: s.Param):
 
 def _half_axes(u: tuple, v: tuple) -> tuple[tuple, tuple]:
     """``u`` and ``v`` made a rectangle's valid half-axes: ``v`` less its part along ``u``
-    (any perpendicular where that leaves nothing), a zero ``u`` the x axis."""
-    a = np.asarray(u, np.float64) if any(u) else np.array([1.0, 0.0, 0.0])
+    (any perpendicular where that leaves nothing or too short an axis), a ``u`` shorter
+    than the module's MIN_AXIS the x axis."""
+    a = np.asarray(u, np.float64)
+    if not np.linalg.norm(a) >= MIN_AXIS:
+        a = np.array([1.0, 0.0, 0.0])
     b = np.asarray(v, np.float64)
-    b = b - (b @ a) / (a @ a) * a
-    if not np.linalg.norm(b) > 1e-6 * np.linalg.norm(a):
+    b = b - (b @ (a / np.linalg.norm(a))) * (a / np.linalg.norm(a))
+    if not np.linalg.norm(b) > max(1e-6 * np.linalg.norm(a), MIN_AXIS):
         b = np.cross(a, [0.0, 0.0, 1.0] if abs(a[2]) < 0.9 * np.linalg.norm(a) else [1.0, 0.0, 0.0])
+        b *= max(np.linalg.norm(a), 1.0) / np.linalg.norm(b)
     return tuple(map(float, a)), tuple(map(float, b))
 
 
