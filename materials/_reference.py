@@ -9,6 +9,8 @@ from __future__ import annotations
 
 import numpy as np
 
+from shadergen.glsl import CONSTANTS_BY_NAME
+
 
 def dot(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     return np.einsum("ij,ij->i", np.asarray(a, np.float64), np.asarray(b, np.float64))
@@ -19,6 +21,16 @@ def unit_or_zero(v: np.ndarray) -> np.ndarray:
     v = np.asarray(v, dtype=np.float64)
     n = np.linalg.norm(v, axis=-1, keepdims=True)
     return np.divide(v, n, out=np.zeros_like(v), where=n > 0)
+
+
+def exponent(value: np.ndarray | float, n: int, precision: str) -> np.ndarray:
+    """A pow exponent (n,) as the shaders take it: clamped to [MIN_EXPONENT, MAX_EXPONENT]
+    of ``precision`` (shadergen.glsl: pow(x, 0) is undefined at x = 0, fp16 holds no larger
+    exponent). The clamp is part of the model, listed in the manifest, so the reference
+    takes it too, as Cook-Torrance's takes its alpha floor."""
+    low, high = (float(CONSTANTS_BY_NAME[name].value(precision))
+                 for name in ("MIN_EXPONENT", "MAX_EXPONENT"))
+    return np.clip(column(value, n), low, high)
 
 
 def half_vector(L: np.ndarray, V: np.ndarray) -> np.ndarray:

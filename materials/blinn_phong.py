@@ -8,7 +8,7 @@ import numpy as np
 from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
 
-from ._reference import column, dot, half_vector, lobe_planes, power
+from ._reference import dot, exponent, half_vector, lobe_planes, power
 
 if TYPE_CHECKING:
     from shadergen.accuracy.budget import Precision
@@ -63,12 +63,12 @@ class BlinnPhong(BrdfModule):
                   options: Mapping[str, str] | None = None, precision: str = "highp",
                   ns: np.ndarray | float = 32.0) -> np.ndarray:
         """float64 reference: S = norm(ns) (N.H)^ns, N.H clamped to [0, 1], with the
-        option's own normalization factor; no highlight unless N.L > 0, none at
-        V = -L (no half vector)."""
+        option's own normalization factor, both of ns clamped as the shader clamps it
+        (``exponent``); no highlight unless N.L > 0, none at V = -L (no half vector)."""
         option = dict(cls.resolve_options(options))["normalization"]
         H = half_vector(L, V)
         x = np.clip(dot(N, H), 0.0, 1.0)
-        n = column(ns, len(x))
+        n = exponent(ns, len(x), precision)
         s = cls.normalization(n, option) * power(x, n)
         return np.where(dot(N, L) > 0.0, s, 0.0)
 

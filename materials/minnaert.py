@@ -8,7 +8,7 @@ import numpy as np
 from shadergen.modules import BrdfModule, Need
 from shadergen.params import Param
 
-from ._reference import column, dot, power
+from ._reference import dot, exponent, power
 
 if TYPE_CHECKING:
     from shadergen.accuracy.budget import Precision
@@ -31,10 +31,11 @@ class Minnaert(BrdfModule):
     def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,
                   options: Mapping[str, str] | None = None, precision: str = "highp",
                   m: np.ndarray | float = 0.5) -> np.ndarray:
-        """float64 reference: D = (N.L N.V)^m, both cosines clamped to [0, 1]; a
+        """float64 reference: D = (N.L N.V)^m, both cosines clamped to [0, 1], m at
+        least MIN_EXPONENT as the shader takes it (``exponent``: at m = 0, D = x^1e-4); a
         grazing or back-lit fragment (N.L N.V = 0) gets no light, m = 0 included."""
         x = np.clip(dot(N, L), 0.0, 1.0) * np.clip(dot(N, V), 0.0, 1.0)
-        return power(x, column(m, len(x)))
+        return power(x, exponent(m, len(x), precision))
 
     @classmethod
     def error_budget(cls, options: Mapping[str, str], N: np.ndarray, L: np.ndarray,
@@ -48,14 +49,13 @@ class Minnaert(BrdfModule):
 
     @classmethod
     def stiff_cases(cls) -> tuple[Case, ...]:
-        from shadergen.accuracy.cases import (LIGHTS, VIEWS, Z, Case, brdf_case,
-                                              floor_exponent, pair_material)
+        from shadergen.accuracy.cases import LIGHTS, VIEWS, Z, Case, brdf_case, pair_material
 
         return (
             Case("minnaert-m0", "m = 0, with N.L N.V = 0 (grazing light, grazing view) and > 0",
-                 "D = 1 where N.L N.V > 0, 0 where it is 0",
-                 "derived + the exponent floor max(m, 1e-4)",
+                 "D = x^1e-4 where x = N.L N.V > 0 (the exponent floor, the shader's and the "
+                 "reference's), 0 where it is 0",
+                 "derived",
                  brdf_case(lambda r: [pair_material(cls.name, None, None, None, r, m=0.0)], Z,
-                           np.vstack([VIEWS, [[1.0, 0.0, 0.0]]]), [(1.0, 0.0, 0.0), *LIGHTS]),
-                 extra=floor_exponent),
+                           np.vstack([VIEWS, [[1.0, 0.0, 0.0]]]), [(1.0, 0.0, 0.0), *LIGHTS])),
         )

@@ -8,7 +8,7 @@ import numpy as np
 from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
 
-from ._reference import column, dot, lobe_planes, power
+from ._reference import dot, exponent, lobe_planes, power
 
 if TYPE_CHECKING:
     from shadergen.accuracy.budget import Precision
@@ -41,12 +41,12 @@ class Phong(BrdfModule):
                   options: Mapping[str, str] | None = None, precision: str = "highp",
                   ns: np.ndarray | float = 32.0) -> np.ndarray:
         """float64 reference: S = (Rv.L)^ns, Rv = reflect(-V, N), Rv.L clamped to
-        [0, 1]; no highlight unless N.L > 0 (a light behind or exactly at the
-        horizon, or a zero normal, gives none)."""
+        [0, 1], ns clamped as the shader clamps it (``exponent``); no highlight unless
+        N.L > 0 (a light behind or exactly at the horizon, or a zero normal, gives none)."""
         nv = dot(N, V)
         rv = -V + 2.0 * nv[:, None] * N
         x = np.clip(dot(rv, L), 0.0, 1.0)
-        return np.where(dot(N, L) > 0.0, power(x, column(ns, len(x))), 0.0)
+        return np.where(dot(N, L) > 0.0, power(x, exponent(ns, len(x), precision)), 0.0)
 
     @classmethod
     def error_budget(cls, options: Mapping[str, str], N: np.ndarray, L: np.ndarray,

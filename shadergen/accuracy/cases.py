@@ -6,8 +6,9 @@ Every case is checked on every target and precision: no NaN and no Inf at all,
 and |GPU - reference| <= tolerance at every sample. The tolerance is the one
 ``tolerance.py`` derives from GLSL's precision rules (inputs' rounding explored
 on the float64 reference, each model's own arithmetic, the final sums), plus,
-where a guard deliberately changes the model (an exponent floored at 1e-4), the
-change that guard makes: ``Case.extra`` computes it and ``Case.tolerance`` says why.
+where a case needs more than its inputs' rounding, what it needs: ``Case.extra``
+computes it and ``Case.tolerance`` says why. A guard that changes the model (an exponent
+floored at 1e-4, an alpha floor) is in the references themselves, as in the shaders.
 
 A case that belongs to one module is that module's (its ``stiff_cases``); those
 here combine several: every BRDF of a registry, paired by :func:`pairs`, or the
@@ -30,7 +31,6 @@ from shadergen.registry import DEFAULT_REGISTRY, Registry
 
 from .budget import Precision
 from .inputs import Group, f32
-from .reference import reference
 
 #: a BRDF in one formula variant: (name, options or None)
 BrdfVariant = tuple[str | None, dict[str, str] | None]
@@ -56,10 +56,6 @@ def pairs(registry: Registry = DEFAULT_REGISTRY
     d = brdf_variants(registry, "diffuse") or [(None, None)]
     s = brdf_variants(registry, "specular") or [(None, None)]
     return [(*d[i % len(d)], *s[i % len(s)]) for i in range(max(len(d), len(s)))]
-
-
-#: the guard that floors pow's exponent (shadergen.glsl's MIN_EXPONENT)
-MIN_EXPONENT = 1.0e-4
 
 
 def pair_material(diffuse: str | None, diffuse_options: dict[str, str] | None,
@@ -162,23 +158,6 @@ def brdf_case(materials: Callable[[Registry], list[Material]], N: np.ndarray,
     return build
 
 
-def floor_exponent(group: Group, p: Precision) -> np.ndarray:
-    """What max(exponent, 1e-4) changes: the reference at the floored exponents."""
-    m = group.material
-    changes = {}
-    for term in (m.diffuse, m.specular):
-        if term is None:
-            continue
-        for name in ("ns", "m"):
-            if name in term.params and term.params[name] < MIN_EXPONENT:  # type: ignore[operator]
-                changes[name] = MIN_EXPONENT
-    if not changes:
-        return np.zeros((len(group), 3))
-    floored = Group(group.positions, group.normals, m.with_params(**changes), group.lights,
-                    group.model_view)
-    return np.abs(reference(floored, p) - reference(group, p))
-
-
 def zero(group: Group, p: Precision) -> np.ndarray:
     return np.zeros((len(group), 3))
 
@@ -265,12 +244,11 @@ def shared() -> list[Case]:
              brdf_case(lambda r: all_pairs(r, ns=1.0e4), Z, np.array([[-0.6, 0.0, 0.8]]),
                        [(0.6, 0.0, 0.8)])),
         Case("shininess-zero", "ns = 0 at N.H = 1, at N.H = 0 (pow(0, 0)) and at 7 views",
-             "S = 1 where the base is > 0 (x^0), 0 where it is 0 (the lobe's edge)",
-             "derived + the exponent floor: the GPU raises to max(ns, 1e-4), which changes "
-             "S by x^1e-4 - 1 (computed on the reference)",
+             "S = x^1e-4 where the base x is > 0 (the exponent floor, the shader's and the "
+             "reference's), 0 where it is 0 (the lobe's edge)",
+             "derived",
              brdf_case(lambda r: all_pairs(r, ns=0.0), Z, VIEWS,
-                       [(0.6, 0.0, 0.8), (1.0, 0.0, 0.0), (0.0, 0.6, 0.8)]),
-             extra=floor_exponent),
+                       [(0.6, 0.0, 0.8), (1.0, 0.0, 0.0), (0.0, 0.6, 0.8)])),
         Case("dot-above-one", "N = L = V along (1, 1, 1)/sqrt 3 and two other float32 unit "
              "vectors, whose dots may round past 1",
              "the value at N.L = N.V = 1",
