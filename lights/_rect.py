@@ -106,13 +106,16 @@ def _line_roots(c: np.ndarray, value: np.ndarray, A: np.ndarray, D: np.ndarray
     ca, cd = np.einsum("nj,nj->n", c, A), np.einsum("nj,nj->n", c, D)
     v2 = value * value
     qa = cd * cd - v2 * np.einsum("nj,nj->n", D, D)
-    qb = 2.0 * (ca * cd - v2 * np.einsum("nj,nj->n", A, D))
-    qc = ca * ca - v2 * np.einsum("nj,nj->n", A, A)
-    disc = qb * qb - 4.0 * qa * qc
+    half_b = ca * cd - v2 * np.einsum("nj,nj->n", A, D)
+    # the discriminant b^2 / 4 - a c without its cancellation: v^2 (|cd A - ca D|^2 -
+    # v^2 |A x D|^2); a plane through P (value 0) meets the line once, a double root
+    # that b^2 / 4 - a c would round to either sign
+    k = cd[:, None] * A - ca[:, None] * D
+    disc = v2 * (np.einsum("nj,nj->n", k, k) - v2 * np.sum(np.cross(A, D) ** 2, axis=1))
     ok = (disc >= 0.0) & (qa != 0.0)
     root = np.sqrt(np.maximum(disc, 0.0))
     safe = np.where(qa != 0.0, qa, 1.0)
-    s = np.stack([(-qb - root) / (2.0 * safe), (-qb + root) / (2.0 * safe)], axis=1)
+    s = np.stack([(-half_b - root) / safe, (-half_b + root) / safe], axis=1)
     side = (ca[:, None] + s * cd[:, None]) * value[:, None] >= 0.0
     return s, ok[:, None] & side
 
@@ -198,8 +201,10 @@ def rect_nodes(P: np.ndarray, N: np.ndarray, centre: np.ndarray, u: np.ndarray, 
         for X in _cone_crossings(P, N, centre, u, v, m, h, c, value):
             edges.append(np.clip(_wrap(np.arctan2(X @ e2, X @ e1) - base), lo, hi))
     plo, phi_hi = _pieces(np.stack(edges, axis=1))
-    r = max(2, resolution // 2)
-    t, wt = _warped(r)
+    # resolution / 2 nodes per phi panel, resolution per piece of a ray, the direction
+    # that converges slower (a Cook-Torrance peak at N.V = 0.12 changed by 2e-6 on
+    # doubling with resolution / 2 along the rays, by 6e-9 with resolution)
+    t, wt = _warped(max(2, resolution // 2))
     beta_k = (plo[:, :, None] + (phi_hi - plo)[:, :, None] * t).reshape(n, -1)
     wphi = ((phi_hi - plo)[:, :, None] * wt).reshape(n, -1)
     phi = beta_k + base[:, None]
@@ -230,7 +235,7 @@ def rect_nodes(P: np.ndarray, N: np.ndarray, centre: np.ndarray, u: np.ndarray, 
             tcuts.append(np.where(crosses, np.clip(np.mod(root, 2.0 * np.pi), t_in, t_out),
                                   t_out))
     tlo, thi = _pieces(np.stack(tcuts, axis=2))
-    v_, wv = _warped(r)
+    v_, wv = _warped(max(2, resolution))
     theta = tlo[..., None] + (thi - tlo)[..., None] * v_  # (n, q, pieces, r)
     wtheta = (thi - tlo)[..., None] * wv
     q = theta.shape[1]

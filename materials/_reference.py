@@ -63,3 +63,25 @@ def lobe_planes(N: np.ndarray, V: np.ndarray, width: np.ndarray | float
     R = 2.0 * N * dot(N, V)[:, None] - V
     w = column(width, len(N))
     return [(R, np.cos(np.minimum(k * w, np.pi))) for k in (1.0, 3.0)]
+
+
+def half_vector_planes(N: np.ndarray, V: np.ndarray, width: np.ndarray | float
+                       ) -> list[tuple[np.ndarray, np.ndarray]]:
+    """:func:`lobe_planes` for a lobe in H = normalize(L + V), with the cuts its shape in L
+    asks for. L = 2 (V.H) H - V turns H's cone of ``width`` into an ellipse about R:
+    ``width`` along the plane of incidence but (V.H) x ``width`` across it (V.H is N.V at
+    the peak), eight times narrower at a grazing N.V = 0.12. So the integral is also cut
+    along the ellipse's long axis, the plane of incidence (N x V).L = 0, which puts the
+    peak at the end of the pieces on either side, where the rule's nodes crowd, and by a
+    ring at its narrow width N.V x ``width`` (where N.V < 2/3), so that its core lies in
+    panels of its own size. Without these cuts a Cook-Torrance peak at N.V = 0.12 on a
+    large emitter changed by 2e-3 (sphere), 4e-4 (tube), 2e-2 (rectangle) on doubling the
+    nodes; with the plane alone by up to 2e-5 (sphere) and 4e-6 (rectangle)."""
+    N, V = np.asarray(N, np.float64), np.asarray(V, np.float64)
+    nv = np.clip(dot(N, V), 0.0, 1.0)
+    # a ring close to the lobe's own first ring would only cost nodes: no ring there (a
+    # zero normal is no plane)
+    R = np.where((nv < 2.0 / 3.0)[:, None], 2.0 * N * nv[:, None] - V, 0.0)
+    ring = (R, np.cos(np.minimum(nv * column(width, len(N)), np.pi)))
+    incidence = unit_or_zero(np.cross(N, V))
+    return [*lobe_planes(N, V, width), ring, (incidence, np.zeros(len(N)))]

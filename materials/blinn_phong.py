@@ -8,7 +8,7 @@ import numpy as np
 from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
 
-from ._reference import dot, exponent, half_vector, lobe_planes, power
+from ._reference import dot, exponent, half_vector, half_vector_planes, power
 
 if TYPE_CHECKING:
     from shadergen.accuracy.budget import Precision
@@ -54,9 +54,11 @@ class BlinnPhong(BrdfModule):
     @classmethod
     def kinks(cls, N: np.ndarray, V: np.ndarray, **params: Any
               ) -> list[tuple[np.ndarray, np.ndarray]]:
-        """Where S changes fast in L: rings around R at 1 and 3 lobe widths, 2 / sqrt(ns + 2)
-        (an extended light's reference cuts its integral there)."""
-        return lobe_planes(N, V, 2.0 / np.sqrt(np.asarray(params["ns"], np.float64) + 2.0))
+        """Where S changes fast in L: the cuts of a lobe of H of width 2 / sqrt(ns + 2)
+        (_reference.half_vector_planes; an extended light's reference cuts its integral
+        there)."""
+        width = 2.0 / np.sqrt(np.asarray(params["ns"], np.float64) + 2.0)
+        return half_vector_planes(N, V, width)
 
     @classmethod
     def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,

@@ -9,7 +9,7 @@ from shadergen.glsl import CONSTANTS_BY_NAME
 from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
 
-from ._reference import column, dot, half_vector, lobe_planes
+from ._reference import column, dot, half_vector, half_vector_planes
 
 if TYPE_CHECKING:
     from shadergen.accuracy.budget import Precision
@@ -77,10 +77,20 @@ class CookTorrance(BrdfModule):
     @classmethod
     def kinks(cls, N: np.ndarray, V: np.ndarray, **params: Any
               ) -> list[tuple[np.ndarray, np.ndarray]]:
-        """Where S changes fast in L: rings around R at 1 and 3 lobe widths, 2 alpha (an
-        extended light's reference cuts its integral there)."""
+        """Where S changes fast in L (an extended light's reference cuts its integral
+        there): the cuts of a lobe of H of width 2 alpha (_reference.half_vector_planes),
+        and N.L = alpha, where the Smith visibility bends above the horizon (Lambda_L =
+        N.V sqrt(N.L^2 (1 - alpha^2) + alpha^2) has its branch points at N.L = +-i alpha /
+        sqrt(1 - alpha^2)); only where N.V < 2/3, a lobe low enough to reach it (without
+        the cut a tube straddling the horizon at N.V = 0.11 changed by 2e-6 on doubling
+        the nodes, with it by 2e-8)."""
         alpha = np.maximum(np.asarray(params["roughness"], np.float64) ** 2, 1e-4)
-        return lobe_planes(N, V, 2.0 * alpha)
+        N = np.asarray(N, np.float64)
+        nv = dot(N, V)
+        alpha_n = np.broadcast_to(alpha, nv.shape)
+        # a zero normal is no plane
+        smith = (np.where((nv < 2.0 / 3.0)[:, None], N, 0.0), np.minimum(alpha_n, 1.0))
+        return [*half_vector_planes(N, V, 2.0 * alpha), smith]
 
     @classmethod
     def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,

@@ -132,8 +132,9 @@ def test_reference_converges(mat):
             _area.REFERENCE_RESOLUTION = old
     a, b = np.concatenate(coarse), np.concatenate(fine)
     assert np.max(np.abs(a - b) / np.maximum(np.abs(b), 1e-3)) < 1e-6
-    # sabotage: a quarter of the nodes is not converged
-    _area.REFERENCE_RESOLUTION = old // 4
+    # sabotage: an eighth of the nodes is not converged (a quarter can be, for a lobe of
+    # H cut across as well as around R)
+    _area.REFERENCE_RESOLUTION = old // 8
     try:
         rough = np.concatenate([reference(g, p) for g in area.groups(
             mat, "sphere", 64, grid=False, radii=area.RADII[:3])])
