@@ -13,8 +13,10 @@ light kind:
   (alpha / alpha')^2 for the radius and alpha / alpha' for the length (a line widens the
   lobe along one direction only);
 * ``tube_karis``: diffuse from the segment's point nearest the fragment, the same specular;
-* ``tube_quad4``, ``tube_quad16``: the BRDF summed over 4 or 16 points spread evenly over
-  the capsule's surface, each weighted by its solid angle (slow, convergent).
+* ``tube_quad4``, ``tube_quad16``: the BRDF summed over 4 or 16 directions spread over the
+  solid angle the capsule subtends above the horizon (rows of equal width across its
+  meridians, one direction per row on a rank-1 lattice, each weighted by its row's solid
+  angle: a Riemann sum of the integral, slow, convergent; lights/tube_quad.glsl).
 
 The float64 reference integrates every BRDF over the capsule's directions (lights/_tube.py).
 """
@@ -92,8 +94,7 @@ class Tube(TubeLight):
     title = "Tube (horizon-clipped line, representative point)"
     summary = ("tube light: diffuse from its ends' form factors and the horizon-clipped "
                "line, specular from the representative point")
-    method_stems = ("tube_angle", "tube_nearest", "sphere", "sphere_sine", "sphere_horizon",
-                    "tube_horizon")
+    method_stems = ("tube_angle", "tube_nearest", "tube_ends", "tube_horizon")
     to_light = Call("tubeHorizonL", "P", "N", "a", "b", "radius")
     radiance = Call("tubeRadiance", "P", "a", "b", "radius", "color")
     specular_to_light = _SPECULAR_L
@@ -115,11 +116,12 @@ class TubeKaris(TubeLight):
 def _quadrature(n: int) -> type[TubeLight]:
     body = {
         "name": f"tube_quad{n}", "title": f"Tube ({n} samples)",
-        "summary": f"tube light: the BRDF summed over {n} points spread over its surface",
+        "summary": f"tube light: the BRDF summed over {n} directions spread over its solid angle",
         "method_stems": ("tube_quad", f"tube_quad{n}"), "samples": n,
-        "to_light": Call(f"tubeQuad{n}L", "P", "k", "a", "b", "radius"),
-        "radiance": Call(f"tubeQuad{n}Radiance", "P", "k", "a", "b", "radius", "color"),
-        "__module__": __name__, "__doc__": f"The tube light by quadrature over {n} points.",
+        "to_light": Call(f"tubeQuad{n}L", "P", "N", "k", "a", "b", "radius"),
+        "radiance": Call(f"tubeQuad{n}Radiance", "P", "N", "k", "a", "b", "radius", "color"),
+        "__module__": __name__,
+        "__doc__": f"The tube light by quadrature over {n} directions.",
     }
     return type(f"TubeQuad{n}", (TubeLight,), body)
 

@@ -2,6 +2,10 @@
 // line of width 2r. Along the axis (unit e) a point X at coordinate x from the foot of P's
 // perpendicular, at distance h from P, is seen at phi = atan(x / h).
 
+// 1 / max(|v|, r, 1 cm) (a point light's floor); |v| as u.v with u = v / |v|: v.v would
+// overflow fp16 past 256
+float tubeInvDistance(vec3 v, float radius) { return 1.0 / max(dot(safeNormalize(v), v), max(radius, MIN_DISTANCE)); }
+
 // the ends' share of the emitter, (pi r^2 / 2) / (pi r^2 + pi r l / 2) = 1 / (2 + l / r);
 // max: r may round to 0 in fp16, and l / 0 with l = 0 is NaN
 float tubeEndShare(float radius, float len) { return 1.0 / (2.0 + len / max(radius, MIN_DIVISOR)); }

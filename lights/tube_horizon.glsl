@@ -20,8 +20,10 @@ float tubeMeanCosine(vec3 P, vec3 N, vec3 a, vec3 b, float radius)
     float side = nf / (h * h) * angles.x + ne * h * (1.0 / (h * h + lo * lo) - 1.0 / (h * h + hi * hi));
     float ia = tubeInvDistance(toA, radius);
     float ib = tubeInvDistance(b - P, radius);
-    float fa = sphereFormFactor(dot(N, safeNormalize(toA)), sphereSine(P, a, radius));
-    float fb = sphereFormFactor(dot(N, safeNormalize(b - P)), sphereSine(P, b, radius));
+    // each ball's sine r / dist; min: r * (1 / r) may round past 1, and sqrt(1 - s^2) would
+    // then be NaN
+    float fa = tubeEndFormFactor(dot(N, safeNormalize(toA)), min(radius * ia, 1.0));
+    float fb = tubeEndFormFactor(dot(N, safeNormalize(b - P)), min(radius * ib, 1.0));
     float irradiance = tubeEndShare(radius, len) * (fa * ia * ia + fb * ib * ib)
         + tubeLineShare(radius, len) * 0.5 * max(side, 0.0);
     // max: the solid angle may round to 0 in fp16 far away (0/0 is NaN)

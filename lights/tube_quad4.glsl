@@ -1,4 +1,4 @@
-// Tube light by quadrature over 4 points
-vec3 tubeQuad4L(vec3 P, int k, vec3 a, vec3 b, float radius) { return tubeSampleL(P, float(k), 4.0, a, b, radius); }
+// Tube light by quadrature over 4 directions
+vec3 tubeQuad4L(vec3 P, vec3 N, int k, vec3 a, vec3 b, float radius) { return tubeSampleL(P, N, float(k), 4.0, a, b, radius); }
 
-vec3 tubeQuad4Radiance(vec3 P, int k, vec3 a, vec3 b, float radius, vec3 color) { return tubeSampleRadiance(P, float(k), 4.0, a, b, radius, color); }
+vec3 tubeQuad4Radiance(vec3 P, vec3 N, int k, vec3 a, vec3 b, float radius, vec3 color) { return tubeSampleRadiance(P, N, float(k), 4.0, a, b, radius, color); }

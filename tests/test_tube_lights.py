@@ -4,6 +4,9 @@ and point-light limits and the stiff cases (no NaN/Inf, highp and mediump)."""
 
 from __future__ import annotations
 
+import re
+from pathlib import Path
+
 import numpy as np
 import pytest
 
@@ -48,6 +51,51 @@ def test_the_terms_take_their_incidences():
     quad = compose(material("lambert", "phong"), {"tube_quad16": 1}, "glsl330", "highp")
     assert "for (int k = 0; k < 16; ++k)" in quad.fragment
     assert "tubeSpecularL" not in quad.fragment
+
+
+_COMMENTS = re.compile(r"//[^\n]*|/\*.*?\*/", re.DOTALL)
+_DEFINITION = re.compile(r"^\w+\s+(\w+)\s*\([^;{)]*\)\s*\{", re.MULTILINE)
+
+
+def _uncalled(source: str) -> list[str]:
+    """The functions a GLSL source defines (at the start of a line) and never calls."""
+    code = _COMMENTS.sub(" ", source)
+    names = [n for n in _DEFINITION.findall(code) if n != "main"]
+    return [n for n in names if len(re.findall(rf"\b{n}\s*\(", code)) < 2]
+
+
+def test_tube_pairs_define_only_what_they_call():
+    """Every function a tube pair's fragment defines is called (the names read from the
+    source): no helper of another light kind rides along. Sabotage: a function appended
+    to a pair is found uncalled."""
+    checked = 0
+    for kind in KINDS:
+        for mat in all_pairs():
+            for lights, loops in (({kind: 1}, False), ({kind: 2, "positional": 1}, True)):
+                for target, prec in (("glsl330", "highp"), ("es300", "mediump")):
+                    frag = compose(mat, lights, target, prec, light_loops=loops,
+                                   allow_over_limits=True).fragment
+                    assert _uncalled(frag) == [], (kind, mat.structure, _uncalled(frag))
+                    checked += len(_DEFINITION.findall(_COMMENTS.sub(" ", frag)))
+    assert checked > 0
+    frag = compose(material("lambert", None), {"tube": 1}, "glsl330", "highp").fragment
+    spare = "float spare(float x) { return x; }\n"
+    assert _uncalled(frag.replace("void main", spare + "void main")) == ["spare"]
+
+
+def test_tube_end_form_factor_is_the_spheres():
+    """The tube's ends use the sphere light's horizon-clipped cap form factor, kept in the
+    tube's own file so that a tube pair carries no other sphere function: the two bodies
+    are the same code (comments aside), so a fix to one cannot miss the other."""
+    def body(path: Path, name: str) -> str:
+        code = _COMMENTS.sub(" ", path.read_text(encoding="utf-8"))
+        start = code.index(f"float {name}(")
+        end = code.index("\n}", start)
+        return " ".join(code[start:end].replace(name, "F").split())
+
+    folder = Path(_tube.__file__).parent
+    assert body(folder / "tube_ends.glsl", "tubeEndFormFactor") == \
+        body(folder / "sphere_horizon.glsl", "sphereFormFactor")
 
 
 # -- the float64 reference ------------------------------------------------------------
@@ -261,6 +309,75 @@ def test_horizon_clipped_diffuse_beats_the_nearest_point(gl):
     for mat in (lam, material(None, "blinn_phong", ks=(1.0,) * 3)):
         means = [float(np.mean(_errors_vs_scale(gl, f"tube_quad{n}", mat))) for n in (4, 16)]
         assert means[0] > means[1], means
+
+
+QUAD_KINDS = [m.name for m in TUBE_LIGHTS if m.samples]
+
+
+def _quad_errors(gl, mat, groups_by_kind, prec: str = "highp") -> list[np.ndarray]:
+    """Per quadrature kind, |GPU - reference| per fragment (max over RGB), the groups of
+    every kind at the same fragments and emitters (so one float64 reference serves all)."""
+    cache = ProbeCache(gl)
+    target = "glsl330" if prec == "highp" else "es300"
+    ref = [area.chunked(g, precision_of(prec)) for g in groups_by_kind[0]]
+    out = []
+    for gs in groups_by_kind:
+        gpu = cache.evaluate(gs, target, prec)
+        out.append(np.concatenate([np.abs(c - r).max(axis=1) for c, r in zip(gpu, ref)]))
+    return out
+
+
+@pytest.mark.parametrize("brdf", ["lambert", "oren_nayar", "blinn_phong", "cook_torrance"])
+def test_quadrature_converges_over_the_accuracy_samples(gl, brdf):
+    """The quadrature samples directions over the capsule's solid angle (rows across its
+    meridians, one lattice point each): a Riemann sum of the integral, so with four times
+    the rows both the mean and the largest error against the float64 reference fall, over
+    every accuracy sample (inside the capsule too), for diffuse and glossy BRDFs; the mean
+    falls by more than 2x (a midpoint rule in the row direction is first order or better,
+    a factor 4 for 4x the rows, here halved for the lattice's coarser second direction)."""
+    mat = dict(area.brdf_materials())[brdf]
+    groups_by_kind = [area.groups(mat, kind, 192) for kind in QUAD_KINDS]
+    e4, e16 = _quad_errors(gl, mat, groups_by_kind)
+    assert np.all(np.isfinite(e4)) and np.all(np.isfinite(e16))
+    assert np.mean(e16) < 0.5 * np.mean(e4), (np.mean(e4), np.mean(e16))
+    assert np.max(e16) < np.max(e4), (np.max(e4), np.max(e16))
+
+
+def _inside_groups(mat, kind: str, n: int = 48, seed: int = 5) -> list[Group]:
+    """Fragments inside the capsule (a point of the segment plus an offset shorter than r)
+    and, the last quarter, on its surface (touching), random normals."""
+    a, b, r = np.array([-1.0, 0.0, -4.0]), np.array([1.0, 0.0, -4.0]), 0.3
+    rng = np.random.default_rng(seed)
+    s = np.clip(rng.uniform(-0.2, 1.2, n), 0.0, 1.0)
+    d = rng.normal(size=(n, 3))
+    d /= np.linalg.norm(d, axis=1, keepdims=True)
+    depth = np.where(np.arange(n) < 3 * n // 4, r * rng.uniform(0.05, 0.95, n), r)
+    P = a + s[:, None] * (b - a) + depth[:, None] * d
+    N = rng.normal(size=(n, 3))
+    N /= np.linalg.norm(N, axis=1, keepdims=True)
+    return [_tube_group(mat, kind, P, N, a, b, r)]
+
+
+@pytest.mark.parametrize("prec", ["highp", "mediump"])
+def test_inside_the_capsule_is_lit(gl, prec):
+    """A fragment inside or touching the capsule sees the hemisphere towards the segment's
+    nearest point (the reference's convention, as the sphere's): under Lambert every
+    fragment the reference lights (above 1e-3 of the largest value) is lit by both
+    quadrature kinds, every value finite, and the error against the reference falls from
+    4 to 16 directions, in mean and max. (Samples over the surface, weighted by cos / d^2,
+    left these fragments black.)"""
+    mat = material("lambert", None, kd=(1.0, 1.0, 1.0))
+    groups_by_kind = [_inside_groups(mat, kind) for kind in QUAD_KINDS]
+    ref = area.chunked(groups_by_kind[0][0], precision_of(prec))
+    lit = ref.max(axis=1) > 1e-3 * ref.max()
+    assert np.sum(lit) > len(ref) // 2  # the check has fragments to look at
+    cache = ProbeCache(gl)
+    for gs in groups_by_kind:
+        got = cache.evaluate(gs, "glsl330" if prec == "highp" else "es300", prec)[0]
+        assert np.all(np.isfinite(got)) and np.all(got >= 0.0)
+        assert np.all(got.max(axis=1)[lit] > 0.0), gs[0].lights[0].kind
+    e4, e16 = _quad_errors(gl, mat, groups_by_kind, prec)
+    assert np.mean(e16) < np.mean(e4) and np.max(e16) < np.max(e4), (e4, e16)
 
 
 # -- stiff cases ----------------------------------------------------------------------
