@@ -126,9 +126,10 @@ def test_departures_from_the_textbook_are_listed_and_hold():
     value = ct.reference(N, Lf, below)[0]
     assert np.isfinite(value) and value >= 0.0
     assert on.reference(N, Lf, below)[0] == pytest.approx(on.reference(N, Lf, grazing)[0])
-    # Minnaert at m = 0: 1 where N.L N.V > 0, 0 at a grazing light
+    # Minnaert at m = 0: x^1e-4 (the exponent floor, a listed guard) where x = N.L N.V > 0,
+    # 0 at a grazing light
     mi = reg.diffuse["minnaert"]
-    assert mi.reference(N, Lf, Lf, m=0.0)[0] == 1.0
+    assert mi.reference(N, Lf, Lf, m=0.0)[0] == pytest.approx(0.64 ** 1e-4, rel=1e-15)
     assert mi.reference(N, np.array([[1.0, 0.0, 0.0]]), Lf, m=0.0)[0] == 0.0
     manifest = s.compose(s.material("minnaert", "phong"), {"spot": 1}).manifest
     assert manifest["material"]["specular"]["departures"] == list(listed["phong"])
