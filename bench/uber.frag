@@ -80,8 +80,12 @@ float diffuseTerm(vec3 N, vec3 L, vec3 V)
         float a = 1.0 - 0.5 * sigma2 / (sigma2 + 0.57);
         float b = 0.45 * sigma2 / (sigma2 + 0.09);
         float NL = clamp(dot(N, L), 0.0, 1.0);
-        float NV = clamp(dot(N, V), 0.0, 1.0);
-        float s = max(0.0, dot(L, V) - NL * NV);
+        float dotNV = dot(N, V);
+        float NV = clamp(dotNV, 0.0, 1.0);
+        // below the horizon the grazing view in V's azimuth; max: V along -N has none
+        vec3 tangent = V - N * dotNV;
+        vec3 Vd = dotNV < 0.0 ? tangent * inversesqrt(max(dot(tangent, tangent), 1.0e-12)) : V;
+        float s = max(0.0, dot(L, Vd) - NL * NV);
         // max: the ratio is 0/0 at N.L = N.V = 0
         D = a * NL + b * s * (NL / max(max(NL, NV), 1.0e-12));
     }

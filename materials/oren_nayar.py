@@ -36,8 +36,8 @@ class OrenNayar(BrdfModule):
     view_function = "orenNayarView"
     view_type = "OrenNayarView"
     view_params = ("sigma2",)
-    departures = ("N.V below 0 (an interpolated normal at a silhouette) is clamped to 0, a "
-                  "grazing view",)
+    departures = ("a view below the horizon (N.V < 0, an interpolated normal at a silhouette) "
+                  "is the grazing view in its azimuth: V' = unit(V - N (N.V)), N.V' = 0",)
     needs = frozenset({Need.N, Need.L, Need.V})
     options = {"form": ("trigfree", "course")}
     params = (Param("sigma2", "float", 0.3, 0.0, 1.0, "roughness sigma^2 (0: Lambert)"),)
@@ -60,8 +60,13 @@ class OrenNayar(BrdfModule):
         the TBN projections, sin and tan evaluated in float64. Where the course's
         expression has no value it takes its limit: D = 0 when N.L <= 0 (the clamp
         multiplies a bounded term: N.L tan(beta) <= sin(theta_L)), and gamma = 0 when
-        a projection vanishes (V or L along N, where tan(beta) = 0)."""
+        a projection vanishes (V or L along N, where tan(beta) = 0). A view below the
+        horizon is the grazing view in its azimuth (the departure): V' = unit(V - N (N.V)),
+        none at all (gamma = 0) for V along -N."""
         nl, nv = dot(N, L), dot(N, V)
+        below = nv < 0.0
+        V = np.where(below[:, None], unit_or_zero(V - N * nv[:, None]), V)
+        nv = np.where(below, 0.0, nv)
         s2 = column(sigma2, len(nl))
         a = 1.0 - 0.5 * s2 / (s2 + 0.57)
         b = 0.45 * s2 / (s2 + 0.09)
@@ -111,4 +116,13 @@ class OrenNayar(BrdfModule):
                                                     sigma2=s)
                                       for o in cls.options["form"]
                                       for s in (0.0, 1.0)], Z, VIEWS, LIGHTS)),
+            Case("oren-nayar-view-below", "views below the horizon of N (N.V = -0.3, -0.9, "
+                 "-1 + 1e-6 and -1: V = -N), sigma^2 = 1, both forms, 5 lights",
+                 "the grazing view in V's azimuth (N.V' = 0); V = -N has none: D = a N.L",
+                 "derived",
+                 brdf_case(lambda r: [pair_material(cls.name, {"form": o}, None, None, r,
+                                                    sigma2=1.0)
+                                      for o in cls.options["form"]], Z,
+                           np.array([[0.9539, 0.0, -0.3], [0.0, 0.4359, -0.9],
+                                     [0.0014142, 0.0, -0.999999], [0.0, 0.0, -1.0]]), LIGHTS)),
         )

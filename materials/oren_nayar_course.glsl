@@ -8,9 +8,11 @@ OrenNayarView orenNayarView(vec3 N, vec3 V, float sigma2)
 {
     float a = 1.0 - 0.5 * sigma2 / (sigma2 + 0.57);
     float b = 0.45 * sigma2 / (sigma2 + 0.09);
-    float NoV = clamp(dot(N, V), -1.0, 1.0); // clamp: acos of a dot product rounded past +-1 is NaN
+    float VoN = dot(N, V);
+    // saturate: acos of a dot product rounded past 1 is NaN; a view below the horizon (an
+    // interpolated normal at a silhouette) is the grazing view in its azimuth, angle pi/2
     // safeNormalize: the projection vanishes when V is along N
-    return OrenNayarView(a, b, acos(NoV), safeNormalize(V - N * NoV));
+    return OrenNayarView(a, b, acos(saturate(VoN)), safeNormalize(V - N * VoN));
 }
 
 float orenNayar(vec3 N, vec3 L, vec3 V, OrenNayarView view)

@@ -22,6 +22,10 @@ void main()
     vec3 V = -(vPosition * inversesqrt(max(dot(vPosition, vPosition), 1.0e-12)));
     float dotNV = dot(N, V);
     float NV = clamp(dotNV, 0.0, 1.0);
+    // below the horizon Oren-Nayar sees the grazing view in V's azimuth; max: V along -N has
+    // no azimuth (0, no V')
+    vec3 tangent = V - N * dotNV;
+    vec3 Vd = dotNV < 0.0 ? tangent * inversesqrt(max(dot(tangent, tangent), 1.0e-12)) : V;
     // max: Smith's visibility divides by N.V at a grazing view
     float NoV = max(dotNV, 1.0e-4);
     float sigma2 = uOrenNayarSigma2;
@@ -44,7 +48,7 @@ void main()
         H *= inversesqrt(max(dot(H, H), 1.0e-12));
         float NL = clamp(dot(N, L), 0.0, 1.0);
         // Oren-Nayar, trig-free; max: the ratio is 0/0 at N.L = N.V = 0
-        float s = max(0.0, dot(L, V) - NL * NV);
+        float s = max(0.0, dot(L, Vd) - NL * NV);
         float D = onA * NL + onB * s * (NL / max(max(NL, NV), 1.0e-12));
         // GGX (|N x H|^2 for 1 - NoH^2), Smith height-correlated, Schlick
         float NoH = clamp(dot(N, H), 0.0, 1.0);

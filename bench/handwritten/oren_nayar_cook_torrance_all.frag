@@ -26,6 +26,7 @@ layout(location = 0) out vec4 fragColor;
 vec3 N;
 vec3 V;
 float NV; // Oren-Nayar's clamp(N.V, 0, 1)
+vec3 Vd; // the view Oren-Nayar sees: V, or below the horizon the grazing view in its azimuth
 float NoV; // Cook-Torrance's floored N.V
 float onA;
 float onB;
@@ -39,7 +40,7 @@ vec3 brdf(vec3 L, vec3 radiance)
     H *= inversesqrt(max(dot(H, H), 1.0e-12));
     float NL = clamp(dot(N, L), 0.0, 1.0);
     // Oren-Nayar, trig-free; max: the ratio is 0/0 at N.L = N.V = 0
-    float s = max(0.0, dot(L, V) - NL * NV);
+    float s = max(0.0, dot(L, Vd) - NL * NV);
     float D = onA * NL + onB * s * (NL / max(max(NL, NV), 1.0e-12));
     // GGX (|N x H|^2 for 1 - NoH^2), Smith height-correlated, Schlick
     float NoH = clamp(dot(N, H), 0.0, 1.0);
@@ -62,6 +63,9 @@ void main()
     V = -(vPosition * inversesqrt(max(dot(vPosition, vPosition), 1.0e-12)));
     float dotNV = dot(N, V);
     NV = clamp(dotNV, 0.0, 1.0);
+    // max: V along -N has no azimuth (0, no V')
+    vec3 tangent = V - N * dotNV;
+    Vd = dotNV < 0.0 ? tangent * inversesqrt(max(dot(tangent, tangent), 1.0e-12)) : V;
     // max: Smith's visibility divides by N.V at a grazing view
     NoV = max(dotNV, 1.0e-4);
     float sigma2 = uOrenNayarSigma2;
