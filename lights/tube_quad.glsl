@@ -10,12 +10,28 @@
 // nearest point, as in the sphere light's convention. Angles along alpha are taken from the
 // ball at a, so that a small capsule's extent does not cancel against its direction.
 
+// sin(x) and asin(x) for x >= 0 that keep their relative precision as x -> 0, where GLSL holds
+// sin only to an absolute 2^-11 (so a small ball's rim, sin(delta) against r / d, would be
+// lost): the series x - x^3 / 6 + x^5 / 120 and x + x^3 / 6 + 3 x^5 / 40 below 1/32 (relative
+// error under x^6 / 5040 and 5 x^6 / 112: 2e-13, 5e-11)
+float tubeSin(float x)
+{
+    float x2 = x * x;
+    return x < 0.03125 ? x * (1.0 - x2 * (1.0 / 6.0 - x2 / 120.0)) : sin(x);
+}
+
+float tubeAsin(float x)
+{
+    float x2 = x * x;
+    return x < 0.03125 ? x * (1.0 + x2 * (1.0 / 6.0 + 0.075 * x2)) : asin(x);
+}
+
 // sin(beta_max) of a ball of angular radius rho (sine sr) on the meridian delta from its
 // centre: sqrt(sr^2 - sin^2 delta) / cos(delta), 0 off the ball; max: cos(delta) -> 0 at the
 // rim of a hemisphere, where the numerator goes to 0 too
 float tubeBallWidth(float delta, float rho, float sr)
 {
-    float sd = sin(min(delta, 0.5 * PI));
+    float sd = tubeSin(min(delta, 0.5 * PI));
     float width = sqrt(max((sr - sd) * (sr + sd), 0.0)) / max(cos(min(delta, 0.5 * PI)), MIN_DIVISOR);
     return delta < rho ? min(width, 1.0) : 0.0;
 }
@@ -56,14 +72,19 @@ vec4 tubeSample(vec3 P, vec3 N, float k, float n, vec3 a, vec3 b, float radius)
     // max: P on the segment has centre = 0, and atan(0, 0) is undefined (P is unlit there)
     float alphaA = atan(max(dot(centre, u), MIN_DIVISOR), dot(centre, e));
     float toB = inside ? 0.0 : -atan(length(cross(ua, ub)), dot(ua, ub));
-    float rhoA = inside ? 0.5 * PI : asin(sa);
-    float rhoB = inside ? 0.5 * PI : asin(sb);
+    float rhoA = inside ? 0.5 * PI : tubeAsin(sa);
+    float rhoB = inside ? 0.5 * PI : tubeAsin(sb);
     sa = inside ? 1.0 : sa;
     sb = inside ? 1.0 : sb;
     // the row: the capsule spans alpha - alphaA in [lo, lo + span]
     float lo = min(-rhoA, toB - rhoB);
     float span = max(max(rhoA, toB + rhoB) - lo, 0.0);
-    float t = lo + (k + 0.5) / n * span;
+    // rows at Chebyshev nodes, denser towards the span's ends, where the outline's width goes
+    // to 0 as a square root (a ball's rim): x = -cos(theta) at theta = (k + 1/2) pi / n, row
+    // width span pi sin(theta) / (2 n), which sums a semicircle exactly (so a ball, a = b, is
+    // its exact solid angle: the point light's limit), where rows of equal width would not
+    float theta = (k + 0.5) / n * PI;
+    float t = lo + 0.5 * span * (1.0 - cos(theta));
     float alpha = alphaA + t;
     float s = max(tubeBallWidth(abs(t), rhoA, sa), tubeBallWidth(abs(t - toB), rhoB, sb));
     // the cylinder, seen from outside its infinite tube between the rays touching it at its
@@ -90,10 +111,10 @@ vec4 tubeSample(vec3 P, vec3 N, float k, float n, vec3 a, vec3 b, float radius)
     float high = max(min(s, bh >= 0.0 ? 1.0 : c), low);
     float height = mix(low, high, fract(0.5 + 0.61803399 * k));
     vec3 L = sqrt((1.0 - height) * (1.0 + height)) * toward + height * w;
-    // the row's area over pi r (r + l / 2), as (span / (pi (r + l / 2))) ((high - low) / r) so
-    // that no r^2 underflows fp16; max: r and r + l / 2 may round to 0 in fp16 (s is 0 then);
+    // the row's area over pi r (r + l / 2), as (row width / (pi (r + l / 2))) ((high - low) / r)
+    // so that no r^2 underflows fp16; max: r and r + l / 2 may round to 0 in fp16 (s is 0 then);
     // min: a capsule far thinner than 1 cm around P stops at MAX_VALUE (inf * 0 is NaN)
-    float weight = span / (n * PI * max(radius + 0.5 * len, MIN_DIVISOR)) * ((high - low) / max(radius, MIN_DIVISOR));
+    float weight = span * sin(theta) / (2.0 * n * max(radius + 0.5 * len, MIN_DIVISOR)) * ((high - low) / max(radius, MIN_DIVISOR));
     return vec4(L, min(weight, MAX_VALUE) * float(dNear > 0.0));
 }
 

@@ -251,6 +251,31 @@ def test_small_tube_is_a_point_light():
             assert np.max(np.abs(got - ref_point) / scale) > 1e-2
 
 
+@pytest.mark.parametrize("kind", KINDS)
+def test_small_ball_on_the_gpu_is_the_point_light(gl, kind):
+    """a = b, radius 1e-6, highp: every kind is the positional light within 1e-6 of
+    colour / d^2, plus, for the quadrature kinds, its samples' own term: each direction is
+    off the centre by at most the ball's angular radius r / d, which moves a diffuse BRDF's
+    N.L-like factors by as much (slopes <= 2 counted). Diffuse BRDFs: a glossy
+    lobe's slope grows with its exponent. (Quadrature rows of equal width summed a ball's
+    solid angle 3-4 % off at any size, and GLSL's sin, held to an absolute 2^-11, lost a small
+    ball's rim: 5 % off at r = 1e-6.)"""
+    position = np.array([0.2, 0.5, -3.0])
+    P, N = _near_fragments(position)
+    scale = 1.0 / np.sum((position - P) ** 2, axis=1, keepdims=True)
+    r = 1e-6
+    nearest = float(np.min(np.linalg.norm(position - P, axis=1)))
+    own = 2.0 * r / nearest if TUBE_LIGHTS[KINDS.index(kind)].samples else 0.0
+    cache = ProbeCache(gl)
+    for mat in (material("lambert", None), material("minnaert", None),
+                material("oren_nayar", None)):
+        g = _tube_group(mat, kind, P, N, position, position, r)
+        point = Group(g.positions, N, mat, (light("positional", position=tuple(f32(position))),))
+        gpu, gpu_point = cache.evaluate([g, point], "glsl330", "highp")
+        assert np.all(np.isfinite(gpu))
+        assert np.max(np.abs(gpu - gpu_point) / scale) < 1e-6 + own, (kind, mat.diffuse.module.name)
+
+
 def _alpha(mat) -> float:
     term = mat.specular
     if term.module.name == "cook_torrance":
