@@ -117,9 +117,9 @@ def test_form_factor_is_the_cap_integral(radius):
 def test_reference_converges(mat):
     """Doubling the rule's nodes (REFERENCE_RESOLUTION) changes the colour by < 1e-6
     relative, every BRDF at its default parameters, radii 0.05 to 0.5 at distances 0.6
-    to 3.5 (inside the sphere too), the centre from above to below the horizon. (Radius 1
-    under Cook-Torrance, a lobe clipped by the horizon, converges later: area.py's rows
-    report the reference's own change beside each error.)"""
+    to 3.5 (inside the sphere too), the centre from above to below the horizon. (Radius 1,
+    and Cook-Torrance's narrow lobe at grazing views, are checked in
+    tests/accuracy/test_reference_convergence.py.)"""
     p = precision_of("highp")
     coarse, fine = [], []
     for g in area.groups(mat, "sphere", 64, grid=False, radii=area.RADII[:3]):

@@ -165,11 +165,10 @@ def test_reference_converges(mat):
     """Doubling the rule's nodes changes the colour by < 1e-6 relative, every BRDF at its
     default parameters, squares as large as discs of radius 0.05 to 1 (0.05 only under
     Cook-Torrance) at distances 0.6 to 3.5, their centre from above to below the horizon.
-    Cook-Torrance converges later on larger emitters seen at grazing views: its Smith
-    visibility 1 / (lambda_V + lambda_L) has a pole at N.L ~ -N.V alpha / sqrt(N.V^2 +
-    alpha^2), just below the horizon the polygon is clipped by, so the panels along that
-    edge converge slowly (1e-3 at radius 0.5 and N.V = 0.07); area.py's rows report the
-    reference's own change beside each error."""
+    Cook-Torrance's larger emitters, whose lobe seen at a grazing view is N.V times
+    narrower across the plane of incidence than along it, are checked at the hardest
+    fragment of each accuracy group in tests/accuracy/test_reference_convergence.py (the
+    rule cuts there: materials/_reference.half_vector_planes)."""
     radii = area.RADII[:1] if mat.specular.module.name == "cook_torrance" else area.RADII
     assert _converges(mat, radii) < 1e-6
     # sabotage: a quarter of the nodes is not converged

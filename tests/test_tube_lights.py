@@ -179,9 +179,8 @@ def test_reference_converges(mat):
     """Doubling the rule's nodes (REFERENCE_RESOLUTION) changes the colour by < 1e-6
     relative, every BRDF at its default parameters, the accuracy samples' tubes of radius
     0.025 to 0.25 (length 4 r) at 0.6 to 3.5 from their centre, inside the capsule too,
-    from above to below the horizon. (The tube of radius 0.5, length 2, under Cook-Torrance
-    converges later, as the sphere of radius 1 does: area.py's rows report the reference's
-    own change beside each error.)"""
+    from above to below the horizon. (The largest tubes, and Cook-Torrance's narrow lobe at
+    grazing views, are checked in tests/accuracy/test_reference_convergence.py.)"""
     p = precision_of("highp")
     groups = area.groups(mat, "tube", 32, grid=False, radii=area.RADII[:3])
     coarse, fine = [], []
