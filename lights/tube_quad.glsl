@@ -27,12 +27,14 @@ float tubeAsin(float x)
 }
 
 // sin(beta_max) of a ball of angular radius rho (sine sr) on the meridian delta from its
-// centre: sqrt(sr^2 - sin^2 delta) / cos(delta), 0 off the ball; max: cos(delta) -> 0 at the
-// rim of a hemisphere, where the numerator goes to 0 too
+// centre: sqrt(sr^2 - sin^2 delta) / cos(delta), 0 off the ball, as sqrt(sr - sin delta)
+// sqrt(sr + sin delta): sr^2 underflows fp16 for a ball under 1/128 of its distance (a
+// ball of r = 1e-3 at 2.5 has sr^2 = 1.6e-7, two bits of an fp16 subnormal); max: cos(delta)
+// -> 0 at the rim of a hemisphere, where the numerator goes to 0 too
 float tubeBallWidth(float delta, float rho, float sr)
 {
     float sd = tubeSin(min(delta, 0.5 * PI));
-    float width = sqrt(max((sr - sd) * (sr + sd), 0.0)) / max(cos(min(delta, 0.5 * PI)), MIN_DIVISOR);
+    float width = sqrt(max(sr - sd, 0.0)) * sqrt(sr + sd) / max(cos(min(delta, 0.5 * PI)), MIN_DIVISOR);
     return delta < rho ? min(width, 1.0) : 0.0;
 }
 

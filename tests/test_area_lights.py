@@ -298,3 +298,17 @@ def test_every_area_kind_and_brdf_has_an_accuracy_row(gl):
             for name, _ in area_table.brdf_materials(DEFAULT_REGISTRY)}
     assert want and {(r.kind, r.brdf) for r in rows} == want
     assert all(np.isfinite(r.max_abs) and r.nonfinite == 0 for r in rows)
+
+
+def test_accuracy_light_filter_takes_kinds_and_shapes():
+    """`accuracy --cases area --light X`: a shape (which is also its first kind's name) is
+    every kind of it, any other kind is itself, in the registry's order."""
+    from shadergen.commands.accuracy import area_kinds as chosen
+
+    every = area.area_kinds(DEFAULT_REGISTRY)
+    shapes = {DEFAULT_REGISTRY.light(k).area_shape for k in every}
+    for shape in shapes:
+        assert chosen([shape]) == [k for k in every
+                                   if DEFAULT_REGISTRY.light(k).area_shape == shape]
+    single = [k for k in every if k not in shapes]
+    assert single and chosen(single[::-1]) == single

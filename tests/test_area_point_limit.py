@@ -6,8 +6,9 @@ the one difference the float64 references themselves have (an emitter of size 1e
 exactly a point). A rectangle is the point light times its emitter's cosine; a tube is
 taken at a = b (a ball: a short tube's projected area depends on the angle to its axis).
 
-Not the tube's quadrature kinds: at r = 1e-3 on mediump they are 1.1 to 2.6 times that
-tolerance off (their highp limit is in tests/test_tube_lights.py)."""
+The tube's quadrature kinds were 1.1 to 2.6 times that tolerance off until their ball's row
+width stopped squaring sin(r / d) (1.6e-7 at r = 1e-3, d = 2.5: an fp16 subnormal with two
+bits left); they are now 0.04 to 0.05 of it."""
 
 from __future__ import annotations
 
@@ -24,8 +25,7 @@ from shadergen.registry import DEFAULT_REGISTRY
 
 SIZE = 1e-3
 POSITION = np.array([0.2, 0.5, -3.0])
-KINDS = [name for name, m in DEFAULT_REGISTRY.lights.items()
-         if getattr(m, "area_shape", "") and not (m.area_shape == "tube" and m.samples)]
+KINDS = [name for name, m in DEFAULT_REGISTRY.lights.items() if getattr(m, "area_shape", "")]
 
 
 def _params(kind: str) -> dict:

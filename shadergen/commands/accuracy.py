@@ -30,6 +30,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "--scene files)")
     p.add_argument("--scene", action="extend", nargs="+", default=[], metavar="FILE",
                    help="with --cases deferred: scene files measured after the showcase")
+    p.add_argument("--light", action="append", default=[], metavar="KIND",
+                   help="with --cases area: only this area light kind, or every kind of "
+                   "this shape (sphere, rect, tube); repeatable")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
     p.add_argument("--csv", metavar="FILE", help="write the variant table as CSV")
     p.add_argument("--plot", metavar="FILE", help="scatter plot PNG of error against time")
@@ -69,6 +72,21 @@ def _need_matplotlib() -> None:
                         "pip install 'shadergen[plot]'") from None
 
 
+def area_kinds(chosen: list[str]) -> list[str]:
+    """The area kinds ``--light`` names, each a kind or a shape (all its kinds), in the
+    registry's order; one line naming what the user wrote if it is neither."""
+    from ..accuracy.area import area_kinds as every
+
+    known = every(DEFAULT_REGISTRY)
+    shapes = {DEFAULT_REGISTRY.light(k).area_shape for k in known}  # type: ignore[attr-defined]
+    for name in chosen:
+        if name not in known and name not in shapes:
+            raise UserError(f"--light {name!r}: not an area light kind or shape; choose from "
+                            f"{', '.join(sorted(shapes))} or {', '.join(known)}")
+    return [k for k in known
+            if k in chosen or DEFAULT_REGISTRY.light(k).area_shape in chosen]  # type: ignore[attr-defined]
+
+
 def _area(args: argparse.Namespace) -> int:
     """--cases area: the extended lights' error against run time (shadergen/accuracy/area.py)."""
     import csv
@@ -88,6 +106,7 @@ def _area(args: argparse.Namespace) -> int:
         check_output_file(getattr(args, flag), f"--{flag}", suffixes, "an SVG image")
     if args.plot and frames == 0:
         raise UserError("--plot needs frame times: --frames must be at least 1")
+    kinds = area_kinds(args.light) if args.light else None
     from ..runtime.context import check_gl_limits, shared_headless
 
     ctx = shared_headless()
@@ -98,7 +117,7 @@ def _area(args: argparse.Namespace) -> int:
             print(f"  {what}", file=sys.stderr, flush=True)
 
     rows = area.measure(ctx, n=n, size=size, frames=frames, progress=progress,
-                        registry=DEFAULT_REGISTRY)
+                        kinds=kinds, registry=DEFAULT_REGISTRY)
     print(area.table(rows, lambda kind: DEFAULT_REGISTRY.light(kind).area_shape))  # type: ignore[attr-defined]
     renderer = str(ctx.info.get("GL_RENDERER", ""))
     if args.json:
@@ -172,6 +191,8 @@ def run(args: argparse.Namespace) -> int:
         return _deferred(args)
     if args.scene:
         raise UserError("--scene goes with --cases deferred")
+    if args.light and args.cases != "area":
+        raise UserError("--light goes with --cases area")
     if args.cases == "area":
         return _area(args)
     check_size(args.size)  # the validators render, view and bench use too

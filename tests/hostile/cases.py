@@ -638,6 +638,11 @@ def _limits() -> list[Case]:
             ("--samples", "x", "'x' is not a whole number"),
             ("--cases", "weird", "--cases 'weird': choose random, stiff, all, area or deferred")):
         out.append(Case(f"accuracy {flag} {value}", ("accuracy", flag, value), expect))
+    out.append(Case("accuracy --cases area --light that is no area kind",
+                    ("accuracy", "--cases", "area", "--light", "spot\u202e"),
+                    "--light 'spot\\u202e': not an area light kind or shape; choose from rect"))
+    out.append(Case("accuracy --light without --cases area", ("accuracy", "--light", "sphere"),
+                    "--light goes with --cases area"))
     out.append(Case("accuracy --cases deferred with a missing scene file",
                     ("accuracy", "--cases", "deferred", "--scene", "nothere.toml"),
                     "nothere.toml"))
