@@ -31,6 +31,8 @@ from ._geometry import rows, to_camera_point
 
 #: largest |cos| between the two half-axes: past it they are no rectangle
 MAX_AXES_COSINE = 1.0e-3
+#: the reference's nodes per phi panel are its resolution / PHI_SHARE (rect_nodes)
+PHI_SHARE = 1
 
 
 def frame(u: np.ndarray, v: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray, float]:
@@ -201,10 +203,13 @@ def rect_nodes(P: np.ndarray, N: np.ndarray, centre: np.ndarray, u: np.ndarray, 
         for X in _cone_crossings(P, N, centre, u, v, m, h, c, value):
             edges.append(np.clip(_wrap(np.arctan2(X @ e2, X @ e1) - base), lo, hi))
     plo, phi_hi = _pieces(np.stack(edges, axis=1))
-    # resolution / 2 nodes per phi panel, resolution per piece of a ray, the direction
-    # that converges slower (a Cook-Torrance peak at N.V = 0.12 changed by 2e-6 on
-    # doubling with resolution / 2 along the rays, by 6e-9 with resolution)
-    t, wt = _warped(max(2, resolution // 2))
+    # resolution nodes per phi panel and per piece of a ray. Along the rays: a
+    # Cook-Torrance peak at N.V = 0.12 changed by 2e-6 on doubling with resolution / 2
+    # there, by 6e-9 with resolution. Across them: a foot F 0.03 from the horizon's line
+    # (N almost in the rectangle's plane) makes a ray's exit ~ 1 / sin(phi - phi_line),
+    # a pole near the panel, and Minnaert (m = 1/4) changed by 1.2e-6 with resolution / 2
+    # in phi, by 5e-9 with resolution (the Cook-Torrance reference takes 2x longer)
+    t, wt = _warped(max(2, resolution // PHI_SHARE))
     beta_k = (plo[:, :, None] + (phi_hi - plo)[:, :, None] * t).reshape(n, -1)
     wphi = ((phi_hi - plo)[:, :, None] * wt).reshape(n, -1)
     phi = beta_k + base[:, None]

@@ -171,12 +171,13 @@ def test_reference_converges(mat):
     rule cuts there: materials/_reference.half_vector_planes)."""
     radii = area.RADII[:1] if mat.specular.module.name == "cook_torrance" else area.RADII
     assert _converges(mat, radii) < 1e-6
-    # sabotage: a quarter of the nodes is not converged
+    # sabotage: an eighth of the nodes is not converged (a quarter is, since the phi
+    # panels take the full resolution)
     old = _area.REFERENCE_RESOLUTION
     p = precision_of("highp")
     gs = area.groups(mat, "rect", 64, grid=False, radii=radii)
     try:
-        _area.REFERENCE_RESOLUTION = old // 4
+        _area.REFERENCE_RESOLUTION = old // 8
         rough = np.concatenate([reference(g, p) for g in gs])
     finally:
         _area.REFERENCE_RESOLUTION = old

@@ -101,3 +101,36 @@ def test_without_the_cuts_across_the_lobe_it_does_not_converge(kind: str,
     largest = gs[len(gs) // len(SIZES) * (len(SIZES) - 1):]  # SIZES[-1]'s groups
     change = area.reference_change(largest, precision_of("highp"), PER_GROUP)
     assert change > CONVERGED, (kind, change)
+
+
+#: the README's tables: `shadergen accuracy --cases area --samples 256`
+README_SAMPLES = 256
+
+
+def _diffuse() -> list[str]:
+    return [name for name in _brdfs() if name in DEFAULT_REGISTRY.diffuse]
+
+
+@pytest.mark.parametrize("kind", _shapes())
+def test_diffuse_rows_of_the_table_converge(kind: str) -> None:
+    """The README table's own `ref change` (area.reference_change on the first 16
+    fragments of every group: every size and parameter) under the diffuse BRDFs, whose hard fragments
+    are not the lobe's: a foot near the horizon's line (N almost in a rectangle's plane)
+    puts a pole near a phi panel of the rectangle's reference."""
+    for brdf in _diffuse():
+        mat = dict(area.brdf_materials(DEFAULT_REGISTRY))[brdf]
+        change = area.reference_change(area.groups(mat, kind, README_SAMPLES),
+                                       precision_of("highp"))
+        assert change < CONVERGED, (kind, brdf, change)
+
+
+def test_half_the_phi_nodes_of_a_rectangle_do_not_converge(monkeypatch) -> None:
+    """Sabotage: the rectangle's reference with resolution / 2 nodes per phi panel (as it
+    was) fails the check above (Minnaert at m = 1/4, a rectangle of 0.5: 1.2e-6)."""
+    from shadergen.lights import _rect
+
+    monkeypatch.setattr(_rect, "PHI_SHARE", 2)
+    mat = dict(area.brdf_materials(DEFAULT_REGISTRY))["minnaert"]
+    change = area.reference_change(area.groups(mat, "rect", README_SAMPLES),
+                                   precision_of("highp"))
+    assert change > CONVERGED, change
