@@ -55,8 +55,9 @@ def test_light_loops_is_the_older_spelling():
 def test_auto_unrolls_what_the_model_allows_and_keeps_its_key():
     n = _threshold(MAT.structure)
     size = forms.code_size(MAT.structure, (("positional", n),), DEFAULT_REGISTRY)
-    assert forms.unrolled_first_draw(n, size) <= forms.FIRST_DRAW_BUDGET
-    assert forms.unrolled_first_draw(n + 1, size) > forms.FIRST_DRAW_BUDGET
+    budget = forms.FIRST_DRAW_BUDGET / forms.PREDICTION_MARGIN
+    assert forms.unrolled_first_draw(n, size) <= budget
+    assert forms.unrolled_first_draw(n + 1, size) > budget
     within = compose(MAT, {"positional": n})
     assert within is compose(MAT, {"positional": n}, light_form="unrolled")
     assert not within.spec.light_loops and "-loops" not in within.name

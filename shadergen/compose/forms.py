@@ -7,10 +7,11 @@ remainder unrolled after it. ``auto`` picks one by cost (:func:`choose`).
 The cost model, fitted to ``python -m bench.forms`` on llvmpipe (BENCHMARKS.md, "Light
 forms against N"): an unrolled pair's first draw (the driver compiles at the first draw)
 is FIXED + E (PER_LIGHT + PER_TOKEN s) + PER_PAIR E^2 seconds, E the light evaluations it
-writes out and s the tokens of the code each one inlines; a loop's stays at 0.3-0.8 s
-whatever N. Per frame the unrolled form is the fastest (a plain loop 1.5-1.7x its time
-under Cook-Torrance, loops4 1.2-1.25x), so ``auto`` unrolls while the model predicts a
-first draw within FIRST_DRAW_BUDGET (up to 11-14 positional lights) and writes loops4
+writes out and s the tokens of the code each one inlines; a loop's stays at 0.1-0.3 s
+whatever N. Per frame the unrolled form is the fastest up to about 32 lights (a plain loop
+up to 1.4x its time, loops4 up to 1.4x), so ``auto`` unrolls while the model, times
+PREDICTION_MARGIN, predicts a first draw within FIRST_DRAW_BUDGET (up to 21 positional
+lights under Lambert + Blinn-Phong, 15 under Oren-Nayar + Cook-Torrance) and writes loops4
 past it, where unrolling costs seconds to minutes before the first frame.
 """
 
@@ -40,12 +41,20 @@ _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
 # -- the cost model, fitted to `python -m bench.forms` (BENCHMARKS.md, "Light forms") ----
 #: first draw auto allows an unrolled pair (the goal: <= 1 s at any N)
 FIRST_DRAW_BUDGET = 1.0
+#: the fit's largest under-prediction (measured / predicted 1.58, Oren-Nayar +
+#: Cook-Torrance at 24 lights, where llvmpipe's compile jumped 2.1x from 16 to 20 lights):
+#: auto unrolls while this times the prediction is within the budget
+PREDICTION_MARGIN = 1.6
 #: lights per pass of the loop auto writes past the budget
 LOOP_STEP = 4
-FIXED = 0.26  # s: program, link and the JIT of both stages, lights aside
-PER_LIGHT = 0.031  # s per unrolled light evaluation
-PER_TOKEN = 3.4e-5  # s per unrolled light evaluation and token of the functions it inlines
-PER_PAIR = 0.0011  # s per squared evaluation: the JIT's passes grow faster than the code
+# fitted to 22 unrolled first draws (N 1 to 128, both BRDFs) on an idle machine: llvmpipe
+# on 2 cores with nothing else running, predicted / measured 0.63 to 1.24 (the earlier
+# constants, 0.26, 0.031, 3.4e-5, 0.0011, came from a machine under a load of 5, which
+# made first draws 2-5x slower)
+FIXED = 0.092  # s: program, link and the JIT of both stages, lights aside
+PER_LIGHT = 0.0053  # s per unrolled light evaluation
+PER_TOKEN = 3.62e-5  # s per unrolled light evaluation and token of the functions it inlines
+PER_PAIR = 6.18e-4  # s per squared evaluation: the JIT's passes grow faster than the code
 
 
 def parse_form(text: object, argument: str = "light_form") -> str:
@@ -86,7 +95,7 @@ def form_name(form: Form) -> str:
 def choose(structure: MaterialStructure, counts: LightCounts, target: str,
            registry: Registry | None = None) -> Form:
     """The form ``auto`` writes: ``unrolled`` while :func:`unrolled_first_draw` predicts
-    a first draw within FIRST_DRAW_BUDGET, else ``loops4`` (a kind with fewer than 4
+    a first draw within FIRST_DRAW_BUDGET / PREDICTION_MARGIN, else ``loops4`` (a kind with fewer than 4
     lights stays unrolled in it). The target does not enter: every target compiles on
     the same driver; it bounds N through its uniform budget (limits.py)."""
     registry = registry or DEFAULT_REGISTRY
@@ -94,7 +103,8 @@ def choose(structure: MaterialStructure, counts: LightCounts, target: str,
     incident = [n for kind, n in counts if not registry.light(kind).ambient] if lit else []
     if max(incident, default=0) < LOOP_STEP:
         return (False, 1)  # no kind to loop over: loops4 would be the unrolled pair
-    if unrolled_first_draw(sum(incident), code_size(structure, counts, registry)) \
+    if PREDICTION_MARGIN * unrolled_first_draw(sum(incident),
+                                               code_size(structure, counts, registry)) \
             <= FIRST_DRAW_BUDGET:
         return (False, 1)
     return (True, LOOP_STEP)
