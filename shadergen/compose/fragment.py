@@ -263,8 +263,7 @@ def fragment(p: Plan) -> Fragment:
                 _at(light, i) for i in range(passes, count) for light in first)))
     snippets = _snippets(p)
     named = {"safeNormalize"} if p.needs & {Need.N, Need.V, Need.TANGENT, Need.H} else set()
-    if p.spec.precision == "mediump":
-        named.add("MAX_VALUE")  # main clamps the output
+    named.add("MAX_VALUE")  # main clamps the output (inf past the largest float)
     library = library_for([s.source for s in snippets] + [" ".join(sorted(named))],
                           p.spec.precision)
     return Fragment(library, tuple(snippets), brdf, views, tuple(blocks), kd_main)
