@@ -139,6 +139,12 @@ def write_all(folder: str | Path, files: Mapping[str, str | bytes]) -> list[Path
     return [final for _, final in temps]
 
 
+def write_file(path: str | Path, content: str | bytes) -> Path:
+    """One output file, written as :func:`write_all` writes (all of it or nothing)."""
+    path = Path(path)
+    return write_all(path.parent, {path.name: content})[0]
+
+
 @contextlib.contextmanager
 def _signals_held() -> Iterator[None]:
     """SIGINT and SIGTERM wait (delivered right after) while the body runs."""

@@ -9,6 +9,8 @@ from collections.abc import Sequence
 from pathlib import Path
 from xml.sax.saxutils import escape
 
+from shadergen.files import write_file
+
 from .area import AreaRow, pareto
 
 COLOURS = ("#1f77b4", "#ff7f0e", "#2ca02c", "#d62728", "#9467bd", "#8c564b", "#e377c2",
@@ -115,4 +117,4 @@ def write_svg(rows: Sequence[AreaRow], path: Path, renderer: str = "", shape_of=
     svg = (f'<svg xmlns="http://www.w3.org/2000/svg" width="{width}" height="{H + 86}" '
            f'font-family="sans-serif"><rect width="100%" height="100%" fill="white"/>'
            + "\n".join(body) + "</svg>\n")
-    path.write_text(svg, encoding="utf-8")
+    write_file(path, svg)

@@ -4,6 +4,7 @@ catalogue, and write them as a terminal table, JSON, CSV and a scatter plot."""
 from __future__ import annotations
 
 import csv
+import io
 import json
 import math
 from collections.abc import Callable, Sequence
@@ -13,6 +14,7 @@ from typing import Any
 
 import moderngl
 
+from shadergen.files import write_file
 from shadergen.registry import DEFAULT_REGISTRY, Registry
 
 from . import samples
@@ -153,12 +155,16 @@ def table(report: Report) -> str:
 
 
 def write_csv(report: Report, path: Path) -> None:
-    with open(path, "w", newline="", encoding="utf-8") as f:
-        fields = list(asdict(report.rows[0]).keys()) if report.rows else []
-        w = csv.DictWriter(f, fieldnames=fields)
-        w.writeheader()
-        for r in report.rows:
-            w.writerow(asdict(r))
+    write_rows_csv([asdict(r) for r in report.rows], path)
+
+
+def write_rows_csv(rows: list[dict[str, Any]], path: Path) -> None:
+    """``rows`` (dicts of the same keys) as CSV, the whole file or none (files.write_file)."""
+    f = io.StringIO(newline="")
+    w = csv.DictWriter(f, fieldnames=list(rows[0]) if rows else [])
+    w.writeheader()
+    w.writerows(rows)
+    write_file(path, f.getvalue())
 
 
 def plot(report: Report, path: Path) -> None:
@@ -201,7 +207,9 @@ def plot(report: Report, path: Path) -> None:
                  f"({report.rows[0].samples if report.rows else 0} seeded samples per variant; "
                  "llvmpipe runs part of mediump in fp16)", fontsize=10)
     fig.tight_layout(rect=(0, 0.06, 1, 0.96))
-    fig.savefig(path, dpi=110)
+    image = io.BytesIO()
+    fig.savefig(image, format="png", dpi=110)
+    write_file(path, image.getvalue())
     plt.close(fig)
 
 
@@ -283,4 +291,4 @@ def write_json(path: Path, payload: dict[str, Any]) -> None:
             return [clean(v) for v in x]
         return x
 
-    path.write_text(json.dumps(clean(payload), indent=2) + "\n", encoding="utf-8")
+    write_file(path, json.dumps(clean(payload), indent=2) + "\n")

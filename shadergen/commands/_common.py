@@ -18,7 +18,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import UserError, escape_controls, show, show_path
-from ..files import check_path_text
+from ..files import check_file_name, check_path_text
 from ..targets import DEFAULT_TARGET, PRECISIONS, TARGETS
 
 #: the largest side of a frame: the GL_MAX_RENDERBUFFER_SIZE / GL_MAX_TEXTURE_SIZE that
@@ -213,6 +213,8 @@ def check_output_file(path: str | os.PathLike[str] | None, flag: str,
         raise UserError(f"{flag} {shown}: the output is {what}, name it {names}")
     if p.is_dir():
         raise UserError(f"{flag} {shown} is a folder: give a file name")
+    # the rule every output file is written under (files.write_all), before any work
+    check_file_name(p.name, f"{flag} file name")
     parent = p.parent
     if not parent.exists():
         raise UserError(f"{flag} {shown}: folder {show_path(parent)} does not exist")

@@ -89,7 +89,6 @@ def area_kinds(chosen: list[str]) -> list[str]:
 
 def _area(args: argparse.Namespace) -> int:
     """--cases area: the extended lights' error against run time (shadergen/accuracy/area.py)."""
-    import csv
     import dataclasses
 
     from ..accuracy import area, area_plot
@@ -124,10 +123,7 @@ def _area(args: argparse.Namespace) -> int:
         rep.write_json(Path(args.json), {"renderer": renderer, "size": size, "frames": frames,
                                          "rows": [dataclasses.asdict(r) for r in rows]})
     if args.csv and rows:
-        with open(args.csv, "w", newline="", encoding="utf-8") as f:
-            w = csv.DictWriter(f, fieldnames=list(dataclasses.asdict(rows[0])))
-            w.writeheader()
-            w.writerows(dataclasses.asdict(r) for r in rows)
+        rep.write_rows_csv([dataclasses.asdict(r) for r in rows], Path(args.csv))
     if args.plot:
         area_plot.write_svg(rows, Path(args.plot), renderer)
     bad = sum(r.nonfinite for r in rows)
