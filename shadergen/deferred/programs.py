@@ -232,7 +232,8 @@ def lighting_program(structure: MaterialStructure, index: int, counts: LightCoun
         if Need.POSITION in p.needs and not layout.stores_position else []
     lights = tuple(v for v in io.fragment_uniforms if v not in material)
     uniforms = tuple(samplers) + tuple(extra) + lights
-    names = {"safeNormalize"} if p.needs & {Need.V, Need.H} else set()
+    # MAX_VALUE: main clamps each pass's output (compose.fragment's library, rebuilt here)
+    names = {"MAX_VALUE"} | ({"safeNormalize"} if p.needs & {Need.V, Need.H} else set())
     f = replace(f, snippets=tuple(snippets) + f.snippets, library=library_for(
         [s.source for s in snippets] + [s.source for s in f.snippets] + lines +
         [" ".join(sorted(names))], "highp"))
