@@ -10,10 +10,12 @@ the composer and counted apart.
 
 from __future__ import annotations
 
+import contextlib
 import hashlib
 import itertools
 import multiprocessing
 import os
+import shutil
 import tempfile
 import time
 from collections.abc import Iterator, Sequence
@@ -163,11 +165,32 @@ def code_of(source: str) -> str:
     return "\n".join(lines)
 
 
+#: validate_all's folder, made by the parent process before the pool forks: a worker's
+#: chunk writes inside it, so that the parent removes every file even when Ctrl-C stops
+#: the workers mid-chunk (a worker's own temporary folder outlived it then)
+_WORKDIR: str | None = None
+
+
+@contextlib.contextmanager
+def _chunk_folder() -> Iterator[str]:
+    """A folder for one chunk's sources: inside _WORKDIR when validate_all set it, else
+    a temporary folder of its own."""
+    if _WORKDIR is None:
+        with tempfile.TemporaryDirectory(prefix="shadergen-matrix-") as tmp:
+            yield tmp
+        return
+    tmp = tempfile.mkdtemp(dir=_WORKDIR)
+    try:
+        yield tmp
+    finally:
+        shutil.rmtree(tmp, ignore_errors=True)
+
+
 def check_chunk(chunk: Sequence[PairSpec]) -> Summary:
     """Compose and validate a chunk of specs (runs in a worker process). Each source
     counts as checked; glslang reads only the codes this process has not seen."""
     summary = Summary()
-    with tempfile.TemporaryDirectory(prefix="shadergen-matrix-") as tmp:
+    with _chunk_folder() as tmp:
         sources: list[tuple[str, str, bytes]] = []  # (owner, file name, digest of its code)
         codes: dict[bytes, str] = {}
         for spec in chunk:
@@ -213,7 +236,7 @@ def validate_all(jobs: int | None = None, progress: bool = True,
     """The whole matrix of ``registry``'s modules through glslang, in parallel."""
     from tqdm import tqdm
 
-    global _REGISTRY
+    global _REGISTRY, _WORKDIR
     _REGISTRY = registry
     start = time.perf_counter()
     highp = list(specs(registry, targets)) + list(loop_specs(registry, targets))
@@ -225,12 +248,17 @@ def validate_all(jobs: int | None = None, progress: bool = True,
     # disable=None: no bar when stderr is not a terminal (CI logs stay short)
     bar = tqdm(total=len(highp) + len(mediump), unit="pair",
                disable=None if progress else True, desc="validate", mininterval=1.0)
-    with ProcessPoolExecutor(max_workers=jobs, mp_context=multiprocessing.get_context("fork")
-                             ) as pool:
-        parts = pool.map(check_chunk, [chunk for _, chunk in chunks])
-        for (is_mediump, _), part in zip(chunks, parts):
-            (medium if is_mediump else total).add(part)
-            bar.update(part.pairs)
+    with tempfile.TemporaryDirectory(prefix="shadergen-matrix-") as work:
+        _WORKDIR = work
+        try:
+            with ProcessPoolExecutor(max_workers=jobs,
+                                     mp_context=multiprocessing.get_context("fork")) as pool:
+                parts = pool.map(check_chunk, [chunk for _, chunk in chunks])
+                for (is_mediump, _), part in zip(chunks, parts):
+                    (medium if is_mediump else total).add(part)
+                    bar.update(part.pairs)
+        finally:
+            _WORKDIR = None
     bar.close()
     total.failures += medium.failures
     total.mediump = medium if mediump else None

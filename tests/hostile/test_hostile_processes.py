@@ -50,9 +50,15 @@ VALIDATE = ["validate", "--all", "--no-progress"]
 def test_ctrl_c_at_any_moment(tmp_path, command, delay, group):
     """SIGINT at several moments, to the process group (a terminal's Ctrl-C reaches the
     pool's workers too) or to the process alone: exit 130 with at most one line, quickly,
-    and no file left; Python's own start-up (before any line of shadergen) is exempt."""
-    proc = subprocess.Popen([*COMMAND, *command], cwd=tmp_path, stdout=subprocess.PIPE,
-                            stderr=subprocess.PIPE, text=True, start_new_session=True)
+    and no file left, in the working folder or the temporary one (validate's workers left
+    their folders of shaders in it when they were stopped mid-chunk); Python's own start-up
+    (before any line of shadergen) is exempt."""
+    work, temp = tmp_path / "work", tmp_path / "temp"
+    work.mkdir()
+    temp.mkdir()
+    proc = subprocess.Popen([*COMMAND, *command], cwd=work, stdout=subprocess.PIPE,
+                            stderr=subprocess.PIPE, text=True, start_new_session=True,
+                            env={**os.environ, "TMPDIR": str(temp)})
     time.sleep(delay)
     sent = time.monotonic()
     if group:
@@ -75,7 +81,7 @@ def test_ctrl_c_at_any_moment(tmp_path, command, delay, group):
         assert proc.returncode == 130, err
         assert "interrupted" in err
     assert waited < 20, f"{waited:.1f} s to stop"
-    assert list(tmp_path.iterdir()) == []
+    assert list(work.iterdir()) == [] and list(temp.iterdir()) == []
 
 
 # -- C libraries' stderr -------------------------------------------------------------------
