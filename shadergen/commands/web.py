@@ -28,8 +28,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                        "Without SCENE, the showcase.")
     p.add_argument("scene", nargs="?", help="scene file (TOML); default: the showcase")
     p.add_argument("-o", "--output", metavar="DIR",
-                   help="output folder, replaced whole if it holds an earlier page "
-                   "(default: NAME-web, NAME from the scene)")
+                   help="output folder, replaced whole if it holds an earlier page and "
+                   "nothing else (default: NAME-web, NAME from the scene)")
     p.add_argument("--target", default="es300", metavar="TARGET",
                    help="es300 (WebGL2, default) or es100 (WebGL1)")
     p.add_argument("--precision", default="highp", metavar="PRECISION",
@@ -69,6 +69,12 @@ def run(args: argparse.Namespace) -> int:
     return 0
 
 
+#: what a page holds: its top-level files, and its folders with the suffixes of theirs
+PAGE_FILES = frozenset({"index.html", "data.js", "scene.json", "shadergen.js"})
+PAGE_FOLDERS = {"pairs": (".vert", ".frag", ".json"), "meshes": (".bin",),
+                "textures": (".png",)}
+
+
 def is_page_folder(path: Path) -> bool:
     """Whether ``path`` is empty or holds a page this command wrote (so may be replaced)."""
     from ..web.page import GENERATOR
@@ -82,6 +88,23 @@ def is_page_folder(path: Path) -> bool:
         return False
 
 
+def foreign_entries(path: Path) -> list[str]:
+    """What in an earlier page's folder the page did not write (a user's notes, a folder
+    of their own): replacing the folder would delete them."""
+    foreign = []
+    for entry in sorted(path.iterdir()):
+        if entry.name in PAGE_FILES and entry.is_file() and not entry.is_symlink():
+            continue
+        suffixes = PAGE_FOLDERS.get(entry.name)
+        if suffixes is not None and entry.is_dir() and not entry.is_symlink():
+            foreign += [f"{entry.name}/{inner.name}" for inner in sorted(entry.iterdir())
+                        if inner.is_symlink() or not inner.is_file()
+                        or inner.suffix not in suffixes]
+            continue
+        foreign.append(entry.name + ("/" if entry.is_dir() else ""))
+    return foreign
+
+
 def check_output_folder(path: str | os.PathLike[str], flag: str) -> Path:
     """A folder this command may write: new (in an existing, writable folder), empty, or
     an earlier page of ours; never a file or a folder of other things."""
@@ -92,6 +115,19 @@ def check_output_folder(path: str | os.PathLike[str], flag: str) -> Path:
     if p.is_dir() and not is_page_folder(p):
         raise UserError(f"{flag} {shown} holds other files (no index.html of shadergen web): "
                         "give a new or empty folder")
+    if p.is_dir():
+        # an earlier page is replaced whole: it silently deleted a user's notes.txt in it
+        try:
+            foreign = foreign_entries(p)
+        except OSError as exc:  # a folder of the page this user may not list
+            raise UserError(f"{flag} {shown}: cannot read what it holds: "
+                            f"{exc.strerror}") from None
+        if foreign:
+            listed = ", ".join(show_path(f) for f in foreign[:3]) + \
+                (f" and {len(foreign) - 3} more" if len(foreign) > 3 else "")
+            raise UserError(f"{flag} {shown} holds an earlier page and files it did not "
+                            f"write ({listed}), which replacing it would delete: move them, "
+                            "or give a new or empty folder")
     parent = p.absolute().parent
     if not parent.is_dir():
         raise UserError(f"{flag} {shown}: folder {show_path(parent)} does not exist")

@@ -32,7 +32,7 @@ import numpy as np
 from .. import __version__
 from ..compose import ShaderPair, compose
 from ..compose.forms import form_name
-from ..errors import ComposeError, UserError, show, show_path
+from ..errors import ComposeError, UserError, show
 from ..material import Material
 from ..scene_file import SceneDescription
 from ..targets import get_target
@@ -178,10 +178,13 @@ def _meshes(description: SceneDescription, ids: Mapping[str, str],
     """Each mesh's layout (for scene.json) and its bytes: the streams its programs read,
     float32, then the indices, uint32, each block at a multiple of 4 bytes."""
     from ..runtime.loading import mesh_from_name
+    from ..runtime.transforms import check_object_meshes
 
+    loaded = {name: mesh_from_name(name, description.folder) for name in ids}
+    check_object_meshes(description, loaded)
     layouts, blobs = {}, {}
     for name, mesh_id in ids.items():
-        mesh = mesh_from_name(name, description.folder)
+        mesh = loaded[name]
         parts, layout = [], {}
         offset = 0
         for stream in sorted(streams[mesh_id], key=list(STREAMS).index):
@@ -210,16 +213,12 @@ def _texture_path(material: Material, folder: Path) -> Path:
 def _png(path: Path) -> tuple[bytes, tuple[int, int]]:
     """The image as the renderer reads it (Pillow, converted to RGBA), as a PNG with no
     colour profile: the browser decodes exactly these bytes."""
-    from PIL import Image, UnidentifiedImageError
+    from PIL import Image
 
-    from ..runtime.loading import texture_size
+    from ..runtime.loading import texture_rgba
 
-    texture_size(path)  # missing, a folder, unreadable, too large: one-line errors
-    try:
-        with Image.open(path) as img:
-            rgba = img.convert("RGBA")
-    except (OSError, UnidentifiedImageError) as exc:
-        raise UserError(f"cannot read texture {show_path(path)}: {exc}") from None
+    # missing, a folder, unreadable, too large, 32-bit pixels: one-line errors
+    rgba = Image.fromarray(texture_rgba(path), "RGBA")
     out = io.BytesIO()
     rgba.save(out, format="PNG")
     return out.getvalue(), rgba.size

@@ -18,6 +18,37 @@
 
 export const MANIFEST_VERSION = 2;
 
+// ------------------------------------------------------------------- argument checks
+
+/** A value a caller gave, short, for an error message: "red", [1, NaN], Float32Array(2) [1, 0]. */
+function shown(v) {
+  if (typeof v === "string") return JSON.stringify(v.length > 40 ? `${v.slice(0, 40)}...` : v);
+  if (typeof v === "number" || typeof v === "bigint" || typeof v === "boolean" || v == null) return String(v);
+  if (typeof v === "function") return `a function ${v.name || "(anonymous)"}`;
+  const items = (a) => `[${Array.from(a.slice(0, 16), (x) => typeof x === "object" && x ? "..." : shown(x)).join(", ")}${a.length > 16 ? ", ..." : ""}]`;
+  if (Array.isArray(v)) return items(v);
+  if (ArrayBuffer.isView(v) && !(v instanceof DataView)) return `${v.constructor.name}(${v.length}) ${items(v)}`;
+  const name = v.constructor && v.constructor !== Object ? v.constructor.name : "";
+  if (name) return `${/^(?:[AEIOU]|HTML)/.test(name) ? "an" : "a"} ${name}`;
+  const keys = Object.keys(v);
+  return `an object {${keys.slice(0, 6).join(", ")}${keys.length > 6 ? ", ..." : ""}}`;
+}
+
+function isArrayLike(v) {
+  return Array.isArray(v) || (ArrayBuffer.isView(v) && !(v instanceof DataView));
+}
+
+/** The largest float32: a uniform past it reaches the GPU as Infinity. */
+const FLOAT32_MAX = 3.4028234663852886e38;
+
+/** `v` if it is an array or typed array of `n` finite numbers, else an Error naming `what`. */
+function finiteNumbers(v, n, what) {
+  if (!isArrayLike(v) || v.length !== n || !Array.prototype.every.call(v, (x) => typeof x === "number" && Number.isFinite(x))) {
+    throw new Error(`${what} is ${shown(v)}, not ${n} finite numbers`);
+  }
+  return v;
+}
+
 // ------------------------------------------------------------------------- matrices
 
 /** 4x4 identity, column-major. */
@@ -50,6 +81,14 @@ export function transpose(m) {
 
 /** matP: the OpenGL perspective projection (gluPerspective), fov in degrees. */
 export function perspective(fovYDegrees, aspect, near, far) {
+  const number = (x) => typeof x === "number" && Number.isFinite(x);
+  if (!(number(fovYDegrees) && fovYDegrees > 0 && fovYDegrees < 180)) {
+    throw new Error(`perspective: fovY is ${shown(fovYDegrees)}, not a number of degrees in (0, 180)`);
+  }
+  if (!(number(aspect) && aspect > 0)) throw new Error(`perspective: aspect is ${shown(aspect)}, not a number > 0 (width / height)`);
+  if (!(number(near) && number(far) && near > 0 && near < far)) {
+    throw new Error(`perspective: near = ${shown(near)}, far = ${shown(far)}: they must be numbers with 0 < near < far`);
+  }
   const f = 1 / Math.tan(fovYDegrees * (Math.PI / 180) / 2);
   const m = new Float64Array(16);
   m[0] = f / aspect;
@@ -73,14 +112,17 @@ export function normalize3(a) {
 
 /** matV: scene space to camera space, the camera at the origin looking down -z. */
 export function lookAt(eye, target, up) {
+  finiteNumbers(eye, 3, "lookAt: eye");
+  finiteNumbers(target, 3, "lookAt: target");
+  finiteNumbers(up, 3, "lookAt: up");
   let f = sub3(target, eye);
   const length = Math.sqrt(dot3(f, f));
-  if (!(length > 0)) throw new Error("the camera is at its look_at point: it looks nowhere");
+  if (!(length > 0)) throw new Error(`the camera is at its look_at point (eye = target = ${shown(eye)}): it looks nowhere`);
   f = scale3(f, 1 / length);
   let s = cross3(f, up);
   const side = Math.sqrt(dot3(s, s));
   if (!(side > 1e-12 * Math.sqrt(dot3(up, up)))) {
-    throw new Error("the camera's up is parallel to its view direction");
+    throw new Error(`the camera's up ${shown(up)} is parallel to its view direction (target - eye = ${shown(sub3(target, eye))})`);
   }
   s = scale3(s, 1 / side);
   const u = cross3(s, f);
@@ -240,11 +282,35 @@ const COMPONENTS = { float: 1, vec2: 2, vec3: 3, vec4: 4, mat3: 9, mat4: 16 };
 /** Vertex streams (positions, normals, texcoords, colors, tangents: Float32Array) and
  *  triangle indices; a stream's buffer is made on the first select that needs it. */
 export class Mesh {
-  constructor({ name = "mesh", indices, ...streams }) {
+  constructor(arrays) {
+    if (typeof arrays !== "object" || arrays === null) {
+      throw new Error(`Mesh: ${shown(arrays)} is not {name, positions, indices, normals, ...}`);
+    }
+    const { name = "mesh", indices, ...given } = arrays;
+    const streams = {};
+    for (const [stream, data] of Object.entries(given)) {
+      if (data === undefined) continue;
+      // plain arrays (bufferData made an empty buffer of them) and Float64Arrays (read as
+      // float32: wrong vertices) become Float32Arrays; a NaN is a triangle lost
+      if (!isArrayLike(data) || !Array.prototype.every.call(data, Number.isFinite)) {
+        throw new Error(`mesh ${name}: ${stream} is ${shown(data)}, not an array of finite numbers`);
+      }
+      streams[stream] = data instanceof Float32Array ? data : Float32Array.from(data);
+    }
+    const positions = streams.positions;
+    if (!positions || positions.length % 3) {
+      throw new Error(`mesh ${name}: positions is ${shown(given.positions)}, not x, y, z for each vertex`);
+    }
+    const vertexCount = positions.length / 3;
+    if (!isArrayLike(indices) || indices.length % 3) {
+      throw new Error(`mesh ${name}: indices is ${shown(indices)}, not 3 vertex indices for each triangle`);
+    }
+    const bad = Array.prototype.findIndex.call(indices, (i) => !(Number.isInteger(i) && i >= 0 && i < vertexCount));
+    if (bad >= 0) throw new Error(`mesh ${name}: indices[${bad}] is ${shown(indices[bad])}, not one of its ${vertexCount} vertices (0 to ${vertexCount - 1})`);
     this.name = name;
     this.streams = streams;
-    this.vertexCount = streams.positions.length / 3;
-    this.indices = indices;
+    this.vertexCount = vertexCount;
+    this.indices = indices instanceof Uint32Array ? indices : Uint32Array.from(indices);
     this._gl = null;
     this._buffers = new Map();
     this._index = null;
@@ -252,11 +318,18 @@ export class Mesh {
 
   /** A mesh from one binary block: each stream at its offset, little-endian. */
   static fromBinary(name, layout, bytes) {
+    if (!(bytes instanceof ArrayBuffer)) throw new Error(`mesh ${name}: bytes is ${shown(bytes)}, not an ArrayBuffer`);
+    const view = (Type, offset, count, what) => {
+      if (!(Number.isInteger(offset) && offset >= 0 && offset % 4 === 0 && offset + 4 * count <= bytes.byteLength)) {
+        throw new Error(`mesh ${name}: ${what} at byte ${offset}, ${4 * count} bytes, is not within its ${bytes.byteLength} bytes (a 4-aligned offset)`);
+      }
+      return new Type(bytes, offset, count);
+    };
     const streams = {};
     for (const [stream, s] of Object.entries(layout.streams)) {
-      streams[stream] = new Float32Array(bytes, s.offset, layout.vertices * s.components);
+      streams[stream] = view(Float32Array, s.offset, layout.vertices * s.components, stream);
     }
-    const indices = new Uint32Array(bytes, layout.indices.offset, layout.triangles * 3);
+    const indices = view(Uint32Array, layout.indices.offset, layout.triangles * 3, "indices");
     return new Mesh({ name, indices, ...streams });
   }
 
@@ -266,12 +339,15 @@ export class Mesh {
   }
 
   /** The buffer of one stream, made on first request, then reused. */
-  buffer(gl, stream) {
+  buffer(gl, stream, size) {
     this._check(gl);
     let buf = this._buffers.get(stream);
     if (!buf) {
       const data = this.streams[stream];
       if (!data) throw new Error(`mesh ${this.name} has no ${stream}, which the material needs`);
+      if (size && data.length !== size * this.vertexCount) {
+        throw new Error(`mesh ${this.name}: ${stream} has ${data.length} numbers for ${this.vertexCount} vertices; the material reads ${size} a vertex (${size * this.vertexCount})`);
+      }
       buf = gl.createBuffer();
       gl.bindBuffer(gl.ARRAY_BUFFER, buf);
       gl.bufferData(gl.ARRAY_BUFFER, data, gl.STATIC_DRAW);
@@ -304,6 +380,7 @@ export class Mesh {
 
   /** The course's onDraw: select the material for this mesh, draw, deselect. */
   draw(material, matP, matVM) {
+    if (!(material instanceof Material)) throw new Error(`mesh ${this.name}: draw: material is ${shown(material)}, not a Material`);
     const gl = material.gl;
     const index = material.select(this, matP, matVM);
     try { gl.drawElements(gl.TRIANGLES, index.count, index.type, 0); }
@@ -344,14 +421,35 @@ const LIMITS = {
 
 /** The linked program of a pair, compiled once per context and manifest key. */
 export function program(gl, pair) {
-  const manifest = pair.manifest;
+  if (!(isWebGL2(gl) || (typeof WebGLRenderingContext !== "undefined" && gl instanceof WebGLRenderingContext))) {
+    throw new Error(`gl is ${shown(gl)}, not a WebGL context (canvas.getContext("webgl2") for es300 pairs, "webgl" for es100)`);
+  }
+  const manifest = pair?.manifest;
+  if (typeof manifest !== "object" || manifest === null) {
+    const why = typeof manifest === "string" ? "JSON text: give JSON.parse of it"
+      : pair?.manifest_version !== undefined ? "missing: this is a manifest" : `${shown(manifest)}, not the pair's .json manifest`;
+    throw new Error(`pair is ${shown(pair)}: its manifest is ${why} (a pair is {vertex, fragment, manifest})`);
+  }
   if (manifest.manifest_version !== MANIFEST_VERSION) {
-    throw new Error(`pair ${manifest.name}: manifest version ${manifest.manifest_version}, this runtime reads ${MANIFEST_VERSION}`);
+    throw new Error(`pair ${manifest.name}: manifest version ${JSON.stringify(manifest.manifest_version) ?? "missing"}, this runtime reads ${MANIFEST_VERSION}`);
   }
   let cache = programCaches.get(gl);
   if (!cache) programCaches.set(gl, cache = new Map());
   let entry = cache.get(manifest.key);
   if (entry) return entry;
+  const missing = [["name", "string"], ["key", "string"], ["attributes", "array"], ["uniforms", "array"]]
+    .filter(([field, type]) => type === "array" ? !Array.isArray(manifest[field]) : typeof manifest[field] !== type)
+    .map(([field, type]) => `${field} (${type === "array" ? "an array" : "text"})`);
+  if (missing.length) throw new Error(`pair ${manifest.name}: its manifest has no ${missing.join(", ")}`);
+  for (const u of manifest.uniforms) {
+    if (typeof u?.feed !== "object" || u.feed === null) throw new Error(`pair ${manifest.name}: uniform ${u?.name} has no feed`);
+    if (u.feed.how === "texture" && !manifest.textures?.[u.feed.texture]) {
+      throw new Error(`pair ${manifest.name}: uniform ${u.name} reads textures[${u.feed.texture}], which the manifest does not have`);
+    }
+  }
+  for (const stage of ["vertex", "fragment"]) {
+    if (typeof pair[stage] !== "string") throw new Error(`pair ${manifest.name}: ${stage} is ${shown(pair[stage])}, not the GLSL text of its .${stage.slice(0, 4)} file`);
+  }
   for (const [limit, used] of Object.entries(manifest.limits || {})) {
     const have = LIMITS[limit] && gl.getParameter(gl[LIMITS[limit]]);
     if (have && used.used > have) {
@@ -399,10 +497,26 @@ function upload(gl, u, data, sabotage) {
 }
 
 function flat(values, u, count) {
-  const out = new Float32Array(values.flat(Infinity));
+  const numbers = [];
+  const add = (v) => { if (isArrayLike(v)) for (const x of v) add(x); else numbers.push(v); };
+  add(values); // typed arrays too (gl-matrix's vec3 is a Float32Array), which Array.flat keeps whole
+  const out = new Float32Array(numbers);
   const want = COMPONENTS[u.type] * count;
   if (out.length !== want) throw new Error(`uniform ${u.name}: ${out.length} numbers for ${u.type}${count > 1 ? `[${count}]` : ""}`);
+  if (!out.every(Number.isFinite)) throw new Error(`uniform ${u.name}: ${shown(numbers)} is not finite in float32`);
   return out;
+}
+
+/** One value of a uniform of type `type`: a number for a float (or one number in an
+ *  array), else an array or typed array of its components, each finite in float32. */
+function uniformValue(v, type, what) {
+  const n = COMPONENTS[type];
+  const xs = n === 1 && typeof v === "number" ? [v] : v;
+  if (!isArrayLike(xs) || xs.length !== n ||
+      !Array.prototype.every.call(xs, (x) => typeof x === "number" && Math.abs(x) <= FLOAT32_MAX)) {
+    throw new Error(`${what} is ${shown(v)}, not ${n === 1 ? "a finite number" : `${n} finite numbers`} (${type})`);
+  }
+  return v;
 }
 
 function sabotageSet(options) {
@@ -432,33 +546,51 @@ export class Material {
   get values() { return this._values; }
   /** New values (colours, parameters): only uniforms change, never the program. */
   set values(values) {
-    this._values = values;
-    this._fixed = new Map();
+    if (typeof values !== "object" || values === null || isArrayLike(values)) {
+      throw new Error(`pair ${this.manifest?.name}: material values are ${shown(values)}, not an object (ka, kd, ks, diffuse, specular, ...)`);
+    }
+    const fixed = new Map(); // values refused leave the material as it was
     const entry = program(this.gl, this.pair);
     for (const u of entry.uniforms) {
-      if (u.feed.source === "material" && u.feed.how !== "texture") {
-        this._fixed.set(u.name, flat([this._materialValue(u.feed, u.name)], u, 1));
+      if (u.feed.how === "texture") textureValue(values, u);
+      else if (u.feed.source === "material") {
+        fixed.set(u.name, flat([this._materialValue(values, u.feed, u.name, u.type)], u, 1));
       }
     }
+    this._values = values;
+    this._fixed = fixed;
   }
 
-  _materialValue(feed, name) {
-    const v = this._values;
-    if (feed.how === "colour" && !feed.term) return need(v[feed.field], `${name}: material.${feed.field}`);
+  _materialValue(v, feed, name, type) {
+    if (feed.how === "colour" && !feed.term) {
+      return uniformValue(need(v[feed.field], `${name}: material.${feed.field}`), type, `${name}: material.${feed.field}`);
+    }
     const term = need(v[feed.term], `${name}: the material's ${feed.term} term`);
     if (term.model !== feed.model) throw new Error(`${name}: the material's ${feed.term} is ${term.model}, the pair's is ${feed.model}`);
-    if (feed.how === "derived") return derivedValue(feed, term.params);
-    if (feed.how === "value" || feed.how === "colour") return need(term.params[feed.field], `${name}: ${feed.model}.${feed.field}`);
+    const params = need(term.params, `${name}: the material's ${feed.term}.params`);
+    if (feed.how === "derived") return derivedValue(feed, params);
+    if (feed.how === "value" || feed.how === "colour") {
+      return uniformValue(need(params[feed.field], `${name}: ${feed.model}.${feed.field}`), type, `${name}: ${feed.model}.${feed.field}`);
+    }
     throw new Error(`${name}: a material feed with how = ${feed.how} is not one this runtime knows`);
   }
 
   /** This frame's lights (a LightFrame from the scene, already in camera space). */
-  setLights(frame) { this._lights = frame; }
+  setLights(frame) {
+    if (!(frame instanceof LightFrame)) {
+      throw new Error(`setLights: frame is ${shown(frame)}, not a LightFrame (new LightFrame(lights, matV))`);
+    }
+    this._lights = frame;
+  }
 
   /** Make this material current for `mesh`: program, every uniform, textures, streams. */
   select(mesh, matP, matVM) {
     if (this._selected) throw new Error(`material already selected for mesh ${this._selected.mesh.name}: call deselect() first`);
     const gl = this.gl, entry = program(gl, this.pair), sabotage = this._sabotage;
+    if (!(mesh instanceof Mesh)) throw new Error(`select: mesh is ${shown(mesh)}, not a Mesh`);
+    finiteNumbers(matP, 16, "matP (a column-major 4x4)");
+    finiteNumbers(matVM, 16, "matVM (a column-major 4x4)");
+    if (this._lights) this._lights.check(this.manifest);
     gl.useProgram(entry.program);
     for (const u of entry.uniforms) {
       const f = u.feed;
@@ -466,10 +598,15 @@ export class Material {
       else if (f.how === "matrix" && f.source === "camera+object") upload(gl, u, matVM, sabotage);
       else if (f.how === "normal_matrix") {
         // debugSabotage "matn_is_vm": matN = mat3(matVM), not its inverse transpose (tests only)
-        upload(gl, u, sabotage.has("matn_is_vm") ? mat3Of(matVM) : normalMatrix(matVM), sabotage);
+        const matN = sabotage.has("matn_is_vm") ? mat3Of(matVM) : normalMatrix(matVM);
+        if (!matN.every(Number.isFinite)) {
+          throw new Error(`${u.name}: matVM ${shown(matVM)} has a singular 3x3 (an object scaled by 0?): matN is not finite`);
+        }
+        upload(gl, u, matN, sabotage);
       } else if (f.how === "texture") {
         const spec = this.manifest.textures[f.texture];
-        const texture = need(this._values[f.field], `${u.name}: material.${f.field}`);
+        const texture = textureValue(this._values, u);
+        if (!texture.texture) throw new Error(`${u.name}: material.${f.field} is a Texture already released`);
         gl.activeTexture(gl.TEXTURE0 + spec.unit);
         gl.bindTexture(gl.TEXTURE_2D, texture.texture);
         gl.uniform1i(u.location, spec.unit);
@@ -481,7 +618,7 @@ export class Material {
     }
     const enabled = [];
     for (const a of entry.attributes) {
-      gl.bindBuffer(gl.ARRAY_BUFFER, mesh.buffer(gl, a.mesh));
+      gl.bindBuffer(gl.ARRAY_BUFFER, mesh.buffer(gl, a.mesh, a.size));
       gl.vertexAttribPointer(a.location, a.size, gl.FLOAT, false, 0, 0);
       gl.enableVertexAttribArray(a.location);
       enabled.push(a.location);
@@ -500,6 +637,14 @@ export class Material {
   }
 }
 
+function textureValue(values, u) {
+  const f = u.feed, texture = need(values[f.field], `${u.name}: material.${f.field}`);
+  if (!(texture instanceof Texture)) {
+    throw new Error(`${u.name}: material.${f.field} is ${shown(texture)}, not a Texture (new Texture(gl, image, manifest.textures[${f.texture}]))`);
+  }
+  return texture;
+}
+
 function need(value, what) {
   if (value === undefined || value === null) throw new Error(`${what} is missing`);
   return value;
@@ -508,10 +653,32 @@ function need(value, what) {
 /** One frame's light values in camera space, computed once per (kind, field). */
 export class LightFrame {
   constructor(lights, matV, options = {}) {
+    if (!Array.isArray(lights)) throw new Error(`LightFrame: lights is ${shown(lights)}, not an array of {kind, params}`);
+    for (const [i, l] of lights.entries()) {
+      if (typeof l !== "object" || l === null || typeof l.kind !== "string" || typeof l.params !== "object" || l.params === null) {
+        throw new Error(`LightFrame: lights[${i}] is ${shown(l)}, not {kind, params}`);
+      }
+    }
+    finiteNumbers(matV, 16, "LightFrame: matV (a column-major 4x4)");
     this.lights = lights;
     // debugSabotage "scene_space_lights": lights left in scene space (tests only)
     this.matV = sabotageSet(options).has("scene_space_lights") ? identity4() : matV;
     this._cache = new Map();
+    this._checked = new Set();
+  }
+
+  /** Refuse lights of a kind the pair does not have (they would be left out unseen). */
+  check(manifest) {
+    if (this._checked.has(manifest)) return;
+    const have = manifest.lights || {};
+    for (const kind of new Set(this.lights.map((l) => l.kind))) {
+      if (!have[kind]) {
+        const count = this.lights.filter((l) => l.kind === kind).length;
+        const its = Object.entries(have).map(([k, n]) => `${n} ${k}`).join(", ") || "none";
+        throw new Error(`pair ${manifest.name} has no ${kind} light; the frame has ${count} (the pair's lights: ${its})`);
+      }
+    }
+    this._checked.add(manifest);
   }
 
   value(u) {
@@ -522,11 +689,15 @@ export class LightFrame {
     const lights = this.lights.filter((l) => l.kind === f.kind);
     const count = u.array_length || 1;
     if (lights.length !== count) throw new Error(`${u.name}: the pair has ${count} ${f.kind} light(s), the scene ${lights.length}`);
-    out = flat(lights.map((l) => {
+    out = flat(lights.map((l, i) => {
       if (f.how === "derived") return derivedValue(f, l.params);
-      const v = need(l.params[f.field], `${u.name}: ${f.kind}.${f.field}`);
+      const what = `${u.name}: ${f.kind}.${f.field}${count > 1 ? ` (${f.kind} light ${i})` : ""}`;
+      const v = uniformValue(need(l.params[f.field], what), u.type, what);
       if (f.how === "point") return transformPoint(this.matV, v);
-      if (f.how === "direction") return transformDirection(this.matV, v);
+      if (f.how === "direction") {
+        if (!(Math.hypot(...v) > 0)) throw new Error(`${what} is ${shown(v)}: a direction of length 0 points nowhere`);
+        return transformDirection(this.matV, v);
+      }
       if (f.how === "vector") return transformVector(this.matV, v);
       if (f.how === "colour" || f.how === "value") return v;
       throw new Error(`${u.name}: a light feed with how = ${f.how} is not one this runtime knows`);
@@ -562,7 +733,7 @@ export function loadImage(url) {
   return new Promise((resolve, reject) => {
     const img = new Image();
     img.onload = () => resolve(img);
-    img.onerror = () => reject(new Error(`cannot decode image ${url.slice(0, 60)}`));
+    img.onerror = () => reject(new Error(`cannot load or decode image ${String(url).slice(0, 60)}`));
     img.src = url;
   });
 }
@@ -593,6 +764,16 @@ export function textureMode(gl, spec, options = {}) {
  *  images are resampled to a power of two, which WebGL1 needs for mipmaps and repeat). */
 export class Texture {
   constructor(gl, image, spec, options = {}) {
+    if (typeof spec !== "object" || spec === null) throw new Error(`Texture: spec is ${shown(spec)}, not one of the manifest's textures`);
+    for (const [field, known] of [["min_filter", Object.keys(FILTERS)], ["mag_filter", ["nearest", "linear"]], ["wrap", Object.keys(WRAPS)]]) {
+      if (!known.includes(spec[field])) throw new Error(`Texture: spec.${field} is ${shown(spec[field])}, not one of ${known.join(", ")}`);
+    }
+    if (typeof HTMLImageElement !== "undefined" && image instanceof HTMLImageElement && !(image.complete && image.naturalWidth > 0)) {
+      throw new Error(`Texture: image ${image.src.length > 60 ? `...${image.src.slice(-57)}` : image.src} has not loaded (or failed to): wait for loadImage(url)`);
+    }
+    if (typeof image !== "object" || image === null || !(image.width > 0 && image.height > 0)) {
+      throw new Error(`Texture: image is ${shown(image)}, not an image with pixels (loadImage(url), a canvas, an ImageBitmap)`);
+    }
     this.gl = gl;
     this.mode = textureMode(gl, spec, options);
     this.texture = gl.createTexture();
@@ -642,7 +823,10 @@ export class Texture {
     }
   }
 
-  release() { this.gl.deleteTexture(this.texture); }
+  release() {
+    if (this.texture) this.gl.deleteTexture(this.texture);
+    this.texture = null;
+  }
 }
 
 /** RGBA floats (decoded from sRGB to linear with `decode`; alpha as is), rows flipped

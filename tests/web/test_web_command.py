@@ -114,11 +114,29 @@ def test_default_folder_and_replacing_an_earlier_page(tmp_path, monkeypatch, cap
     monkeypatch.chdir(tmp_path)
     assert main(["web", str(SCENES["spots"])]) == 0
     assert capsys.readouterr().out.strip() == str(Path("spots-web") / "index.html")
-    (tmp_path / "spots-web" / "stale.txt").write_text("from before")
+    page = tmp_path / "spots-web"
+    (page / "pairs" / "stale.frag").write_text("from a page of another scene")
     assert main(["web", str(SCENES["spots"]), "--target", "es100"]) == 0
-    assert not (tmp_path / "spots-web" / "stale.txt").exists()  # replaced whole
-    assert json.loads((tmp_path / "spots-web" / "scene.json").read_text())["target"] == "es100"
+    assert not (page / "pairs" / "stale.frag").exists()  # replaced whole
+    assert json.loads((page / "scene.json").read_text())["target"] == "es100"
     assert [p.name for p in tmp_path.iterdir()] == ["spots-web"]  # no temporary left
+
+
+def test_files_a_page_did_not_write_are_not_deleted_with_it(tmp_path, capsys):
+    """A hostile-input find: replacing an earlier page deleted a user's notes.txt and
+    folder in it. Only what a page writes may be replaced; anything else is refused."""
+    page = tmp_path / "page"
+    assert main(["web", str(SCENES["spots"]), "-o", str(page)]) == 0
+    capsys.readouterr()
+    before = sorted(p.relative_to(page) for p in page.rglob("*"))
+    (page / "notes.txt").write_text("keep me")
+    (page / "mine").mkdir()
+    (page / "meshes" / "mine.obj").write_text("v 0 0 0\n")
+    assert main(["web", str(SCENES["spots"]), "-o", str(page)]) == 2
+    line = one_error_line(capsys)
+    assert "files it did not write (meshes/mine.obj, mine/, notes.txt)" in line
+    after = sorted(p.relative_to(page) for p in page.rglob("*"))
+    assert after == sorted(before + [Path("notes.txt"), Path("mine"), Path("meshes/mine.obj")])
 
 
 def test_a_folder_of_other_files_is_refused_and_left_alone(tmp_path, capsys):
