@@ -69,6 +69,12 @@ def check_declaration(module: object) -> None:
                 or ident.startswith("gl_") or "__" in ident:
             raise UserError(f"module {label}: {what} = {ident!r} is not a valid GLSL identifier "
                             "(letters, digits and single underscores, starting with a letter)")
+    seen: set[str] = set()
+    for name in [p.name for p in module.params] + [d.name for d in module.derived]:
+        if name in seen:  # two uniforms of one name: a redefinition no driver compiles
+            raise UserError(f"module {label}: the parameter name {name!r} is declared twice "
+                            "(params and derived values share one set of uniform names)")
+        seen.add(name)
     for p in module.params:
         _check_param(label, module.name, p)
     if not module.all_snippet_paths() and _needs_snippet(module):

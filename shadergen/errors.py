@@ -143,5 +143,6 @@ def unknown_name(what: str, given: object, choices: Iterable[str], where: str = 
     hint = f" (did you mean '{close[0]}'?)" if close else ""
     # show: what the user wrote, quoted, with any newline or control character escaped
     prefix = f"{where}: " if where else ""
-    return UserError(f"{prefix}unknown {what} {show(given)}{hint}; choose from: "
-                     f"{', '.join(options)}")
+    # a user's empty Registry() has no choices: say so rather than end in ": "
+    listed = ", ".join(options) if options else "none (the registry holds no such module)"
+    return UserError(f"{prefix}unknown {what} {show(given)}{hint}; choose from: {listed}")

@@ -11,13 +11,16 @@ from __future__ import annotations
 import contextvars
 import hashlib
 import importlib.util
+import os
 import sys
 import traceback
 from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
-from .errors import UserError
+from .api_checks import check_registry_argument
+from .errors import UserError, show
+from .files import check_path_text
 from .modules import Module
 from .registry import DEFAULT_REGISTRY, Registry
 
@@ -44,9 +47,13 @@ def register(module: type[Module]) -> type[Module]:
 
 def load_file(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> list[type[Module]]:
     """Run ``path`` and return the modules it registered into ``registry``."""
-    p = Path(path)
+    if not isinstance(path, (str, os.PathLike)):  # None, a list: os.fspath's TypeError
+        raise UserError(f"load_modules(path) = {show(path)} must be a path (a str), not a "
+                        f"{type(path).__name__}")
+    registry = check_registry_argument(registry, "load_modules(registry)") or DEFAULT_REGISTRY
     if "\0" in str(path):
         raise UserError(f"module file {str(path)!r}: the path contains a NUL byte")
+    p = check_path_text(path, "module file")  # a name past 255 bytes: pathlib raised
     if p.suffix != ".py":
         raise UserError(f"module file {path}: must be a Python file (.py)")
     if not p.is_file():
@@ -69,13 +76,23 @@ def load_file(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> list[t
         raise UserError(f"module file {path}: {exc}") from None
     except SyntaxError as exc:
         sys.modules.pop(name, None)
-        raise UserError(f"module file {path}:{exc.lineno}: syntax error: {exc.msg}") from None
-    except Exception as exc:  # the user's code failed: say where, in one line
+        where = f":{exc.lineno}" if exc.lineno else ""  # a NUL byte has no line
+        raise UserError(f"module file {path}{where}: syntax error: {exc.msg}") from None
+    except KeyboardInterrupt:
+        sys.modules.pop(name, None)
+        raise
+    except BaseException as exc:  # the user's code failed: say where, in one line
+        # BaseException: a module's sys.exit(0) ended the command silently with status 0,
+        # and a GeneratorExit or bare BaseException was a traceback
         sys.modules.pop(name, None)
         frames = [f for f in traceback.extract_tb(exc.__traceback__)
                   if Path(f.filename).resolve() == resolved]
         where = f":{frames[-1].lineno}" if frames else ""
-        raise UserError(f"module file {path}{where}: {type(exc).__name__}: {exc}") from None
+        if isinstance(exc, SystemExit):
+            said = f"called sys.exit({exc.code!r}) while it was loaded"
+        else:
+            said = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+        raise UserError(f"module file {path}{where}: {said}") from None
     added = [m for m in registry.modules() if id(m) not in before]
     if not added:
         raise UserError(f"module file {path} registers no module: decorate a LightModule or "

@@ -332,3 +332,12 @@ def test_a_title_with_a_newline_cannot_reach_the_glsl(tmp_path):
     bad.title = "Wrap\nuniform float injected;"
     with pytest.raises(UserError, match="control character"):
         s.Registry().register(bad)
+
+
+def test_a_parameter_declared_twice_is_refused(tmp_path):
+    """A hostile-input find: two Params of one name registered, and the pair declared the
+    uniform twice (a redefinition: no driver compiles it)."""
+    bad = _wrap(tmp_path)
+    bad.params = bad.params * 2
+    with pytest.raises(UserError, match="the parameter name 'wrap' is declared twice"):
+        s.Registry().register(bad)

@@ -37,6 +37,8 @@ from typing import TYPE_CHECKING, Any
 
 import numpy as np
 
+from . import contract
+
 if TYPE_CHECKING:
     from shadergen.modules import BrdfModule, LightModule
 
@@ -80,15 +82,18 @@ def own_error(module: type[BrdfModule], options: Mapping[str, str], N: np.ndarra
     """Absolute error a model's own arithmetic adds to ``value`` (its D or S at exact
     inputs), beyond what its inputs' errors cause: the module's ``error_budget``
     (a clear UserError for a module that declares none)."""
-    return np.asarray(module.error_budget(options, N, L, V, params, value, p),
-                      dtype=np.float64)
+    given = contract.call(module, "error_budget", module.error_budget, options, N, L, V,
+                          params, value, p)
+    return contract.values(module, "error_budget", given, len(N), nonnegative=True)
 
 
 def light_own_error(module: type[LightModule], params: Mapping[str, Any], P: np.ndarray,
                     radiance: np.ndarray, p: Precision) -> np.ndarray:
     """Absolute error (n, 3) a light's own arithmetic adds to its radiance: the
     module's ``light_error_budget``."""
-    return np.asarray(module.light_error_budget(params, P, radiance, p), dtype=np.float64)
+    given = contract.call(module, "light_error_budget", module.light_error_budget, params, P,
+                          radiance, p)
+    return contract.values(module, "light_error_budget", given, len(P), 3, nonnegative=True)
 
 
 def subtraction_condition(params: Mapping[str, object], P: np.ndarray,

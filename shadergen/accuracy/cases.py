@@ -29,6 +29,7 @@ from shadergen.lightset import Light, light
 from shadergen.material import Material, material
 from shadergen.registry import DEFAULT_REGISTRY, Registry
 
+from . import contract
 from .budget import Precision
 from .inputs import Group, f32
 
@@ -304,7 +305,11 @@ def catalogue(registry: Registry = DEFAULT_REGISTRY) -> list[Case]:
     (``stiff_cases``) in the registry's order, all drawn from ``registry``."""
     cases = shared()
     for module in registry.modules():
-        cases += module.stiff_cases()
+        own = contract.call(module, "stiff_cases", module.stiff_cases)
+        if not isinstance(own, (tuple, list)) or not all(isinstance(c, Case) for c in own):
+            raise UserError(f"module {module.name!r}: its stiff_cases gave {own!r:.80}; it "
+                            "must give a tuple of shadergen.accuracy.cases.Case")
+        cases += tuple(own)
     seen: set[str] = set()
     for c in cases:
         if c.name in seen:

@@ -17,6 +17,7 @@ from shadergen.errors import UserError
 from shadergen.material import Material, Term
 from shadergen.materials._reference import unit_or_zero
 
+from . import contract
 from .budget import MEDIUMP, Precision
 from .inputs import Group
 
@@ -56,8 +57,19 @@ def reference_of(module: type) -> Callable[..., Any]:
 def term_value(term: Term, N: np.ndarray, L: np.ndarray, V: np.ndarray,
                precision: str) -> np.ndarray:
     ref = reference_of(term.module)
-    return ref(N, L, V, options=dict(term.options), precision=precision,  # type: ignore[no-any-return]
-               **term.params)
+    value = contract.call(term.module, "reference", ref, N, L, V, options=dict(term.options),
+                          precision=precision, **term.params)
+    return contract.values(term.module, "reference", value, len(N))
+
+
+def _incident(module: type, given: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
+    """A light reference's (L, radiance), each (n, 3)."""
+    if not (isinstance(given, tuple) and len(given) == 2):
+        return contract.values(module, "reference (L, radiance)", given, n, 6), \
+            np.zeros((n, 3))  # raises for a user module: not a pair
+    L, radiance = given
+    return (contract.values(module, "reference's L", L, n, 3),
+            contract.values(module, "reference's radiance", radiance, n, 3))
 
 
 def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
@@ -82,13 +94,16 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
     for light in group.lights:
         ref = reference_of(light.module)
         if light.module.ambient:
-            ambient += ka * ref(P, light.params)
+            ambient += ka * contract.values(light.module, "reference", contract.call(
+                light.module, "reference", ref, P, light.params), n, 3)
             continue
         if extended(light.module):
-            nodes = ref(P, light.params, N=N, planes=kinks(m, N, V))
+            nodes = contract.call(light.module, "reference", ref, P, light.params, N=N,
+                                  planes=kinks(m, N, V))
             D, S, L, radiance = _integrated(group, nodes, N, V, precision)
         else:
-            L, radiance = ref(P, light.params)
+            L, radiance = _incident(light.module, contract.call(
+                light.module, "reference", ref, P, light.params), n)
             if dL is not None:
                 L = L + dL
             D = term_value(m.diffuse, N, L, V, precision) if m.diffuse else None

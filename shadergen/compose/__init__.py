@@ -11,7 +11,7 @@ from __future__ import annotations
 from collections.abc import Mapping
 
 from .. import __version__
-from ..api_checks import check_bool_argument, check_compose_arguments
+from ..api_checks import check_bool_argument, check_compose_arguments, check_registry_argument
 from ..errors import unknown_name
 from ..lightset import LightsLike, counts_of
 from ..material import Material, MaterialStructure
@@ -103,8 +103,8 @@ def _interface_of(pair: ShaderPair) -> Interface:
                      tuple(u for u in pair.uniforms if u.stage == "fragment"))
 
 
-def clear_cache(registry: Registry = DEFAULT_REGISTRY) -> None:
-    registry.pairs.clear()
+def clear_cache(registry: Registry | None = DEFAULT_REGISTRY) -> None:
+    (check_registry_argument(registry, "clear_cache(registry)") or DEFAULT_REGISTRY).pairs.clear()
 
 
 def cache_size(registry: Registry = DEFAULT_REGISTRY) -> int:
