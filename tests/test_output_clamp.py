@@ -74,3 +74,41 @@ def test_a_frame_of_huge_lights_is_finite(gl, pipeline, gbuffer):
     # the compact G-buffer's lighting target is 16F: its sum stops at fp16's largest
     largest = 65504.0 if gbuffer == "compact" and pipeline == "deferred" else 1e38
     assert np.isfinite(image).all() and image.max() >= largest
+
+
+@pytest.mark.parametrize("gbuffer, dtype, largest", [("precise", "f4", 3.4e38),
+                                                      ("compact", "f2", 65504.0)])
+def test_the_deferred_copy_stops_an_overflowed_sum_at_its_formats_largest(gl, gbuffer, dtype,
+                                                                          largest):
+    """The lighting passes add into an RGBA32F (precise) or RGBA16F (compact) image; a
+    float16 blend past 65504 is +inf on a GPU that does not saturate (llvmpipe does). The
+    copy pass stops it at the format's largest value: a lit image holding +inf comes out
+    finite, and a normal value unchanged."""
+    import moderngl
+
+    from shadergen.runtime.deferred import copy_sources
+
+    vertex, fragment = copy_sources(gbuffer)
+    prog = gl.program(vertex_shader=vertex, fragment_shader=fragment)
+    values = np.array([[np.inf, 1.0, 0.5, 1.0], [2.0, np.inf, 0.25, 1.0]] * 2)
+    lit = gl.texture((2, 2), 4, values.astype("f4" if dtype == "f4" else "f2").tobytes(),
+                     dtype=dtype)
+    depth = gl.depth_texture((2, 2), np.zeros(4, dtype="f4").tobytes())
+    depth.compare_func = ""
+    out = gl.texture((2, 2), 4, dtype="f4")
+    fbo = gl.framebuffer([out])
+    try:
+        fbo.use()
+        gl.viewport = (0, 0, 2, 2)
+        lit.use(0)
+        depth.use(1)
+        prog["uImage"] = 0
+        prog["uDepth"] = 1
+        gl.vertex_array(prog, []).render(moderngl.TRIANGLES, vertices=3)
+        got = np.frombuffer(fbo.read(components=4, dtype="f4"), dtype="f4").reshape(4, 4)
+    finally:
+        for obj in (fbo, out, depth, lit, prog):
+            obj.release()
+    assert np.isfinite(got).all(), got
+    assert got[0, 0] == np.float32(largest) and got[1, 1] == np.float32(largest)
+    assert got[0, 1] == 1.0 and got[1, 2] == 0.25  # below the clamp: as it was

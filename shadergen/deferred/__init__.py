@@ -99,7 +99,10 @@ class DeferredSet:
             "outputs": [{"name": v.name, "type": v.glsl_type, "location": v.location,
                          "meaning": v.meaning} for v in program.outputs],
             "blending": ("none (depth test LESS)" if program.role == "geometry" else
-                         "additive (ONE, ONE) into an RGBA float target"),
+                         "additive (ONE, ONE) into an RGBA float target"
+                         + ("" if self.layout.format == "precise" else
+                            " (RGBA16F here: clamp the sum at 65504 when reading it, as a "
+                            "float16 blend past it may be +inf)")),
         }
 
 

@@ -51,7 +51,8 @@ def deferred_files(args: argparse.Namespace,
         variants = key_values(args.variant, "--variant")
         if variants:
             table["variants"] = variants
-        structures = [scene_file.material_from_table(table, "--param").structure]
+        structures = [scene_file.material_from_table(table, "--param",
+                                                     variants_where="--variant").structure]
         counts = light_counts(args.light)
         lights = LightSet(tuple(light(kind) for kind, n in counts.items() for _ in range(n)))
         target = args.target or "glsl330"

@@ -9,7 +9,7 @@ from ..targets import DEFAULT_TARGET, get_target
 from .loading import mesh_from_name
 from .mesh import Mesh
 from .scene import Scene
-from .transforms import model_matrix
+from .transforms import check_object_meshes, model_matrix
 
 
 def runtime_target(target: str) -> str:
@@ -31,9 +31,11 @@ def build_scene(ctx: moderngl.Context, description: SceneDescription, *,
                   gbuffer=gbuffer)
     meshes: dict[str, Mesh] = {}
     for obj in description.objects:
-        mesh = meshes.get(obj.mesh)
-        if mesh is None:
-            mesh = meshes[obj.mesh] = mesh_from_name(obj.mesh, description.folder)
-        scene.add(mesh, obj.material, model_matrix(obj.translate, obj.rotate, obj.scale),
-                  obj.name)
+        if obj.mesh not in meshes:
+            meshes[obj.mesh] = mesh_from_name(obj.mesh, description.folder)
+    check_object_meshes(description, meshes)
+    for obj in description.objects:
+        scene.add(meshes[obj.mesh], obj.material,
+                  model_matrix(obj.translate, obj.rotate, obj.scale), obj.name)
     return scene
+

@@ -17,6 +17,7 @@ from typing import Any
 import moderngl
 import numpy as np
 
+from ..api_checks import check_material_argument
 from ..compose import ShaderPair, compose
 from ..compose.forms import parse_form
 from ..lightset import LightSet
@@ -58,6 +59,7 @@ class MaterialBinding:
     @material.setter
     def material(self, material: Material) -> None:
         """A new material; the program changes only if its structure does."""
+        check_material_argument(material, "material")  # a str was an AttributeError
         if material.structure != self._material.structure:
             self._pair = None
         self._material = material

@@ -43,9 +43,23 @@ void main()
     ivec2 texel = ivec2(gl_FragCoord.xy);
     // no surface: the framebuffer keeps its background
     if (texelFetch(uDepth, texel, 0).r == 1.0) discard;
-    fragColor = vec4(texelFetch(uImage, texel, 0).rgb, 1.0);
+    // min: a sum past the lit image's format (+inf on GPUs that do not saturate a
+    // float16 blend; llvmpipe does) stops at its largest value
+    fragColor = vec4(min(texelFetch(uImage, texel, 0).rgb, vec3({largest})), 1.0);
 }}
 """
+
+#: the largest finite value of the lit image's format, per G-buffer format (light target
+#: RGBA32F with the precise G-buffer, RGBA16F with the compact one)
+LIT_LARGEST = {"precise": "3.4e38", "compact": "65504.0"}
+
+
+def copy_sources(gbuffer: str) -> tuple[str, str]:
+    """The copy pass's vertex and fragment sources for the lit image of ``gbuffer``."""
+    vertex = render("screen_vertex.glsl.j2", {
+        "version_line": "#version 330 core", "es": False, "generator": "shadergen",
+        "title": "copy of the lit image", "key": "-"})
+    return vertex, _COPY.format(version="#version 330 core", largest=LIT_LARGEST[gbuffer])
 
 
 def screen_bounds(center: np.ndarray, radius: float, mat_p: np.ndarray, near: float,
@@ -148,14 +162,12 @@ class DeferredRenderer:
         return prog
 
     def _copy_program(self) -> moderngl.Program:
-        prog = self._programs.get("copy")
+        key = f"copy-{self.programs.layout.format}"
+        prog = self._programs.get(key)
         if prog is None:
-            vertex = render("screen_vertex.glsl.j2", {
-                "version_line": "#version 330 core", "es": False, "generator": "shadergen",
-                "title": "copy of the lit image", "key": "-"})
-            prog = self.scene.ctx.program(vertex_shader=vertex,
-                                          fragment_shader=_COPY.format(version="#version 330 core"))
-            self._programs["copy"] = prog
+            vertex, fragment = copy_sources(self.programs.layout.format)
+            prog = self.scene.ctx.program(vertex_shader=vertex, fragment_shader=fragment)
+            self._programs[key] = prog
         return prog
 
     # -- the G-buffer --------------------------------------------------------------------

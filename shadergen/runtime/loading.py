@@ -9,6 +9,7 @@ become linear RGB, like every colour the shaders read.
 
 from __future__ import annotations
 
+import io
 import warnings
 from pathlib import Path
 from typing import Any
@@ -39,11 +40,13 @@ def _trimesh() -> Any:
 TEXT_FORMATS = {".obj": "OBJ", ".off": "OFF"}
 
 
-def _check_text(p: Path, given: object) -> None:
-    """A binary file named .obj/.off is reported as such, before trimesh reads it."""
+def _check_text(p: Path, given: object) -> bytes | None:
+    """A binary file named .obj/.off is reported as such, and an OBJ face that refers to
+    what the file does not have, before trimesh reads it. Returns the bytes of a text
+    format (None for the others)."""
     fmt = TEXT_FORMATS.get(p.suffix.lower())
     if fmt is None:
-        return
+        return None
     try:
         data = p.read_bytes()
     except OSError as exc:
@@ -52,6 +55,85 @@ def _check_text(p: Path, given: object) -> None:
     if at >= 0:
         raise UserError(f"mesh file {given} is a binary file (a NUL byte at offset {at}), "
                         f"not {fmt} text")
+    if fmt == "OBJ":
+        _check_obj_references(data, given)
+    return data
+
+
+UTF8_BOM = b"\xef\xbb\xbf"
+
+#: OBJ's face elements and the vertex statements their references count (v/vt/vn)
+_OBJ_FACE_REFERENCES = ("v", "vt", "vn")
+
+
+def _obj_for_trimesh(data: bytes) -> bytes | None:
+    """The OBJ text trimesh reads, where it would misread this one (None where it reads it
+    as is): without a byte-order mark (Windows editors write one; trimesh takes it for part
+    of the first statement and loses that vertex), and without comments after the numbers
+    of v, vt, vn and f statements (trimesh refuses the whole file for one: "could not be
+    read to its end due to unmatched data"). Other statements keep their text: a '#' may
+    be part of a material's name."""
+    body = data[len(UTF8_BOM):] if data.startswith(UTF8_BOM) else data
+    lines = body.splitlines()
+    changed = body is not data
+    for i, line in enumerate(lines):
+        if b"#" in line:
+            fields = line.split(None, 1)
+            if fields and fields[0] in (b"v", b"vt", b"vn", b"f"):
+                lines[i] = line.split(b"#", 1)[0]
+                changed = True
+    return b"\n".join(lines) + b"\n" if changed else None
+
+
+def _obj_statements(data: bytes) -> list[tuple[int, str, list[bytes]]]:
+    """(line number, keyword, fields) of each statement that is not blank or a comment."""
+    out = []
+    for number, raw in enumerate(data.splitlines(), 1):
+        fields = raw.split(b"#", 1)[0].split()
+        if fields:
+            out.append((number, fields[0].decode("utf-8", "replace"), fields[1:]))
+    return out
+
+
+def _check_obj_references(data: bytes, given: object) -> None:
+    """Every face of an OBJ file refers to a vertex, texcoord and normal the file has:
+    trimesh reports a reference past the end in numpy's words and 0-based (``index 3 is out
+    of bounds for axis 0 with size 3`` for a face that wrote 4), and drops a face that
+    wrote 0 (OBJ counts from 1), which drew a black image. A negative reference counts back
+    from the statements read so far, as the format says; a positive one may name a
+    statement further down."""
+    statements = _obj_statements(data[len(UTF8_BOM):] if data.startswith(UTF8_BOM) else data)
+    totals = dict.fromkeys(_OBJ_FACE_REFERENCES, 0)
+    for _, keyword, _ in statements:
+        if keyword in totals:
+            totals[keyword] += 1
+    seen = dict.fromkeys(_OBJ_FACE_REFERENCES, 0)
+    where = f"mesh file {show_path(given)}"
+    for number, keyword, fields in statements:
+        if keyword in seen:
+            seen[keyword] += 1
+        if keyword != "f":
+            continue
+        for corner in fields:
+            for what, ref in zip(_OBJ_FACE_REFERENCES, corner.split(b"/")):
+                if not ref:
+                    continue  # v//vn: no texcoord
+                text = ref.decode("utf-8", "replace")
+                try:
+                    index = int(text)
+                except ValueError:
+                    raise UserError(f"{where} line {number}: the face's {what} reference "
+                                    f"{show(text)} is not a whole number") from None
+                if index == 0:
+                    raise UserError(f"{where} line {number}: the face refers to {what} 0; "
+                                    "OBJ counts from 1 (and from -1 backwards)")
+                if index > totals[what]:
+                    raise UserError(f"{where} line {number}: the face refers to {what} "
+                                    f"{index}, but the file has {totals[what]} {what} lines")
+                if -index > seen[what]:
+                    raise UserError(f"{where} line {number}: the face refers to {what} "
+                                    f"{index}, but only {seen[what]} {what} lines come "
+                                    "before it")
 
 
 def _undecodable(p: Path, given: object) -> UserError:
@@ -79,24 +161,52 @@ def load_mesh(path: str | Path) -> Mesh:
     p = check_path_text(path, "mesh")
     if p.is_dir():
         raise UserError(f"mesh {show_path(path)} is a folder, not a mesh file")
+    if p.exists() and not p.is_file():
+        raise UserError(f"mesh file {show_path(path)} is not a regular file (a device, pipe "
+                        "or socket)")
     if not p.is_file():
         raise UserError(f"mesh file not found: {show_path(path)}")
     trimesh = _trimesh()
-    _check_text(p, path)
+    data = _check_text(p, path)
+    cleaned = None if data is None or p.suffix.lower() != ".obj" else _obj_for_trimesh(data)
     try:
-        loaded = trimesh.load(str(p), process=False)
+        if cleaned is not None:
+            # the resolver finds an mtllib next to the file
+            loaded = trimesh.load(io.BytesIO(cleaned), file_type="obj", process=False,
+                                  resolver=trimesh.resolvers.FilePathResolver(str(p)))
+        else:
+            loaded = trimesh.load(str(p), process=False)
     except ImportError as exc:  # a module trimesh wants for this file, not a bad file
         if exc.name == "charset_normalizer":
             raise _undecodable(p, path) from None
         raise UserError(f"cannot read mesh file {path}: trimesh needs the module "
                         f"{exc.name!r} for it: pip install {exc.name}") from None
     except Exception as exc:  # trimesh raises many kinds for a malformed or unknown file
-        raise UserError(f"cannot read mesh file {show_path(path)}: {exc}") from None
+        # some carry no message (a glTF accessor longer than its buffer): name the kind
+        said = str(exc).strip() or f"{type(exc).__name__} (trimesh gave no reason)"
+        if "escapes resolver root" in said:  # trimesh's advice is for its Python API
+            said = (f"it refers to {said.split(' escapes', 1)[0]}, outside its folder: the "
+                    "files a mesh names must be beside it or below it")
+        raise UserError(f"cannot read mesh file {show_path(path)}: {said}") from None
     parts = loaded.dump() if isinstance(loaded, trimesh.Scene) else [loaded]
     parts = [m for m in parts if isinstance(m, trimesh.Trimesh) and len(m.faces)]
     if not parts:
         raise UserError(f"{show_path(path)} holds no triangles")
+    for part in parts:
+        _check_faces(part, path)
     return _concatenate(parts, p.stem)
+
+
+def _check_faces(part: Any, given: object) -> None:
+    """Every face of a part refers to one of its vertices: trimesh keeps a PLY face that
+    names vertex 5 of 3 as it is (process=False), and the normals then failed in numpy."""
+    faces = np.asarray(part.faces)
+    count = len(part.vertices)
+    low, high = int(faces.min()), int(faces.max())
+    if low < 0 or high >= count:
+        bad = low if low < 0 else high
+        raise UserError(f"mesh file {show_path(given)}: a face refers to vertex {bad} "
+                        f"(counting from 0), but the file has {count} vertices")
 
 
 def _normals(m: Any) -> np.ndarray:
@@ -169,6 +279,9 @@ def texture_size(path: str | Path, shown: str | Path | None = None) -> tuple[int
     path = path if shown is None else shown  # what the messages name: what the user wrote
     if p.is_dir():
         raise UserError(f"texture {show_path(path)} is a folder, not an image file")
+    if p.exists() and not p.is_file():
+        raise UserError(f"texture {show_path(path)} is not a regular file (a device, pipe "
+                        "or socket)")
     if not p.is_file():
         raise UserError(f"texture not found: {show_path(path)}")
     budget = Image.MAX_IMAGE_PIXELS
@@ -179,6 +292,7 @@ def texture_size(path: str | Path, shown: str | Path | None = None) -> tuple[int
             try:
                 with Image.open(p) as img:
                     w, h = img.size
+                    mode = img.mode
             finally:
                 Image.MAX_IMAGE_PIXELS = budget
     except UnidentifiedImageError:
@@ -190,7 +304,37 @@ def texture_size(path: str | Path, shown: str | Path | None = None) -> tuple[int
     if budget is not None and w * h > budget:
         raise UserError(f"texture {show_path(path)} is {w}x{h} ({w * h / 1e6:.0f} million "
                         f"pixels): more than the {budget / 1e6:.0f} million decoded safely")
+    if mode in WIDE_MODES:
+        raise UserError(f"texture {show_path(path)} holds {WIDE_MODES[mode]} pixels (Pillow "
+                        f"mode {mode}), which have no 8-bit sRGB meaning; save it as an 8- "
+                        "or 16-bit PNG, or a JPEG")
     return w, h
+
+
+#: Pillow modes of 32-bit pixels: convert("RGBA") clips them at 255 (a float image in
+#: [0, 1] became black), and no range says what they mean as an sRGB colour
+WIDE_MODES = {"I": "32-bit integer", "F": "32-bit float"}
+
+
+def texture_rgba(path: str | Path, shown: str | Path | None = None) -> np.ndarray:
+    """An image file's pixels as 8-bit RGBA (height, width, 4), top row first, after the
+    header's checks (:func:`texture_size`). 16-bit greys are rounded to 8 bits: Pillow's
+    convert("RGBA") clips them at 255, which made a 16-bit grey PNG white."""
+    from PIL import Image, UnidentifiedImageError
+
+    texture_size(path, shown)
+    shown = path if shown is None else shown
+    try:
+        with Image.open(path) as img:
+            if img.mode.startswith("I;16"):
+                grey = np.asarray(img, dtype=np.float64) / 65535.0
+                level = np.rint(grey * 255.0).astype(np.uint8)
+                return np.dstack([level, level, level, np.full_like(level, 255)])
+            return np.asarray(img.convert("RGBA"))
+    except FileNotFoundError:
+        raise UserError(f"texture not found: {show_path(shown)}") from None
+    except (OSError, UnidentifiedImageError, Image.DecompressionBombError) as exc:
+        raise UserError(f"cannot read texture {show_path(shown)}: {exc}") from None
 
 
 def check_scene_files(description: Any) -> list[tuple[str, tuple[int, int]]]:
@@ -203,6 +347,9 @@ def check_scene_files(description: Any) -> list[tuple[str, tuple[int, int]]]:
     for obj in description.objects:
         if obj.mesh not in PRIMITIVES:
             p = mesh_path(obj.mesh, description.folder)
+            if p.exists() and not p.is_file():
+                raise UserError(f"mesh file {show_path(obj.mesh)} is not a regular file (a "
+                                "device, pipe or socket)")
             if not p.is_file():
                 raise UserError(f"mesh file not found: {show_path(obj.mesh)}")
         texture = obj.material.texture

@@ -13,6 +13,7 @@ import moderngl
 import numpy as np
 
 from ..errors import UserError
+from ..params import FLOAT32_MAX
 from .geometry import smooth_normals, tangents
 
 #: the attributes a program may declare, with their width (floats per vertex)
@@ -47,6 +48,9 @@ class Mesh:
         self.colors = None if colors is None else _vertex_array(colors, 3, "colors", name, n)
         self._tangents = None if tangents is None else _vertex_array(tangents, 3, "tangents",
                                                                      name, n)
+        if len(self.indices) and not has_area(self.positions, self.indices):
+            raise UserError(f"mesh {name}: all its {len(self.indices)} triangles have zero "
+                            "area (their corners on a line or a point): nothing to draw")
         self._ctx: moderngl.Context | None = None
         self._buffers: dict[str, moderngl.Buffer] = {}
         self._index_buffer: moderngl.Buffer | None = None
@@ -148,12 +152,30 @@ class Mesh:
 
 def _vertex_array(data: np.ndarray, width: int, what: str, mesh: str,
                   count: int | None = None) -> np.ndarray:
-    arr = np.ascontiguousarray(data, dtype=np.float32)
-    if arr.ndim != 2 or arr.shape[1] != width:
+    wide = np.asarray(data, dtype=np.float64)
+    if wide.ndim != 2 or wide.shape[1] != width:
         raise UserError(f"mesh {mesh}: {what} must be an array of shape (n, {width}), "
-                        f"got {arr.shape}")
-    if count is not None and len(arr) != count:
-        raise UserError(f"mesh {mesh}: {len(arr)} {what} for {count} vertices")
-    if not np.isfinite(arr).all():
+                        f"got {wide.shape}")
+    if count is not None and len(wide) != count:
+        raise UserError(f"mesh {mesh}: {len(wide)} {what} for {count} vertices")
+    if not np.isfinite(wide).all():
         raise UserError(f"mesh {mesh}: {what} contain NaN or infinite values")
-    return arr
+    largest = float(np.abs(wide).max(initial=0.0))
+    if largest > FLOAT32_MAX:  # the buffer is float32: it would hold inf
+        raise UserError(f"mesh {mesh}: {what} reach {largest:g}, past float32's largest "
+                        f"({FLOAT32_MAX:.3g})")
+    return np.ascontiguousarray(wide, dtype=np.float32)
+
+
+def has_area(positions: np.ndarray, triangles: np.ndarray) -> bool:
+    """Some triangle has a non-zero area: its corners are not on one line. Each triangle's
+    edges are scaled by their largest component first (exact in float64 for float32
+    positions), so a tiny but real triangle is not taken for a point."""
+    p = np.asarray(positions, dtype=np.float64)[np.asarray(triangles)]
+    e1, e2 = p[:, 1] - p[:, 0], p[:, 2] - p[:, 0]
+    scale = np.maximum(np.abs(e1).max(axis=1), np.abs(e2).max(axis=1))
+    real = scale > 0.0
+    if not real.any():
+        return False
+    e1, e2 = e1[real] / scale[real, None], e2[real] / scale[real, None]
+    return bool(np.any(np.cross(e1, e2) != 0.0))

@@ -14,7 +14,6 @@ import moderngl
 import numpy as np
 
 from ..compose import ShaderPair
-from ..errors import UserError
 
 GL_SRGB8_ALPHA8 = 0x8C43  # sampling decodes sRGB to linear, as Kd is linear RGB
 
@@ -47,20 +46,12 @@ class Resources:
         key = Path(path).resolve()
         tex = self._textures.get(key)
         if tex is None:
-            from PIL import Image, UnidentifiedImageError
+            from .loading import texture_rgba
 
-            from .loading import texture_size
-
-            # the header first, as the CLI's scene check: a missing file, a folder, an
-            # unreadable image or one past Pillow's decoding budget is one line, not a trace
-            texture_size(path)
-            try:
-                with Image.open(key) as img:
-                    rgba = np.asarray(img.convert("RGBA"))[::-1]
-            except FileNotFoundError:
-                raise UserError(f"texture not found: {path}") from None
-            except (OSError, UnidentifiedImageError, Image.DecompressionBombError) as exc:
-                raise UserError(f"cannot read texture {path}: {exc}") from None
+            # the header's checks first, as the CLI's scene check: a missing file, a
+            # folder, an unreadable image, one past Pillow's decoding budget or of 32-bit
+            # pixels is one line, not a trace
+            rgba = texture_rgba(key, path)[::-1]
             tex = self.ctx.texture((rgba.shape[1], rgba.shape[0]), 4,
                                    np.ascontiguousarray(rgba).tobytes(),
                                    internal_format=GL_SRGB8_ALPHA8)

@@ -7,6 +7,8 @@ matVM = matV · matM; the lights are moved into camera space once, on the CPU
 
 from __future__ import annotations
 
+import math
+from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 
@@ -16,14 +18,15 @@ import numpy as np
 from ..compose.forms import parse_form
 from ..lightset import LightSet
 from ..material import Material
-from ..scene_file import Camera
-from ..targets import DEFAULT_TARGET
+from ..errors import UserError, show
+from ..scene_file import BACKGROUND, Camera
+from ..targets import DEFAULT_TARGET, get_target
 from ..deferred import check_format, check_pipeline
 from .binding import MaterialBinding
 from .deferred import DeferredRenderer
 from .mesh import Mesh
 from .resources import Resources
-from .transforms import look_at, perspective
+from .transforms import finite32, look_at, normal_matrix, perspective
 
 
 def view_matrix(camera: Camera) -> np.ndarray:
@@ -61,14 +64,17 @@ class Scene:
                  folder: Path | None = None, light_loops: bool = False,
                  light_form: str = "auto", pipeline: str = "forward", gbuffer: str = "precise") -> None:
         self.ctx = ctx
-        self.lights = lights
+        self.lights = _light_set(lights)
+        if camera is not None and not isinstance(camera, Camera):
+            raise UserError(f"Scene(camera) = {show(camera)} must be a Camera, not a "
+                            f"{type(camera).__name__}")
         self.camera = camera or Camera()
-        self.target = target
+        self.target = get_target(target).name  # a UserError for an unknown one
         #: how every object's pair writes several lights of a kind (compose's light_form;
         #: ``light_loops``, the older spelling, is the form ``loops``)
         self.light_form = "loops" if light_loops else parse_form(light_form)
         self.light_loops = self.light_form == "loops"
-        self.background = background
+        self.background = BACKGROUND.check("Scene", background)
         self.resources = resources or Resources(ctx)
         self.folder = folder
         self.objects: list[SceneObject] = []
@@ -78,21 +84,37 @@ class Scene:
         self.deferred = DeferredRenderer(self, check_format(gbuffer))
 
     @property
+    def lights(self) -> LightSet:
+        return self._lights
+
+    @lights.setter
+    def lights(self, lights: LightSet) -> None:
+        """Another light set: a new structure compiles new programs at the next draw."""
+        self._lights = _light_set(lights)  # a str was an AttributeError at the draw
+
+    @property
     def compilations(self) -> int:
         """Programs compiled so far: one per material structure × light set."""
         return self.resources.compilations
 
     def add(self, mesh: Mesh, material: Material, matM: np.ndarray | None = None,
             name: str = "") -> SceneObject:
+        if not isinstance(mesh, Mesh):
+            raise UserError(f"Scene.add(mesh) = {show(mesh)} must be a Mesh, not a "
+                            f"{type(mesh).__name__}")
+        model = np.eye(4) if matM is None else _model_matrix(matM)
         binding = MaterialBinding(self.resources, material, self.lights, target=self.target,
                                   folder=self.folder, light_form=self.light_form)
-        obj = SceneObject(name or f"object{len(self.objects)}", mesh, binding,
-                          np.eye(4) if matM is None else np.asarray(matM, dtype=np.float64))
+        obj = SceneObject(name or f"object{len(self.objects)}", mesh, binding, model)
         self.objects.append(obj)
         return obj
 
     def draw(self, aspect: float, clear: bool = True) -> None:
         """One frame: clear, then every object with this frame's matrices and lights."""
+        if isinstance(aspect, bool) or not isinstance(aspect, (int, float, np.number)) \
+                or not 0.0 < float(aspect) < math.inf:
+            raise UserError(f"Scene.draw(aspect) = {show(aspect)} must be a width / height "
+                            "ratio > 0")
         if self.pipeline == "deferred":
             self.deferred.draw(aspect, clear)
             return
@@ -113,3 +135,37 @@ class Scene:
             mesh.release()
         self.deferred.release()
         self.resources.release()
+
+
+def _light_set(lights: object) -> LightSet:
+    """A Scene's lights: a LightSet, or a list of light(...) values (they need positions
+    and colours: counts such as {'spot': 2} are compose()'s)."""
+    if isinstance(lights, LightSet):
+        return lights
+    if isinstance(lights, (str, bytes, Mapping)) or not isinstance(lights, Iterable):
+        raise UserError(f"Scene(lights) = {show(lights)} must be a LightSet or a list of "
+                        f"light(...) values, not a {type(lights).__name__}")
+    return LightSet(tuple(lights))  # type: ignore[arg-type]
+
+
+def _model_matrix(matM: object) -> np.ndarray:
+    """matM as a 4x4 float64 matrix whose float32 values and normal matrix are finite: NaN
+    or 1e39 drew a black image, and a 3x3 or a singular matrix failed in numpy."""
+    try:
+        m = np.asarray(matM, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise UserError(f"Scene.add(matM) = {show(matM)} must be a 4x4 matrix of "
+                        "numbers") from None
+    if m.shape != (4, 4):
+        raise UserError(f"Scene.add(matM) must be a 4x4 matrix, not of shape {m.shape}")
+    if not finite32(m):
+        raise UserError(f"Scene.add(matM) = {show(m.tolist())} must be finite in float32")
+    with np.errstate(all="ignore"):
+        try:
+            normal = normal_matrix(m)
+        except np.linalg.LinAlgError:
+            normal = np.full((3, 3), np.inf)
+    if not finite32(normal):
+        raise UserError(f"Scene.add(matM) = {show(m.tolist())}: its 3x3 part has no "
+                        "inverse (a zero scale), so normals have no direction")
+    return m

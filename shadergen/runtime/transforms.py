@@ -111,6 +111,29 @@ def check_camera_frame(position: Vec3, target: Vec3, up: Vec3, where: str) -> No
                         "is undefined; pick another up")
 
 
+#: the largest far / near a frame resolves. Window depth at a distance d is
+#: 1 - near (far - d) / (d (far - near)); the vertex shader's float32 z and the 24-bit depth
+#: buffer both keep 24 bits, so where that gap falls to about 2^-24 a surface lands on the
+#: far plane's depth, fails the depth test against the cleared 1.0 and is not drawn (a
+#: black image: llvmpipe lost a sphere at 4 with near = 1e-7, far = 100, and a square at
+#: 0.8 far with far / near = 2^22). At 2^20, a surface out to 0.8 far keeps at least 2^-22
+#: (4 steps) from the far plane's depth; 0.1 to 100 is 1e3
+MAX_DEPTH_RANGE = 2.0 ** 20
+
+
+def check_depth_range(near: float, far: float, where: str) -> None:
+    """Refuse a near plane so close that the depth buffer cannot tell far surfaces from the
+    far plane (they would be lost: a black image)."""
+    if far > near * MAX_DEPTH_RANGE:
+        least = far / MAX_DEPTH_RANGE
+        step = 10.0 ** (math.floor(math.log10(least)) - 2)
+        least = math.ceil(least / step) * step  # 3 digits, rounded up: that near is accepted
+        raise UserError(f"{where}: near = {near:g} is too small for far = {far:g}: the depth "
+                        f"buffer (24 bits, like float32) holds far / near up to 2^20 "
+                        f"({MAX_DEPTH_RANGE:.3g}); farther surfaces would be lost at the far "
+                        f"plane's depth; raise near to {least:.3g} or more, or lower far")
+
+
 def finite32(values: Any) -> bool:
     """Every number of ``values`` is finite once it is a float32, as the GPU reads it."""
     with np.errstate(all="ignore"):
@@ -128,6 +151,9 @@ def check_camera_space(camera: Any, lights: Any, objects: Any, where: str) -> No
     if not finite32(mat_v):
         raise UserError(f"{where}: camera.position = {show(camera.position)} is too far "
                         "from the origin: matV is not finite in float32")
+    if not finite32(mat_p[:2]):  # 1 / tan(fov / 2) and its share of the aspect
+        raise UserError(f"{where}: camera.fov = {camera.fov:g} is too narrow: the projection "
+                        "matP (1 / tan(fov / 2)) is not finite in float32")
     if not finite32(mat_p):
         raise UserError(f"{where}: camera.near = {camera.near:g}, far = {camera.far:g}: the "
                         "projection matP is not finite in float32")
@@ -154,3 +180,41 @@ def check_camera_space(camera: Any, lights: Any, objects: Any, where: str) -> No
                             f"{show(obj.translate)}, scale = {show(obj.scale)} give a "
                             "camera-space transform (matVM or matN) that is not finite in "
                             "float32; move it or the camera closer, or scale it less")
+
+
+#: how far below float32's largest a clip coordinate stays: the clipper subtracts and
+#: interpolates clip coordinates, which doubles them at most; 8 is 3 bits to spare
+CLIP_HEADROOM = 8.0
+
+
+def check_mesh_in_camera_space(mat_v: np.ndarray, mat_m: np.ndarray, positions: np.ndarray,
+                               mat_p: np.ndarray, where: str) -> None:
+    """The corners of a mesh's bounds stay finite in float32 through matVM and matP, as the
+    vertex shader computes them, with CLIP_HEADROOM to spare for the clipper's differences:
+    a vertex at 3e38 (finite on its own) seen from a camera at 5 became inf, and its
+    triangles vanished (a black image); at 1e38 (clip x 2.4e38) llvmpipe lost part of a
+    triangle, at 1e37 none."""
+    low, high = np.min(positions, axis=0), np.max(positions, axis=0)
+    corners = np.array([[x, y, z, 1.0] for x in (low[0], high[0]) for y in (low[1], high[1])
+                        for z in (low[2], high[2])])
+    with np.errstate(all="ignore"):
+        camera_space = corners @ (mat_v @ mat_m).T
+        clip = camera_space @ np.asarray(mat_p).T
+    if not (finite32(camera_space * CLIP_HEADROOM) and finite32(clip * CLIP_HEADROOM)):
+        extent = float(np.abs(positions).max())
+        raise UserError(f"{where}: its mesh reaches {extent:g} from its origin, which in "
+                        "camera space (matVM, then matP) passes float32's range (an eighth "
+                        "of 3.4e38, for the clipper); scale it down, or move it or the camera")
+
+
+def check_object_meshes(description: Any, meshes: Any) -> None:
+    """Every object's mesh, placed and seen by the scene's camera, stays within float32
+    (``description`` a scene_file.SceneDescription, ``meshes`` its meshes by the names its
+    objects give); the UserError names the object."""
+    camera = description.camera
+    mat_v = look_at(camera.position, camera.look_at, camera.up)
+    mat_p = perspective(camera.fov, 1.0, camera.near, camera.far)
+    for i, obj in enumerate(description.objects):
+        check_mesh_in_camera_space(mat_v, model_matrix(obj.translate, obj.rotate, obj.scale),
+                                   meshes[obj.mesh].positions, mat_p,
+                                   f"objects[{i}] ({obj.name}, mesh {obj.mesh})")

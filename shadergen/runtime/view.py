@@ -25,6 +25,7 @@ from ..scene_file import Camera, SceneDescription
 from .assemble import build_scene
 from .context import attach_current, captured_stderr, check_gl_limits, driver_said
 from .controls import Controls
+from .transforms import MAX_DEPTH_RANGE
 
 GL_FRAMEBUFFER_SRGB = 0x8DB9  # writes to an sRGB-capable framebuffer get sRGB-encoded
 
@@ -52,15 +53,25 @@ class Orbit:
         self.pitch = max(-limit, min(limit, self.pitch + dy * 0.01))
 
     def zoom(self, steps: float) -> None:
-        near = self.home.near * 1.5
-        self.distance = max(near, self.distance * 0.9 ** steps)
+        # nearest: past the near plane, and far enough from a look-at point at 1e20 that
+        # the camera is not taken for at it (Camera's check, 1e-12 of the coordinates)
+        scale = float(np.abs([*self.home.look_at]).max())
+        near = max(self.home.near * 1.5, 1e-11 * scale)
+        # far follows the distance (camera()); it stops where the depth buffer still resolves
+        # the look-at point, and the distance long before float64 overflows
+        home = float(np.linalg.norm(np.subtract(self.home.position, self.home.look_at)))
+        farthest = max(self.home.near * MAX_DEPTH_RANGE / 4.0, home)
+        if not math.isfinite(steps):
+            return
+        factor = 0.9 ** max(-100.0, min(100.0, steps))  # one event: at most 100 wheel steps
+        self.distance = min(max(near, self.distance * factor), farthest)
 
     def camera(self) -> Camera:
         cp = math.cos(self.pitch)
         offset = self.distance * np.array([cp * math.sin(self.yaw), math.sin(self.pitch),
                                            cp * math.cos(self.yaw)])
         x, y, z = (float(v) for v in np.add(self.home.look_at, offset))
-        far = max(self.home.far, self.distance * 4.0)
+        far = max(self.home.far, min(self.distance * 4.0, self.home.near * MAX_DEPTH_RANGE))
         return replace(self.home, position=(x, y, z), up=(0.0, 1.0, 0.0), far=far)
 
 
@@ -216,10 +227,12 @@ class Viewer:
         """Draw one frame into the window's back buffer."""
         start = time.perf_counter()
         w, h = self.glfw.get_framebuffer_size(self.window)
+        if w <= 0 or h <= 0:  # a minimised window: nothing to draw into (aspect 0)
+            return
         self.ctx.screen.use()
         self.ctx.viewport = (0, 0, w, h)
         self.scene.camera = self.orbit.camera()
-        self.scene.draw(w / max(h, 1))
+        self.scene.draw(w / h)
         self.ctx.finish()
         ms = (time.perf_counter() - start) * 1000.0
         # a running average: the title stays readable while frames vary

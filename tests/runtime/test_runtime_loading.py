@@ -27,6 +27,23 @@ f 2 3 4
 """
 
 
+def test_a_windows_obj_reads_as_the_plain_one(tmp_path):
+    """A byte-order mark, CRLF line ends and comments after the numbers (a hostile-input
+    find: trimesh took the mark for part of the first vertex and lost it, and refused the
+    whole file for one trailing comment) give the same mesh as the plain file, and an
+    mtllib next to it is still found."""
+    plain = tmp_path / "plain.obj"
+    plain.write_text(TETRA_OBJ)
+    (tmp_path / "tetra.mtl").write_text("newmtl red\nKd 1 0 0\n")
+    lines = ["mtllib tetra.mtl", "usemtl red"] + [
+        line + (" # corner" if line[:1] in "vf" else "") for line in TETRA_OBJ.splitlines()]
+    windows = tmp_path / "windows.obj"
+    windows.write_bytes(b"\xef\xbb\xbf" + "\r\n".join(lines).encode() + b"\r\n")
+    a, b = load_mesh(plain), load_mesh(windows)
+    assert np.array_equal(a.positions, b.positions)
+    assert np.array_equal(a.indices, b.indices)
+
+
 def test_obj_without_normals_gets_area_weighted_ones(tmp_path):
     (tmp_path / "tetra.obj").write_text(TETRA_OBJ)
     mesh = load_mesh(tmp_path / "tetra.obj")

@@ -55,6 +55,19 @@ def test_mesh_input_is_checked():
         Mesh(np.zeros((3, 3)), [[0, 1, 2]], normals=np.zeros((3, 2)))
     with pytest.raises(UserError, match="2 texcoords for 3 vertices"):
         Mesh(np.zeros((3, 3)), [[0, 1, 2]], texcoords=np.zeros((2, 2)))
+    # a hostile-input find: a mesh of points and lines only drew a black image
+    with pytest.raises(UserError, match="all its 2 triangles have zero area"):
+        Mesh([[0, 0, 0], [1, 1, 1], [2, 2, 2]], [[0, 1, 2], [0, 0, 1]])
+    with pytest.raises(UserError, match=r"positions reach 1e\+39, past float32's largest"):
+        Mesh([[0, 0, 0], [1e39, 0, 0], [0, 1, 0]], [[0, 1, 2]])
+
+
+def test_a_tiny_triangle_is_not_taken_for_a_point():
+    """The area test scales each triangle by its own size: one 1e-30 across (its area,
+    1e-60, is a float32 zero) is real, and so is one of 1e-30 beside a degenerate one."""
+    tiny = [[0, 0, 0], [1e-30, 0, 0], [0, 1e-30, 0]]
+    assert Mesh(tiny, [[0, 1, 2]]).triangle_count == 1
+    assert Mesh(tiny + [[0, 0, 0]], [[0, 1, 3], [0, 1, 2]]).triangle_count == 2
 
 
 def _draw(ctx, mesh, mat, lights, resources=None):

@@ -183,3 +183,30 @@ def test_texture_is_decoded_from_srgb_and_vertex_colours_feed_kd(ctx, tmp_path):
     assert img[ly, lx] == pytest.approx(linear, abs=TOL)
     assert img[ry, rx] == pytest.approx([0.2, 0.5, 0.7], abs=TOL)
     assert quad.buffers_created == {"aPosition", "aNormal", "aTexcoord", "aColor"}
+
+
+def test_a_16_bit_grey_texture_draws_its_8_bit_level(ctx, tmp_path):
+    """A hostile-input find: Pillow's convert("RGBA") clips 16-bit greys at 255, so a
+    16-bit PNG of level 0.25 drew white. Its level rounded to 8 bits draws as the 8-bit
+    PNG of that level."""
+    from PIL import Image
+
+    level16 = round(0.25 * 65535)  # 16384
+    level8 = round(level16 / 65535 * 255)  # 64
+    Image.fromarray(np.full((4, 4), level16, dtype=np.uint16)).save(tmp_path / "grey16.png")
+    Image.new("L", (4, 4), level8).save(tmp_path / "grey8.png")
+    assert Image.open(tmp_path / "grey16.png").mode.startswith("I;16")  # what it tests
+    base = primitives.plane(size=2.0)
+    camera = Camera(position=(0.0, 0.0, 6.0), fov=40.0)
+    images = []
+    for name in ("grey16.png", "grey8.png"):
+        scene = make_scene(ctx, [s.light("directional", direction=(0.0, 0.0, 1.0))], camera,
+                           [(base, s.material("lambert", texture=str(tmp_path / name)),
+                             model_matrix((0, 0, 0), (90, 0, 0)))])
+        images.append(draw8(scene, (32, 32)))
+    centre = project(camera, (32, 32), (0, 0, 0))
+    srgb = level8 / 255.0
+    linear = ((srgb + 0.055) / 1.055) ** 2.4
+    assert images[0][centre[1], centre[0]] == pytest.approx([linear] * 3, abs=TOL)
+    assert np.array_equal(images[0], images[1])
+

@@ -98,3 +98,26 @@ def test_reload_twenty_times_leaves_gl_objects_flat(tmp_path, xvfb_display):
     assert result["broken_reload"] is False and result["kept_old_scene"] is True
     assert "reload: " in done.stderr and "spott" in done.stderr
     assert result["showcase_reload"] is False
+
+
+MINIMISED = textwrap.dedent("""
+    from shadergen.runtime.view import Viewer
+    from shadergen.runtime.showcase import description
+
+    viewer = Viewer(description(), (32, 32), samples=0)
+    try:
+        viewer.glfw.get_framebuffer_size = lambda window: (0, 0)  # as when minimised
+        viewer.frame()
+        print("drew nothing, raised nothing")
+    finally:
+        viewer.close()
+""")
+
+
+def test_a_minimised_window_skips_its_frames(xvfb_display):
+    """A minimised window's framebuffer is 0 x 0: its aspect, 0, is refused by Scene.draw,
+    so the viewer skips the frame instead of stopping with an error."""
+    done = subprocess.run([sys.executable, "-c", MINIMISED], capture_output=True, text=True,
+                          env={**os.environ, "DISPLAY": xvfb_display}, timeout=120)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.strip().splitlines()[-1] == "drew nothing, raised nothing"
