@@ -39,6 +39,8 @@ def run(args: argparse.Namespace) -> int:
     # before the first GL context: llvmpipe reads it when the driver starts
     if args.threads:
         os.environ.setdefault("LP_NUM_THREADS", str(args.threads))
+    from shadergen.files import write_file
+
     from . import report
     from .run import FULL, SMOKE
     from .run import run as run_all
@@ -57,13 +59,13 @@ def run(args: argparse.Namespace) -> int:
     results["command"] = _command_line()
     text = report.markdown(results)
     print(text, end="")
+    # written whole or not at all (a full disk is a one-line error, not a cut file)
     if args.json:
-        Path(args.json).write_text(json.dumps(results, indent=2, ensure_ascii=False) + "\n",
-                                   encoding="utf-8")
+        write_file(args.json, json.dumps(results, indent=2, ensure_ascii=False) + "\n")
     if args.markdown:
         path = Path(args.markdown)
         old = path.read_text(encoding="utf-8") if path.is_file() else ""
-        path.write_text(report.update(old, text), encoding="utf-8")
+        write_file(path, report.update(old, text))
     return 0
 
 

@@ -29,22 +29,31 @@ from .errors import one_line
 
 #: exit status of a command stopped by Ctrl-C (128 + SIGINT), as shells report it
 INTERRUPTED = 130
+#: exit status of a command stopped by SIGTERM (128 + 15: `timeout`, `kill`, a CI runner)
+TERMINATED = 143
 
 _state: dict[str, Any] = {"pid": None, "interrupted": False}
 
 
+class Terminated(KeyboardInterrupt):
+    """SIGTERM, raised where Ctrl-C's KeyboardInterrupt is, so that the same clean-up runs
+    (the default action killed the process at once: `timeout 5 shadergen validate --all`
+    left its folder of shaders in the temporary directory)."""
+
+
 def _on_sigint(signum: int, frame: object) -> None:
+    status = TERMINATED if signum == signal.SIGTERM else INTERRUPTED
     if os.getpid() != _state["pid"]:  # a worker process forked by a command: stop quietly
-        os._exit(INTERRUPTED)
-    if _state["interrupted"]:  # the second Ctrl-C: no more waiting for clean-up
-        os._exit(INTERRUPTED)
+        os._exit(status)
+    if _state["interrupted"]:  # the second signal: no more waiting for clean-up
+        os._exit(status)
     _state["interrupted"] = True
     # from here on the process is leaving: errors of helper threads that the interrupt
     # causes (a process pool's manager thread finding its workers gone) are not news
     threading.excepthook = lambda args: None
     sys.unraisablehook = lambda args: None
     _stop_workers()
-    raise KeyboardInterrupt
+    raise Terminated if signum == signal.SIGTERM else KeyboardInterrupt
 
 
 def _stop_workers() -> None:
@@ -67,15 +76,17 @@ def _interrupt_handling() -> Iterator[None]:
     if threading.current_thread() is not threading.main_thread():
         yield
         return
-    previous = signal.getsignal(signal.SIGINT)
+    previous = {sig: signal.getsignal(sig) for sig in (signal.SIGINT, signal.SIGTERM)}
     saved = dict(_state)
     hooks = threading.excepthook, sys.unraisablehook
     _state.update(pid=os.getpid(), interrupted=False)
-    signal.signal(signal.SIGINT, _on_sigint)
+    for sig in previous:
+        signal.signal(sig, _on_sigint)
     try:
         yield
     finally:
-        signal.signal(signal.SIGINT, previous if previous is not None else signal.SIG_DFL)
+        for sig, handler in previous.items():
+            signal.signal(sig, handler if handler is not None else signal.SIG_DFL)
         if not _state["interrupted"]:  # else the process is leaving: keep them quiet
             threading.excepthook, sys.unraisablehook = hooks
         _state.update(saved)
@@ -115,16 +126,31 @@ def build_parser() -> Any:
 
 
 def main(argv: Sequence[str] | None = None) -> int:
-    with _interrupt_handling():
+    with _interrupt_handling(), _guarded_stdout():
         command = "shadergen"
         try:
             parser = build_parser()
-            args = parser.parse_args(argv)
+            try:
+                args = parser.parse_args(argv)
+            except SystemExit:  # --help, --version, a usage error: argparse has printed
+                _flush_stdout()
+                raise
             if args.command is None:
                 parser.print_help()
+                _flush_stdout()
                 return 2
             command = f"shadergen {args.command}"
-            return _run(args, command)
+            status = _run(args, command)
+            _flush_stdout()  # a full disk shows here, not as a lost line at exit
+            return status
+        except StdoutFailed as exc:  # `shadergen list > /dev/full`
+            _say(f"{command}: error: cannot write to standard output: {exc}")
+            _silence_stdout()
+            return 2
+        except Terminated:
+            signal.signal(signal.SIGTERM, signal.SIG_IGN)  # the line below, then out
+            _say(f"{command}: terminated")
+            return TERMINATED
         except KeyboardInterrupt:
             signal.signal(signal.SIGINT, signal.SIG_IGN)  # the line below, then out
             _say(f"{command}: interrupted")
@@ -178,6 +204,54 @@ def _run(args: Any, command: str) -> int:
 
 def _say(line: str) -> None:
     print(one_line(line), file=sys.stderr, flush=True)
+
+
+class StdoutFailed(Exception):
+    """Standard output cannot be written (a full disk, a closed descriptor). Not an
+    OSError: argparse's help swallows those, and exited 0 having printed nothing."""
+
+
+class _GuardedStdout:
+    """sys.stdout during one main() call: a write or flush that fails raises StdoutFailed
+    (a closed pipe stays a BrokenPipeError: the reader left, which is no error)."""
+
+    def __init__(self, stream: Any) -> None:
+        self._stream = stream
+
+    def _guard(self, call: Any, *args: Any) -> Any:
+        try:
+            return call(*args)
+        except BrokenPipeError:
+            raise
+        except (OSError, ValueError) as exc:
+            raise StdoutFailed(getattr(exc, "strerror", None) or str(exc)) from None
+
+    def write(self, text: str) -> int:
+        return int(self._guard(self._stream.write, text))
+
+    def flush(self) -> None:
+        self._guard(self._stream.flush)
+
+    def __getattr__(self, name: str) -> Any:
+        return getattr(self._stream, name)
+
+
+@contextmanager
+def _guarded_stdout() -> Iterator[None]:
+    saved = sys.stdout
+    if saved is None or isinstance(saved, _GuardedStdout):
+        yield
+        return
+    sys.stdout = _GuardedStdout(saved)  # type: ignore[assignment]
+    try:
+        yield
+    finally:
+        sys.stdout = saved
+
+
+def _flush_stdout() -> None:
+    if sys.stdout is not None:
+        sys.stdout.flush()
 
 
 def _silence_stdout() -> None:

@@ -13,6 +13,7 @@ scene's ``name``): a plain file name in the output folder, printable, one line.
 from __future__ import annotations
 
 import contextlib
+import errno
 import os
 import tempfile
 from collections.abc import Iterator, Mapping
@@ -68,6 +69,12 @@ def check_path_text(path: object, what: str) -> Path:
         raise UserError(f"{what}: the path is empty")
     if "\0" in text:
         raise UserError(f"{what} {show(text)}: a path cannot hold a NUL byte")
+    try:  # pathlib's exists() and is_dir() raise this one (they ignore only "not found")
+        os.stat(text)
+    except OSError as exc:
+        if exc.errno == errno.ENAMETOOLONG:
+            raise UserError(f"{what} {show(text)}: the path is too long for the file system "
+                            "(a name past 255 bytes, or the whole past 4096)") from None
     return Path(text)
 
 
@@ -105,6 +112,12 @@ def write_all(folder: str | Path, files: Mapping[str, str | bytes]) -> list[Path
         check_file_name(name, "output file name")
     if out.exists() and not out.is_dir():
         raise UserError(f"output folder {show_path(folder)} is a file, not a folder")
+    for name in files:
+        target = out / name
+        if target.exists() and not (target.is_file() or target.is_symlink()):
+            # rename would put the file in its place: as root, over /dev/full itself
+            raise UserError(f"{show_path(target)} exists and is not a regular file (a "
+                            "folder, device, pipe or socket)")
     made = _missing_parents(out)
     try:
         out.mkdir(parents=True, exist_ok=True)

@@ -156,7 +156,9 @@ def stage_of(path: Path) -> str:
 
 
 def _check_input(given: str | os.PathLike[str]) -> Path:
-    p = Path(given)
+    from .files import check_path_text  # a name past 255 bytes: pathlib raised
+
+    p = check_path_text(given, "shader file")
     if p.is_dir():
         raise UserError(f"not a file: {given} is a folder")
     if not p.exists():

@@ -59,7 +59,7 @@ from .lightset import Light, LightSet, light
 from .material import COLOUR_PARAMS, KD_SOURCES, Material, material
 from .params import Param
 from .registry import DEFAULT_REGISTRY, Registry
-from .runtime.transforms import check_camera_frame, check_camera_space
+from .runtime.transforms import check_camera_frame, check_camera_space, check_depth_range
 from .targets import DEFAULT_TARGET, get_target
 
 PRIMITIVES = ("sphere", "cube", "plane", "torus")
@@ -76,6 +76,20 @@ class Camera:
     fov: float = 45.0
     near: float = 0.1
     far: float = 100.0
+
+    def __post_init__(self) -> None:
+        """The checks of a scene file's [camera], for the runtime API's cameras too (a
+        UserError naming the field): a near plane past the depth buffer, or a camera at
+        its look-at point, drew a black image through Scene(camera=Camera(...))."""
+        values = {p.name: p.check("camera", getattr(self, p.name)) for p in CAMERA_PARAMS}
+        if values["near"] >= values["far"]:
+            raise UserError(f"camera.near ({values['near']:g}) must be < far "
+                            f"({values['far']:g})")
+        check_depth_range(values["near"], values["far"], "camera")  # type: ignore[arg-type]
+        check_camera_frame(values["position"], values["look_at"], values["up"],  # type: ignore[arg-type]
+                           "camera")
+        for name, value in values.items():  # floats and tuples of floats, as checked
+            object.__setattr__(self, name, value)
 
 
 CAMERA_PARAMS = (
@@ -130,10 +144,19 @@ def load(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> SceneDescri
     try:
         if p.is_dir():
             raise UserError(f"scene file {shown} is a folder, not a TOML file")
+        if p.exists() and not p.is_file():
+            # a pipe blocked forever, /dev/zero was read until memory ran out
+            raise UserError(f"scene file {shown} is not a regular file (a device, pipe or "
+                            "socket)")
         if p.is_file() and p.stat().st_size > MAX_SCENE_BYTES:
             raise UserError(f"scene file {shown} is larger than "
                             f"{MAX_SCENE_BYTES >> 20} MB: not a scene")
-        text = p.read_text(encoding="utf-8")
+        with p.open("rb") as fh:  # at most the limit, even if the file grows meanwhile
+            data = fh.read(MAX_SCENE_BYTES + 1)
+        if len(data) > MAX_SCENE_BYTES:
+            raise UserError(f"scene file {shown} is larger than "
+                            f"{MAX_SCENE_BYTES >> 20} MB: not a scene")
+        text = data.decode("utf-8")
     except FileNotFoundError:
         raise UserError(f"scene file not found: {shown}") from None
     except UnicodeDecodeError as exc:
@@ -230,15 +253,8 @@ def _prefixed(where: str) -> Iterator[None]:
 
 def _camera(table: Mapping[str, Any], where: str) -> Camera:
     _only(table, [p.name for p in CAMERA_PARAMS], f"{where}: camera")
-    with _prefixed(where):
-        values = {p.name: p.check("camera", table.get(p.name, p.default))
-                  for p in CAMERA_PARAMS}
-        if values["near"] >= values["far"]:
-            raise UserError(f"camera.near ({values['near']:g}) must be < far "
-                            f"({values['far']:g})")
-    check_camera_frame(values["position"], values["look_at"], values["up"],
-                       f"{where}: camera")
-    return Camera(**values)
+    with _prefixed(where):  # Camera checks its values
+        return Camera(**{p.name: table.get(p.name, p.default) for p in CAMERA_PARAMS})
 
 
 def _light(table: Mapping[str, Any], where: str, registry: Registry) -> Light:
@@ -275,9 +291,11 @@ def _object(table: Mapping[str, Any], index: int, where: str, registry: Registry
 
 
 def material_from_table(table: Mapping[str, Any], where: str = "material",
-                        registry: Registry = DEFAULT_REGISTRY) -> Material:
+                        registry: Registry = DEFAULT_REGISTRY,
+                        variants_where: str | None = None) -> Material:
     """A material from a scene table (or CLI flags): parameters are routed by name
-    to the diffuse, specular or toon model that declares them."""
+    to the diffuse, specular or toon model that declares them. ``variants_where``: what
+    the variants' messages name (the CLI's --variant), if not ``where``."""
     if not isinstance(table, Mapping):
         raise UserError(f"{where} must be a table")
     diffuse = _model(table.get("diffuse", "lambert"), f"{where}.diffuse")
@@ -315,8 +333,10 @@ def material_from_table(table: Mapping[str, Any], where: str = "material",
         owner = next((role for role, mod in modules if axis in mod.options), None)
         if owner is None:
             axes = [a for _, mod in modules for a in mod.options]
-            raise unknown_name("variant axis", axis, axes or ["(none)"], where)
-        options[owner][axis] = _string(option, f"{where}.variants.{axis}")
+            raise unknown_name("variant axis", axis, axes or ["(none)"],
+                               variants_where or where)
+        options[owner][axis] = _string(option, f"{variants_where}: {axis}" if variants_where
+                                       else f"{where}.variants.{axis}")
     kd_source = _string(table.get("kd_source", "uniform"), f"{where}.kd_source")
     if kd_source not in KD_SOURCES:
         raise unknown_name("kd_source", kd_source, KD_SOURCES, where)

@@ -226,6 +226,21 @@ def check_output_file(path: str | os.PathLike[str] | None, flag: str,
     except OSError as exc:
         raise UserError(f"{flag} {shown}: cannot write into folder {show_path(parent)}: "
                         f"{exc.strerror}") from None
+    if p.exists() and not p.is_file():
+        # a device, pipe or socket: the file would be renamed over it (as root, /dev/full
+        # itself), and the text would not reach it
+        raise UserError(f"{flag} {shown} is not a regular file (a device, pipe or socket): "
+                        "give a file name")
     if p.exists() and not os.access(p, os.W_OK):
         raise UserError(f"{flag} {shown}: the file exists and cannot be written")
     return p
+
+
+def gbuffer_of(args: Any) -> str:
+    """--gbuffer's format, which only the deferred pipeline has: given with the forward
+    one it changed nothing, silently."""
+    if args.gbuffer is not None and args.pipeline != "deferred":
+        raise UserError(f"--gbuffer {args.gbuffer} goes with --pipeline deferred (this "
+                        f"pipeline, {args.pipeline}, has no G-buffer)")
+    return str(args.gbuffer or "precise")
+

@@ -144,7 +144,7 @@ def _deferred(args: argparse.Namespace) -> int:
     check_size(args.size)
     check_frames(args.frames, low=0)
     for flag in ("plot", "csv", "samples", "seed", "case"):
-        if getattr(args, flag):
+        if getattr(args, flag) not in (None, []):  # --seed 0 too
             raise UserError(f"--{flag} does not go with --cases deferred")
     size = _positive("size", args.size, 512, 1)
     check_framebuffer(size)
@@ -183,6 +183,8 @@ def run(args: argparse.Namespace) -> int:
 
     if args.cases not in ("random", "stiff", "all", "area", "deferred"):
         raise UserError(f"--cases {args.cases!r}: choose random, stiff, all, area or deferred")
+    # numpy's generators take a seed in [0, 2^128): -1 was a traceback
+    check_count(args.seed, "--seed", 0, 2 ** 128 - 1)
     if args.cases == "deferred":
         return _deferred(args)
     if args.scene:

@@ -57,7 +57,27 @@ def _check_arguments(args: argparse.Namespace) -> None:
     threads = getattr(args, "threads", None)
     check_threads(threads if isinstance(threads, int) else None)
     check_output_file(getattr(args, "json", None), "--json")
-    check_output_file(getattr(args, "markdown", None), "--markdown")
+    markdown = check_output_file(getattr(args, "markdown", None), "--markdown")
+    if markdown is not None and markdown.is_file():
+        _check_markers(markdown, args.markdown)
+
+
+def _check_markers(path: Path, given: str) -> None:
+    """Both bench markers or neither: with one, the tables would replace the whole file
+    (BENCHMARKS.md with its end marker lost was overwritten)."""
+    from bench.report import BEGIN, END
+
+    try:
+        text = path.read_text(encoding="utf-8")
+    except (OSError, UnicodeDecodeError) as exc:
+        raise UserError(f"--markdown {given}: cannot read it to place the tables: "
+                        f"{getattr(exc, 'strerror', None) or exc}") from None
+    has_begin, has_end = BEGIN in text, END in text
+    if has_begin != has_end or (has_begin and text.index(END) < text.index(BEGIN)):
+        raise UserError(f"--markdown {given}: has {'the bench:begin' if has_begin else 'the bench:end'}"
+                        f" marker without {'a bench:end' if has_begin else 'a bench:begin'} "
+                        "marker after it; the tables would replace the whole file: fix the "
+                        "markers, or name another file")
 
 
 def _takes_everything(parser_class: type[argparse.ArgumentParser]) -> type:

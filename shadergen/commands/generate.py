@@ -12,7 +12,8 @@ from ..files import check_file_name, check_path_text, write_all
 from ..lightset import LightSet, no_lights
 from ..material import Material
 from ..registry import DEFAULT_REGISTRY
-from ._common import add_light_form_flags, add_target_flags, key_values, light_form_of
+from ._common import (add_light_form_flags, add_target_flags, gbuffer_of, key_values,
+                      light_form_of)
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -40,7 +41,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--pipeline", choices=("forward", "deferred"), default="forward",
                    help="forward: one pair per material (default); deferred: the G-buffer "
                    "programs (one per material structure) and the lighting programs")
-    p.add_argument("--gbuffer", choices=("precise", "compact"), default="precise",
+    p.add_argument("--gbuffer", choices=("precise", "compact"), default=None,
                    help="the deferred G-buffer: precise (32-bit channels, default) or "
                    "compact (16-bit channels, the position rebuilt from depth)")
     add_target_flags(p, default=None)
@@ -93,7 +94,7 @@ def _from_flags(args: argparse.Namespace) -> list[Generated]:
     variants = key_values(args.variant, "--variant")
     if variants:
         table["variants"] = variants
-    mat = scene_file.material_from_table(table, "--param")
+    mat = scene_file.material_from_table(table, "--param", variants_where="--variant")
     pair = compose(mat, _light_counts(args.light), args.target or "glsl330", args.precision,
                    light_form=light_form_of(args), allow_over_limits=args.allow_over_limits)
     return [(args.name, pair, mat, None)]
@@ -125,6 +126,7 @@ def _from_scene(args: argparse.Namespace) -> list[Generated]:
 
 def run(args: argparse.Namespace) -> int:
     light_form_of(args)  # a wrong --light-form before anything is read
+    args.gbuffer = gbuffer_of(args)  # --gbuffer alone was ignored: it needs the pipeline
     if args.name is not None:
         check_file_name(args.name, "--name")
     check_path_text(args.output, "-o")

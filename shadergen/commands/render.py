@@ -8,7 +8,7 @@ from pathlib import Path
 from .. import scene_file
 from ..errors import UserError, show_path
 from ..files import write_all
-from ._common import (add_light_form_flags, check_framebuffer, check_output_file,
+from ._common import (add_light_form_flags, check_framebuffer, check_output_file, gbuffer_of,
                       check_samples, check_size, light_form_of, whole_number, wxh)
 
 DEFAULT_SCENE_SIZE = (800, 600)
@@ -41,7 +41,7 @@ def add_view_flags(p: argparse.ArgumentParser) -> None:
                    help="forward: one program per material draws each object lit; "
                    "deferred: a G-buffer, then the lights added from it (one sample per "
                    "pixel: --samples does not smooth its edges). Default: forward")
-    p.add_argument("--gbuffer", choices=("precise", "compact"), default="precise",
+    p.add_argument("--gbuffer", choices=("precise", "compact"), default=None,
                    help="the deferred G-buffer: precise (32-bit float channels) or compact "
                    "(16-bit channels, the position rebuilt from depth). Default: precise")
     add_light_form_flags(p, scene_default=True)
@@ -91,6 +91,7 @@ def load(scene: str | None) -> tuple[scene_file.SceneDescription, tuple[int, int
 
 def run(args: argparse.Namespace) -> int:
     light_form_of(args)  # a wrong --light-form before the scene is read
+    args.gbuffer = gbuffer_of(args)  # --gbuffer alone was ignored: it needs the pipeline
     if args.output is not None:  # before the scene is read: a wrong -o is the quickest no
         check_output_file(args.output, "-o", (".png",), "a PNG file")
     check_samples(args.samples)

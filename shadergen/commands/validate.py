@@ -47,6 +47,11 @@ def _run(args: argparse.Namespace) -> int:
 
     if args.all == bool(args.files):
         raise UserError("give FILE... or --all (not both)")
+    if not args.all:  # each ignored on files, silently
+        for flag, given in (("--target", args.target), ("--jobs", args.jobs)):
+            if given is not None:
+                raise UserError(f"{flag} goes with --all (a file's stage comes from its name, "
+                                "its dialect from its #version)")
     if args.all:
         for t in args.target or []:
             get_target(t)

@@ -55,8 +55,9 @@ def run(args: argparse.Namespace) -> int:
 
     check_scene_files(description)
     loader = (lambda: _with_form(load(args.scene)[0], args)) if args.scene else None
+    # the viewer switches pipelines live (a key): --gbuffer goes with either
     viewer = Viewer(description, size, args.samples, args.gamma, loader,
-                    pipeline=args.pipeline, gbuffer=args.gbuffer)
+                    pipeline=args.pipeline, gbuffer=args.gbuffer or "precise")
     try:
         if args.frames is None:
             print(HELP)
