@@ -39,7 +39,7 @@ class Case:
     what: str
     args: tuple[str, ...]
     expect: str  # a part of the one stderr line: it names what was written
-    files: tuple[tuple[str, str | bytes], ...] = ()
+    files: tuple[tuple[str, "str | bytes | Link"], ...] = ()
     readme: bool = False
     note: str = ""  # the README's description of the files other than bad.toml
     shown: str = ""  # the README's command column, when the real one is unreadable
@@ -83,6 +83,13 @@ class ApiCase:
 
 # -- running a CLI case (the tests and scripts/troubleshooting.py) ----------------------
 
+@dataclass(frozen=True)
+class Link:
+    """A case file that is a symbolic link (to a device: /dev/zero)."""
+
+    target: str
+
+
 def prepare(case: Case, folder: Path) -> set[str]:
     """Write the case's files into ``folder``; the names present before the run."""
     for name, content in case.files:
@@ -90,6 +97,8 @@ def prepare(case: Case, folder: Path) -> set[str]:
         path.parent.mkdir(parents=True, exist_ok=True)
         if name.endswith("/"):
             path.mkdir(exist_ok=True)
+        elif isinstance(content, Link):
+            path.symlink_to(content.target)
         elif isinstance(content, bytes):
             path.write_bytes(content)
         else:
@@ -138,6 +147,16 @@ def run_case(case: Case) -> tuple[int, str, str, list[str]]:
 
 LIGHT = '[[lights]]\nkind = "directional"\n'
 OBJECT = "[[objects]]\n"
+OBJ_OBJECT = LIGHT + '[[objects]]\nmesh = "m.obj"\n'
+PLY_HEADER = ("ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\n"
+              "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+              "end_header\n")
+GLTF_TOO_LONG = (
+    '{"asset": {"version": "2.0"}, "buffers": [{"uri": "data:application/octet-stream;base64,'
+    'AAAA", "byteLength": 4}], "bufferViews": [{"buffer": 0, "byteLength": 4}], "accessors": '
+    '[{"bufferView": 0, "componentType": 5126, "count": 100000000, "type": "VEC3"}], '
+    '"meshes": [{"primitives": [{"attributes": {"POSITION": 0}}]}], "nodes": [{"mesh": 0}], '
+    '"scenes": [{"nodes": [0]}], "scene": 0}')
 BIG = "9" * 400  # an integer no float holds
 SHOWN_BIG = "999999999999... (400 digits)"
 
@@ -164,6 +183,20 @@ def png_header(width: int, height: int, data: bytes = b"") -> bytes:
 
 BOMB = png_header(20000, 20000)
 TEXTURED = scene(objects='[[objects]]\nmaterial = { texture = "bomb.png" }\n')
+FLOAT_TEXTURED = '[[objects]]\nmaterial = { texture = "f.tif" }\n'
+
+
+def _float_tiff() -> bytes:
+    """A 4x4 TIFF of 32-bit float pixels in [0, 1] (Pillow mode F)."""
+    from PIL import Image
+    import numpy as np
+
+    out = io.BytesIO()
+    Image.fromarray(np.full((4, 4), 0.5, dtype=np.float32), "F").save(out, format="TIFF")
+    return out.getvalue()
+
+
+FLOAT_TIFF = _float_tiff()
 
 #: control characters, each tried wherever a string is echoed: (name, character)
 CONTROLS = (("a newline", "\n"), ("a carriage return", "\r"), ("a tab", "\t"),
@@ -287,6 +320,14 @@ README_CASES = [
     Case("camera looking along up", ("render", "bad.toml"),
          "up = [0, 1, 0] is parallel to the view direction",
          toml("[camera]\nposition = [0, 5, 0]\n" + LIGHT + OBJECT), readme=True),
+    # drew a black image: the sphere landed on the far plane's depth
+    Case("camera near plane too close for the depth buffer", ("render", "bad.toml"),
+         "near = 1e-07 is too small for far = 100: the depth buffer",
+         toml("[camera]\nnear = 1e-7\n" + LIGHT + OBJECT), readme=True),
+    # the message named near and far, not the fov
+    Case("camera fov too narrow for float32", ("render", "bad.toml"),
+         "camera.fov = 1e-300 is too narrow",
+         toml("[camera]\nfov = 1e-300\n" + LIGHT + OBJECT)),
     Case("camera-space value not finite", ("render", "bad.toml"),
          "lights[0]: the positional light's position in camera space is not finite",
          toml("[camera]\nposition = [0, 0, 3e38]\n[[lights]]\nkind = 'positional'\n"
@@ -636,11 +677,44 @@ def _limits() -> list[Case]:
             ("--samples", "0", "--samples 0: must be 1 to"),
             ("--samples", "100000000", "--samples 100000000: must be 1 to"),
             ("--samples", "x", "'x' is not a whole number"),
-            ("--cases", "weird", "--cases 'weird': choose random, stiff, all, area or deferred")):
+            ("--cases", "weird", "--cases 'weird': choose random, stiff, all, area or deferred"),
+            ("--seed", "-1", "--seed -1: must be 0 to"),  # numpy's traceback
+            ("--seed", str(2 ** 128), f"--seed {2 ** 128}: must be 0 to")):
         out.append(Case(f"accuracy {flag} {value}", ("accuracy", flag, value), expect))
     out.append(Case("accuracy --cases area --light that is no area kind",
                     ("accuracy", "--cases", "area", "--light", "spot\u202e"),
                     "--light 'spot\\u202e': not an area light kind or shape; choose from rect"))
+    # a name past NAME_MAX: pathlib's exists()/is_file() raised ENAMETOOLONG (a traceback)
+    long = "a" * 300
+    for what, args in (("render -o", ("render", "-o", f"{long}.png")),
+                       ("web -o", ("web", "-o", long)),
+                       ("a scene file", ("render", f"{long}.toml")),
+                       ("generate -o, past PATH_MAX", ("generate", "--light", "spot", "-o",
+                                                       "/".join(["d" * 200] * 25))),
+                       ("a module file", ("list", "--module", f"{long}.py")),
+                       ("validate", ("validate", f"{long}.frag"))):
+        out.append(Case(f"{what}: a path too long for the file system", args,
+                        "the path is too long for the file system"))
+    # validate FILE took --target and --jobs and ignored them
+    out.append(Case("validate a file with --target", ("validate", "x.frag", "--target", "es300"),
+                    "--target goes with --all"))
+    out.append(Case("validate a file with --jobs", ("validate", "x.frag", "--jobs", "2"),
+                    "--jobs goes with --all"))
+    # the message named --param for a --variant
+    out.append(Case("generate --variant of an axis nobody has",
+                    ("generate", "--variant", "nothere=x", "--light", "spot"),
+                    "--variant: unknown variant axis 'nothere'"))
+    out.append(Case("generate --pipeline deferred --variant of an axis nobody has",
+                    ("generate", "--pipeline", "deferred", "--variant", "nothere=x", "--light",
+                     "spot"), "--variant: unknown variant axis 'nothere'"))
+    for command in ("generate", "render"):  # --gbuffer alone was ignored
+        out.append(Case(f"{command} --gbuffer without --pipeline deferred",
+                        (command, "--gbuffer", "compact", "--light", "spot")
+                        if command == "generate" else (command, "--gbuffer", "compact"),
+                        "--gbuffer compact goes with --pipeline deferred"))
+    out.append(Case("accuracy --seed 0 with --cases deferred",  # 0 was taken for no seed
+                    ("accuracy", "--cases", "deferred", "--seed", "0"),
+                    "--seed does not go with --cases deferred"))
     out.append(Case("accuracy --light without --cases area", ("accuracy", "--light", "sphere"),
                     "--light goes with --cases area"))
     out.append(Case("accuracy --cases deferred with a missing scene file",
@@ -729,6 +803,17 @@ def _files() -> list[Case]:
              "--json no/b.json: folder no does not exist"),
             ("bench --json in an unwritable place", ("bench", "--json", "/proc/b.json"), (),
              "cannot write into folder /proc"),
+            # a device: the report's temporary file would be renamed over it (as root,
+            # /dev/null and /dev/full themselves); bench wrote /dev/full with a traceback
+            ("bench --markdown a device", ("bench", "--markdown", "/dev/full"), (),
+             "--markdown /dev/full is not a regular file (a device, pipe or socket)"),
+            ("accuracy --json a device", ("accuracy", "--json", "/dev/null"), (),
+             "--json /dev/null is not a regular file (a device, pipe or socket)"),
+            # BENCHMARKS.md without its end marker was replaced whole by the tables
+            ("bench --markdown with one marker", ("bench", "--markdown", "b.md"),
+             (("b.md", "notes\n<!-- bench:begin (written by python -m bench --markdown "
+                       "BENCHMARKS.md) -->\nold\n"),),
+             "--markdown b.md: has the bench:begin marker without a bench:end marker"),
             ("bench --markdown a folder", ("bench", "--markdown", "d"), (("d/", ""),),
              "--markdown d is a folder"),
             ("generate -o a file", ("generate", "--light", "spot", "-o", "bad.toml"),
@@ -738,6 +823,81 @@ def _files() -> list[Case]:
              "mesh meshes is a folder"),
             ("a missing mesh file", ("render", "bad.toml"),
              toml(LIGHT + '[[objects]]\nmesh = "gone.obj"\n'), "mesh file not found"),
+            # OBJ faces trimesh took as they were: 0 (OBJ counts from 1) drew a black
+            # image; past the end, numpy's 0-based words; an all-degenerate mesh, black;
+            # a vertex at 1e38, a partly lost triangle
+            ("an OBJ face that refers to vertex 0", ("render", "bad.toml"),
+             (("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n"),) + toml(OBJ_OBJECT),
+             "m.obj line 4: the face refers to v 0; OBJ counts from 1"),
+            ("an OBJ face past the last vertex", ("render", "bad.toml"),
+             (("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n"),) + toml(OBJ_OBJECT),
+             "m.obj line 4: the face refers to v 4, but the file has 3 v lines"),
+            ("an OBJ face before its vertices", ("render", "bad.toml"),
+             (("m.obj", "v 0 0 0\nf -1 -2 -3\nv 1 0 0\nv 0 1 0\n"),) + toml(OBJ_OBJECT),
+             "m.obj line 2: the face refers to v -2, but only 1 v lines come before it"),
+            ("an OBJ texcoord reference past the end", ("render", "bad.toml"),
+             (("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nvt 0 0\nf 1/1 2/1 3/9\n"),)
+             + toml(OBJ_OBJECT), "m.obj line 5: the face refers to vt 9"),
+            ("an OBJ face reference not a number", ("render", "bad.toml"),
+             (("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 three\n"),) + toml(OBJ_OBJECT),
+             "the face's v reference 'three' is not a whole number"),
+            ("a mesh of zero-area triangles only", ("render", "bad.toml"),
+             (("m.obj", "v 0 0 0\nv 1 1 1\nv 2 2 2\nf 1 2 3\n"),) + toml(OBJ_OBJECT),
+             "all its 1 triangles have zero area"),
+            ("a mesh vertex past float32", ("render", "bad.toml"),
+             (("m.obj", "v 1e39 0 0\nv 1 0 0\nv 0 1 0\nf 1 3 2\n"),) + toml(OBJ_OBJECT),
+             "positions reach 1e+39, past float32's largest"),
+            ("a mesh vertex whose clip coordinates pass float32", ("render", "bad.toml"),
+             (("m.obj", "v 1e38 0 0\nv 1 0 0\nv 0 1 0\nf 1 3 2\n"),) + toml(OBJ_OBJECT),
+             "objects[0] (object0, mesh m.obj): its mesh reaches 1e+38"),
+            ("web: a mesh vertex whose clip coordinates pass float32", ("web", "bad.toml"),
+             (("m.obj", "v 1e38 0 0\nv 1 0 0\nv 0 1 0\nf 1 3 2\n"),) + toml(OBJ_OBJECT),
+             "objects[0] (object0, mesh m.obj): its mesh reaches 1e+38"),
+            # a traceback: trimesh keeps a PLY face past the vertices, numpy then failed
+            ("a PLY face past the last vertex", ("render", "bad.toml"),
+             (("m.ply", PLY_HEADER + "0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n"),)
+             + toml(LIGHT + '[[objects]]\nmesh = "m.ply"\n'),
+             "m.ply: a face refers to vertex 5 (counting from 0), but the file has 3"),
+            # trimesh refuses it, with advice for its Python API (FilePathResolver(...))
+            ("a glTF whose buffer is outside its folder", ("render", "bad.toml"),
+             (("m.gltf", GLTF_TOO_LONG.replace(
+                 "data:application/octet-stream;base64,AAAA", "../../etc/passwd")),)
+             + toml(LIGHT + '[[objects]]\nmesh = "m.gltf"\n'),
+             "it refers to '../../etc/passwd', outside its folder"),
+            # trimesh's AssertionError has no message: the line ended in ": "
+            ("a glTF accessor longer than its buffer", ("render", "bad.toml"),
+             (("m.gltf", GLTF_TOO_LONG),) + toml(LIGHT + '[[objects]]\nmesh = "m.gltf"\n'),
+             "m.gltf: AssertionError (trimesh gave no reason)"),
+            # a float image in [0, 1] drew black: convert("RGBA") clips 32-bit pixels
+            ("a texture of 32-bit float pixels", ("render", "bad.toml"),
+             (("f.tif", FLOAT_TIFF),) + scene(objects=FLOAT_TEXTURED),
+             "texture f.tif holds 32-bit float pixels (Pillow mode F)"),
+            ("web: a texture of 32-bit float pixels", ("web", "bad.toml"),
+             (("f.tif", FLOAT_TIFF),) + scene(objects=FLOAT_TEXTURED),
+             "texture f.tif holds 32-bit float pixels (Pillow mode F)"),
+            # a user module file that ends the process its own way: sys.exit(0) ended the
+            # command silently with status 0; a BaseException was a traceback
+            ("a module file that calls sys.exit(0)", ("list", "--module", "m.py"),
+             (("m.py", "import sys\nsys.exit(0)\n"),),
+             "module file m.py:2: called sys.exit(0) while it was loaded"),
+            ("a module file that raises a bare BaseException", ("list", "--module", "m.py"),
+             (("m.py", "raise BaseException('x')\n"),), "module file m.py:1: BaseException: x"),
+            ("a module file with a NUL byte", ("list", "--module", "m.py"),
+             (("m.py", "x = 1\0\n"),), "module file m.py: syntax error: source code string"),
+            ("a module file that raises MemoryError", ("list", "--module", "m.py"),
+             (("m.py", "raise MemoryError\n"),), "module file m.py:1: MemoryError"),
+            # a device as a scene file was read until memory ran out; a pipe blocked
+            ("a scene file that is a device", ("render", "/dev/zero"), (),
+             "scene file /dev/zero is not a regular file (a device, pipe or socket)"),
+            ("generate: a scene file that is a device", ("generate", "/dev/urandom"), (),
+             "scene file /dev/urandom is not a regular file"),
+            ("a mesh file that is a device", ("render", "bad.toml"),
+             (("zero.obj", Link("/dev/zero")),) + toml(LIGHT + '[[objects]]\nmesh = "zero.obj"\n'),
+             "mesh file zero.obj is not a regular file"),
+            ("a texture that is a device", ("render", "bad.toml"),
+             (("zero.png", Link("/dev/zero")),)
+             + scene(objects='[[objects]]\nmaterial = { texture = "zero.png" }\n'),
+             "texture zero.png is not a regular file"),
             ("a mesh that is not a mesh file", ("render", "bad.toml"),
              toml(LIGHT + '[[objects]]\nmesh = "teapot.txt"\n'),
              "mesh 'teapot.txt' is neither a primitive"),
@@ -848,7 +1008,10 @@ def _api() -> list[ApiCase]:
 
     import shadergen as s
     from shadergen import scene_file
+    from shadergen.runtime.primitives import plane
+    from shadergen.runtime.scene import Scene
     from shadergen.runtime.transforms import look_at
+    from shadergen.scene_file import Camera
 
     mat = s.material()
     spot = s.light("spot")
@@ -970,6 +1133,46 @@ def _api() -> list[ApiCase]:
                 r"name 'a\nb' must be a plain file name"),
         ApiCase("scene_file.load(NUL byte)", lambda: scene_file.load("a\0.toml"),
                 r"scene file 'a\x00.toml': a path cannot hold a NUL byte"),
+        # the runtime's Scene: its arguments are checked before any GL work (ctx unused),
+        # they were AttributeErrors at the first draw, numpy errors, or black images
+        ApiCase("Camera(near=1e-7)", lambda: Camera(near=1e-7),
+                "camera: near = 1e-07 is too small for far = 100"),
+        ApiCase("Scene(lights='spot')", lambda: Scene(None, "spot"),
+                "Scene(lights) = 'spot' must be a LightSet or a list of light(...) values"),
+        ApiCase("Scene(lights={'spot': 1})", lambda: Scene(None, one),
+                "Scene(lights) = {'spot': 1} must be a LightSet"),
+        ApiCase("Scene(camera=dict)", lambda: Scene(None, [spot], {"fov": 30}),
+                "Scene(camera) = {'fov': 30} must be a Camera, not a dict"),
+        ApiCase("Scene(target='es200')", lambda: Scene(None, [spot], target="es200"),
+                "unknown target 'es200'"),
+        ApiCase("Scene(background=NaN)", lambda: Scene(None, [spot], background=(np.nan,) * 3),
+                "Scene.background = [nan, nan, nan] must be finite"),
+        ApiCase("Scene.add(a mesh name)", lambda: Scene(None, [spot]).add("sphere", mat),
+                "Scene.add(mesh) = 'sphere' must be a Mesh"),
+        ApiCase("Scene.add(matM NaN)",
+                lambda: Scene(None, [spot]).add(plane(), mat, np.full((4, 4), np.nan)),
+                "Scene.add(matM) = [[nan, nan, nan, nan]"),
+        ApiCase("Scene.add(matM 3x3)", lambda: Scene(None, [spot]).add(plane(), mat, np.eye(3)),
+                "Scene.add(matM) must be a 4x4 matrix, not of shape (3, 3)"),
+        ApiCase("Scene.add(matM of scale 0)",
+                lambda: Scene(None, [spot]).add(plane(), mat, np.diag([0.0, 1.0, 1.0, 1.0])),
+                "its 3x3 part has no inverse (a zero scale)"),
+        ApiCase("Scene.draw(aspect=0)", lambda: Scene(None, [spot]).draw(0.0),
+                "Scene.draw(aspect) = 0 must be a width / height ratio > 0"),
+        ApiCase("load_modules(None)", lambda: s.load_modules(None),
+                "load_modules(path) = None must be a path (a str), not a NoneType"),
+        ApiCase("load_modules(a list)", lambda: s.load_modules(["a.py"]),
+                "load_modules(path) = ['a.py'] must be a path"),
+        ApiCase("clear_cache(5)", lambda: s.clear_cache(5),
+                "clear_cache(registry) = 5 must be a Registry or None"),
+        ApiCase("compose under an empty Registry()",
+                lambda: s.compose(mat, one, registry=s.Registry()),
+                "unknown light 'spot'; choose from: none (the registry holds no such"),
+        ApiCase("scene.lights = 'spot'", lambda: setattr(Scene(None, [spot]), "lights", "spot"),
+                "Scene(lights) = 'spot' must be a LightSet"),
+        ApiCase("object.material = 'phong'",
+                lambda: setattr(Scene(None, [spot]).add(plane(), mat), "material", "phong"),
+                "material = 'phong' must be a Material, not a str"),
     ]
     return cases
 

@@ -64,7 +64,9 @@ def test_a_generator_of_lights_is_read_once():
 
 @pytest.mark.parametrize("camera", [
     "position = [0, 5, 0.001]",                    # nearly along up, still a frame
-    "position = [1e30, 0, 0]\nfar = 1e31",         # far, but every transform is finite
+    # far, but every transform is finite (near within 2^20 of far: the depth buffer's
+    # range; with near = 0.1 the object at 1e30 landed on the far plane: black)
+    "position = [1e30, 0, 0]\nnear = 1e25\nfar = 1e31",
     "position = [0, 0, 5]\nup = [0, 0.001, 0]",    # a short up vector
 ])
 def test_unusual_but_valid_cameras_load(tmp_path, camera):

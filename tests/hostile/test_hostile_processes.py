@@ -41,18 +41,22 @@ RENDER = ["render"]  # the showcase: seven programs, 960x1200 with 4 samples
 VALIDATE = ["validate", "--all", "--no-progress"]
 
 
-@pytest.mark.parametrize("command, delay, group", [
-    (RENDER, 0.1, True), (RENDER, 0.5, True), (RENDER, 1.5, True),
-    (VALIDATE, 0.5, True), (VALIDATE, 1.5, True),
-    (VALIDATE, 1.5, False),  # the pool's workers do not get it: they are stopped
+@pytest.mark.parametrize("command, delay, group, sig", [
+    (RENDER, 0.1, True, signal.SIGINT), (RENDER, 0.5, True, signal.SIGINT),
+    (RENDER, 1.5, True, signal.SIGINT),
+    (VALIDATE, 0.5, True, signal.SIGINT), (VALIDATE, 1.5, True, signal.SIGINT),
+    (VALIDATE, 1.5, False, signal.SIGINT),  # the pool's workers do not get it: stopped
+    # SIGTERM to the process alone, as `timeout` and CI runners send it: its default
+    # action left validate's folder of shaders in the temporary directory
+    (VALIDATE, 1.5, False, signal.SIGTERM), (RENDER, 0.5, False, signal.SIGTERM),
 ], ids=["render-0.1s", "render-0.5s", "render-1.5s", "validate-0.5s", "validate-1.5s",
-        "validate-1.5s-pid-only"])
-def test_ctrl_c_at_any_moment(tmp_path, command, delay, group):
+        "validate-1.5s-pid-only", "validate-1.5s-sigterm", "render-0.5s-sigterm"])
+def test_ctrl_c_at_any_moment(tmp_path, command, delay, group, sig):
     """SIGINT at several moments, to the process group (a terminal's Ctrl-C reaches the
-    pool's workers too) or to the process alone: exit 130 with at most one line, quickly,
-    and no file left, in the working folder or the temporary one (validate's workers left
-    their folders of shaders in it when they were stopped mid-chunk); Python's own start-up
-    (before any line of shadergen) is exempt."""
+    pool's workers too) or to the process alone, and SIGTERM: exit 130 (143) with at most
+    one line, quickly, and no file left, in the working folder or the temporary one
+    (validate's workers left their folders of shaders in it when they were stopped
+    mid-chunk); Python's own start-up (before any line of shadergen) is exempt."""
     work, temp = tmp_path / "work", tmp_path / "temp"
     work.mkdir()
     temp.mkdir()
@@ -62,9 +66,9 @@ def test_ctrl_c_at_any_moment(tmp_path, command, delay, group):
     time.sleep(delay)
     sent = time.monotonic()
     if group:
-        os.killpg(proc.pid, signal.SIGINT)
+        os.killpg(proc.pid, sig)
     else:
-        proc.send_signal(signal.SIGINT)
+        proc.send_signal(sig)
     out, err = proc.communicate(timeout=60)
     waited = time.monotonic() - sent
     if proc.returncode == 0:
@@ -75,13 +79,21 @@ def test_ctrl_c_at_any_moment(tmp_path, command, delay, group):
         pytest.skip("the signal came during Python's start-up, before shadergen's first line")
     assert "Traceback" not in err, err
     assert len(err.splitlines()) <= 1, err
-    if proc.returncode == -signal.SIGINT:  # before Python installed any handler: silent
+    if proc.returncode == -sig:  # before shadergen installed its handler: silent
         assert err == ""
     else:
-        assert proc.returncode == 130, err
-        assert "interrupted" in err
+        assert proc.returncode == 128 + sig, err
+        assert ("terminated" if sig == signal.SIGTERM else "interrupted") in err
     assert waited < 20, f"{waited:.1f} s to stop"
-    assert list(work.iterdir()) == [] and list(temp.iterdir()) == []
+    assert list(temp.iterdir()) == []
+    # nothing half-written: a signal after the output was renamed into place (the last
+    # step but the path's print) leaves that whole file, which must read back complete
+    for left in work.iterdir():
+        assert command == RENDER and left.name == "showcase.png", left
+        from PIL import Image
+
+        with Image.open(left) as img:
+            img.load()  # a truncated PNG raises here
 
 
 # -- C libraries' stderr -------------------------------------------------------------------
@@ -168,3 +180,22 @@ def test_concurrent_writers_never_mix_their_files(tmp_path):
         assert len(texts) == 1
         assert sorted(p.name for p in tmp_path.iterdir()) == ["same.frag", "same.json",
                                                               "same.vert"]
+
+
+# -- standard output that cannot be written ----------------------------------------------
+
+@pytest.mark.skipif(not Path("/dev/full").exists(), reason="no /dev/full (Linux only)")
+@pytest.mark.parametrize("command, prefix", [
+    (["list"], "shadergen list"), (["--help"], "shadergen"), (["--version"], "shadergen"),
+    (["generate", "--help"], "shadergen"),  # argparse's help runs before the command is known
+    (["generate", "--light", "spot", "-o", "out"], "shadergen generate"),
+], ids=["list", "help", "version", "generate-help", "generate"])
+def test_a_full_standard_output_is_one_line(tmp_path, command, prefix):
+    """A hostile-input find: `shadergen list > /dev/full` ended in a traceback, and
+    `--help > /dev/full` exited 0 having printed nothing (argparse swallows the OSError)."""
+    with open("/dev/full", "w") as full:
+        done = subprocess.run([*COMMAND, *command], stdout=full, stderr=subprocess.PIPE,
+                              text=True, cwd=tmp_path, timeout=120, check=False)
+    assert done.returncode == 2, done.stderr
+    assert done.stderr.splitlines() == [
+        f"{prefix}: error: cannot write to standard output: No space left on device"]
