@@ -232,6 +232,10 @@ class DeferredRenderer:
         gbuffer.color_mask = off if count == 1 else (off,) * count  # moderngl's two forms
         gbuffer.clear(depth=1.0)
         gbuffer.color_mask = masks
+        # moderngl 5.13 restores a single attachment's mask in its state, not in GL's,
+        # until the framebuffer is used again: without this a G-buffer of one attachment
+        # (an ambient-only scene: Ka alone) was never written and the frame was black
+        gbuffer.use()
         ctx.enable(moderngl.DEPTH_TEST)
         ctx.disable(moderngl.BLEND)
         for obj in scene.objects:

@@ -230,3 +230,27 @@ def s_scene(gl, lights, gbuffer):
 
     return Scene(gl, lights, Camera(position=(0.0, 2.0, 4.0)), pipeline="deferred",
                  gbuffer=gbuffer)
+
+
+# a G-buffer of one attachment: ambient light alone reads Ka and nothing else (the
+# single-attachment colour mask was restored in moderngl's state only, so the geometry
+# pass wrote nothing and the frame was black, exit 0)
+ONE_ATTACHMENT = {
+    "lambert under ambient": {"diffuse": "lambert"},
+    "phong alone under ambient": {"diffuse": "none", "specular": "phong"},
+}
+
+
+@pytest.mark.parametrize("gbuffer", ["precise", "compact"])
+@pytest.mark.parametrize("material", ONE_ATTACHMENT)
+def test_an_ambient_only_scene_renders_deferred_as_forward(gl, material, gbuffer):
+    description = scene_file.parse({"lights": [{"kind": "ambient"}],
+                                    "objects": [{"material": ONE_ATTACHMENT[material]}]})
+    scene = build_scene(gl, description)
+    try:
+        assert len(scene.deferred.programs.layout.attachments) == 1, material
+        c = compare(scene, (48, 40), gbuffer)
+    finally:
+        scene.release()
+    assert c.deferred.max() > 0.0, f"{material} {gbuffer}: the deferred frame is black"
+    _check(c, f"{material} {gbuffer}")
