@@ -163,7 +163,7 @@ def main(argv: Sequence[str] | None = None) -> int:
 def _run(args: Any, command: str) -> int:
     import warnings
 
-    from .errors import ComposeError, UserError, ValidationFailure
+    from .errors import ComposeError, UserError, ValidationFailure, show_path
     from .glslang import ToolUnavailable
     from .user_modules import load_file
 
@@ -196,6 +196,12 @@ def _run(args: Any, command: str) -> int:
                 raise
             _say(f"{command}: {exc}")
             return 3
+        except PermissionError as exc:  # a path the checks before the work could not see
+            if args.debug:     # into (a folder without search permission): bad input too
+                raise
+            where = show_path(exc.filename) if exc.filename is not None else "a file"
+            _say(f"{command}: error: {where}: {exc.strerror or 'permission denied'}")
+            return 2
         finally:
             if args.debug:
                 for w in caught:

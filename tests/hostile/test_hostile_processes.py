@@ -199,3 +199,47 @@ def test_a_full_standard_output_is_one_line(tmp_path, command, prefix):
     assert done.returncode == 2, done.stderr
     assert done.stderr.splitlines() == [
         f"{prefix}: error: cannot write to standard output: No space left on device"]
+
+
+# -- a folder this process cannot look into ------------------------------------------------
+
+EXAMPLE = Path(__file__).resolve().parents[2] / "examples" / "area.toml"
+
+
+def _unprivileged() -> list[str] | None:
+    """The prefix that runs a command without root's file-access override (root reads
+    and writes a mode-000 folder), or None where that is not possible."""
+    if os.geteuid() != 0:
+        return []
+    setpriv = "/usr/bin/setpriv"
+    if not os.path.exists(setpriv):
+        return None
+    return [setpriv, "--inh-caps=-all",
+            "--bounding-set=-dac_override,-dac_read_search,-fowner"]
+
+
+@pytest.mark.parametrize("args", [
+    ["render", "--size", "8x8", "-o", "closed/x.png"],
+    ["generate", "--light", "spot", "-o", "closed"],
+    ["generate", "--light", "spot", "-o", "closed/sub"],
+    ["web", str(EXAMPLE), "-o", "closed/w"],
+    ["accuracy", "--json", "closed/x.json"],
+    ["bench", "--smoke", "--json", "closed/b.json"],
+], ids=["render", "generate-into", "generate-below", "web", "accuracy", "bench"])
+def test_an_output_folder_without_search_permission(tmp_path, args):
+    """A folder of mode 000 as (or above) the output: os.stat raised PermissionError out
+    of the output checks (a traceback, exit 1); now one line naming the path, exit 2."""
+    prefix = _unprivileged()
+    if prefix is None:
+        pytest.skip("running as root without setpriv: a mode-000 folder stays readable")
+    closed = tmp_path / "closed"
+    closed.mkdir()
+    closed.chmod(0)
+    try:
+        done = subprocess.run([*prefix, *COMMAND, *args], capture_output=True, text=True,
+                              cwd=tmp_path, timeout=120, check=False)
+    finally:
+        closed.chmod(0o755)
+    line = one_line(done)
+    assert "closed" in line and "Permission denied" in line, line
+    assert list(closed.iterdir()) == []
