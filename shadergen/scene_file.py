@@ -45,6 +45,7 @@ from __future__ import annotations
 import contextlib
 import difflib
 import math
+import re
 import tomllib
 from collections.abc import Iterator, Mapping
 from dataclasses import dataclass, field
@@ -136,6 +137,24 @@ class SceneDescription:
 
 #: the largest scene file read, in bytes (a scene is a few kB; a mesh goes in its own file)
 MAX_SCENE_BYTES = 16 << 20
+#: dotted parts in one key or table header: a scene's keys have at most three, and tomllib
+#: takes time quadratic in them (100,000 parts, a 200 KB file: over a minute)
+MAX_KEY_PARTS = 64
+_PART = r"""(?:[A-Za-z0-9_-]++|"[^"\n]*+"|'[^'\n]*+')"""
+#: a dotted key (TOML keeps one on one line; possessive, so linear in the line's length)
+_DOTTED = re.compile(rf"""(?<![A-Za-z0-9_\-"']){_PART}(?:[ \t]*+\.[ \t]*+{_PART})++""")
+
+
+def check_key_parts(text: str, shown: str) -> None:
+    """Refuse a key or table header of more than MAX_KEY_PARTS dotted parts before
+    tomllib reads it (dots inside quoted parts count too: a bound, not a count)."""
+    for number, line in enumerate(text.splitlines(), 1):
+        if line.count(".") < MAX_KEY_PARTS:
+            continue  # the cheap test: most lines have no dot at all
+        for m in _DOTTED.finditer(line):
+            if m.group().count(".") >= MAX_KEY_PARTS:
+                raise UserError(f"{shown}: line {number}: a key of more than "
+                                f"{MAX_KEY_PARTS} dotted parts: not a scene")
 
 
 def load(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> SceneDescription:
@@ -164,6 +183,8 @@ def load(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> SceneDescri
                         f"byte {exc.start})") from None
     except OSError as exc:
         raise UserError(f"cannot read scene file {shown}: {exc.strerror}") from None
+    text = text.removeprefix("\ufeff")  # Notepad's byte-order mark: tomllib refused line 1
+    check_key_parts(text, shown)
     try:
         data = tomllib.loads(text)
     except tomllib.TOMLDecodeError as exc:

@@ -60,7 +60,8 @@ def load_file(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> list[t
         raise UserError(f"module file not found: {path}" if not p.exists()
                         else f"module file {path} is not a file")
     resolved = p.resolve()
-    digest = hashlib.sha256(str(resolved).encode()).hexdigest()[:12]
+    # os.fsencode: a name of bytes that are not UTF-8 (surrogates in str) is still a name
+    digest = hashlib.sha256(os.fsencode(resolved)).hexdigest()[:12]
     name = f"shadergen_user_{resolved.stem}_{digest}"
     spec = importlib.util.spec_from_file_location(name, resolved)
     if spec is None or spec.loader is None:

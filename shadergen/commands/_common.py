@@ -211,8 +211,6 @@ def check_output_file(path: str | os.PathLike[str] | None, flag: str,
         names = " or ".join(f"*{s}" for s in suffixes)
         what = kind or f"a {suffixes[0].lstrip('.').upper()} file"
         raise UserError(f"{flag} {shown}: the output is {what}, name it {names}")
-    # the rule every output file is written under (files.write_all), before any work
-    check_file_name(p.name, f"{flag} file name")
     parent = p.parent
     try:  # a folder without search permission: stat raises where exists() would not
         os.stat(parent)
@@ -224,6 +222,8 @@ def check_output_file(path: str | os.PathLike[str] | None, flag: str,
         pass  # missing, a file, a loop: told below
     if p.is_dir():
         raise UserError(f"{flag} {shown} is a folder: give a file name")
+    # the rule every output file is written under (files.write_all), before any work
+    check_file_name(p.name, f"{flag} file name")
     if not parent.exists():
         raise UserError(f"{flag} {shown}: folder {show_path(parent)} does not exist")
     if not parent.is_dir():

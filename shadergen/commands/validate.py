@@ -3,6 +3,7 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 
 from ..errors import UserError, ValidationFailure
@@ -12,6 +13,8 @@ from ..targets import get_target
 #: missing, a crash): no shader was judged, so neither 0 nor 1 (1: a shader is invalid,
 #: 2: bad input)
 TOOL_FAILED = 3
+#: --jobs past this many worker processes per core is refused (each is a whole Python)
+MAX_JOBS_PER_CORE = 8
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -57,6 +60,11 @@ def _run(args: argparse.Namespace) -> int:
             get_target(t)
         if args.jobs is not None and args.jobs < 1:
             raise UserError(f"--jobs {args.jobs} must be at least 1")
+        cores = os.cpu_count() or 1
+        if args.jobs is not None and args.jobs > MAX_JOBS_PER_CORE * cores:
+            # 10^20 overflowed a C int in multiprocessing; 10^6 forked for minutes
+            raise UserError(f"--jobs {args.jobs} is more than {MAX_JOBS_PER_CORE} per core "
+                            f"({MAX_JOBS_PER_CORE * cores} on these {cores} cores)")
         validator()  # a validator that cannot run stops here, not in every worker
         summary = validate_all(jobs=args.jobs, progress=not args.no_progress,
                                targets=args.target)

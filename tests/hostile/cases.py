@@ -628,6 +628,20 @@ def _scenes() -> list[Case]:
         objects = (f"[[objects]]\nmaterial = {material}\n" if material is not None
                    else '[[objects]]\nmesh = ""\n')
         out.append(Case(what, ("render", "bad.toml"), expect, scene(objects=objects)))
+    # tomllib takes time quadratic in a key's dotted parts: 100,000 (a 200 KB file) ran
+    # past a minute; each form of key is refused before tomllib reads it
+    parts = 100_000
+    for what, text in (("a dotted key", ".".join(["a"] * parts) + " = 1\n"),
+                       ("a table header", "[" + ".".join(["a"] * parts) + "]\n"),
+                       ("a quoted dotted key in an inline table",
+                        "x = {" + ".".join(['"a"'] * parts) + " = 1}\n")):
+        out.append(Case(f"{what} of {parts:,} parts", ("generate", "bad.toml"),
+                        "bad.toml: line 1: a key of more than 64 dotted parts",
+                        (("bad.toml", text),)))
+    # a --module path whose bytes are not UTF-8 (a surrogate in str) raised
+    # UnicodeEncodeError hashing it; now it loads like any other (this one registers none)
+    out.append(Case("a module file whose name is not UTF-8", ("list", "--module", "m\udcff.py"),
+                    "registers no module", (("m\udcff.py", "x = 1\n"),)))
     return out
 
 
@@ -695,6 +709,12 @@ def _limits() -> list[Case]:
                        ("validate", ("validate", f"{long}.frag"))):
         out.append(Case(f"{what}: a path too long for the file system", args,
                         "the path is too long for the file system"))
+    # --jobs had no upper bound: 10^20 overflowed a C int in multiprocessing (a traceback),
+    # 10^6 forked for minutes
+    cap = 8 * (os.cpu_count() or 1)
+    for jobs in (str(cap + 1), "99999999999999999999"):
+        out.append(Case(f"validate --all --jobs {jobs}", ("validate", "--all", "--jobs", jobs),
+                        f"--jobs {jobs} is more than 8 per core"))
     # validate FILE took --target and --jobs and ignored them
     out.append(Case("validate a file with --target", ("validate", "x.frag", "--target", "es300"),
                     "--target goes with --all"))

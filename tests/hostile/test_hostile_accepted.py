@@ -75,3 +75,25 @@ def test_unusual_but_valid_cameras_load(tmp_path, camera):
     path = tmp_path / "s.toml"
     path.write_text(f"[camera]\n{camera}\n[[lights]]\nkind = 'directional'\n[[objects]]\n")
     assert scene_file.load(path).camera
+
+
+def test_a_scene_file_with_a_byte_order_mark_is_read(tmp_path, capfd):
+    """Notepad writes a UTF-8 BOM; tomllib refused it as 'Invalid statement' at line 1."""
+    scene = tmp_path / "bom.toml"
+    scene.write_bytes(b"\xef\xbb\xbf[[lights]]\nkind = 'ambient'\n[[objects]]\n")
+    status, _, err = run(capfd, "generate", str(scene), "-o", str(tmp_path / "out"))
+    assert status == 0, err
+    assert len(list((tmp_path / "out").glob("*.frag"))) == 1
+
+
+def test_a_scene_with_keys_of_a_few_dotted_parts_and_long_float_lines_is_read(tmp_path, capfd):
+    """The dotted-key bound (64 parts) leaves real scenes alone: dotted keys of three
+    parts, and a line holding thousands of dots in floats."""
+    scene = tmp_path / "dots.toml"
+    floats = ", ".join(["0.5"] * 5000)
+    scene.write_text(f"background = [0.25, 0.5, 0.75]  # {floats}\n"
+                     "camera.position = [0.0, 1.5, 5.0]\n"
+                     "[[lights]]\nkind = 'directional'\n"
+                     "[[objects]]\nmaterial.diffuse = 'lambert'\n", encoding="utf-8")
+    status, _, err = run(capfd, "generate", str(scene), "-o", str(tmp_path / "out"))
+    assert status == 0, err
