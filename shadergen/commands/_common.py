@@ -165,6 +165,9 @@ def check_samples(samples: int | None, flag: str = "--samples") -> None:
     """Multisampling samples per pixel: 0 (none) to MAX_SAMPLES; the driver's own
     GL_MAX_SAMPLES is checked once a context exists."""
     check_count(samples, flag, 0, MAX_SAMPLES)
+    if samples is not None and samples > 1 and samples & (samples - 1):
+        # moderngl takes powers of two only; 3 came back as a driver error blamed on --size
+        raise UserError(f"{flag} {samples} must be 0, 1 or a power of two (2, 4, 8, ...)")
 
 
 def check_frames(frames: int | None, flag: str = "--frames", low: int = 1) -> None:

@@ -124,9 +124,10 @@ def run(args: argparse.Namespace) -> int:
         print(scene.deferred.programs.layout.summary())
     try:
         linear = render_linear(scene, size, args.samples)
-    except moderngl.Error as exc:  # the driver refused what its limits allow (memory)
+    except moderngl.Error as exc:  # memory past what its limits allow, or a user
+        # module's GLSL the driver's compiler refused: the driver's words say which
         raise UserError(f"--size {size[0]}x{size[1]} --samples {args.samples}: the GL "
-                        f"driver cannot draw a frame this large ({exc})") from None
+                        f"driver could not draw the frame: {exc}") from None
     finally:
         scene.release()
     rgb8 = to_8bit(linear, gamma=args.gamma)

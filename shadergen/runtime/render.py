@@ -13,7 +13,7 @@ import io
 import moderngl
 import numpy as np
 
-from ..errors import UserError
+from ..errors import UserError, show
 from .scene import Scene
 
 
@@ -23,9 +23,14 @@ class Offscreen:
 
     def __init__(self, ctx: moderngl.Context, size: tuple[int, int], samples: int = 4) -> None:
         check_size(ctx, size)
+        if isinstance(samples, bool) or not isinstance(samples, (int, np.integer)):
+            raise UserError(f"samples = {show(samples)} must be a whole number of samples "
+                            "per pixel")
         if samples < 0 or samples > ctx.max_samples:
             raise UserError(f"--samples {samples}: this GL driver takes 0 to "
                             f"{ctx.max_samples} samples")
+        if samples > 1 and samples & (samples - 1):  # moderngl's rule
+            raise UserError(f"--samples {samples} must be 0, 1 or a power of two")
         self.ctx, self.size = ctx, size
         self.samples = samples if samples > 1 else 0
         self.fbo = ctx.framebuffer(
@@ -56,6 +61,11 @@ class Offscreen:
 
 def check_size(ctx: moderngl.Context, size: tuple[int, int]) -> None:
     limit = int(ctx.info["GL_MAX_RENDERBUFFER_SIZE"])
+    if isinstance(size, (str, bytes)) or not isinstance(size, (tuple, list)) or len(size) != 2 \
+            or not all(isinstance(n, (int, np.integer)) and not isinstance(n, bool)
+                       for n in size):
+        raise UserError(f"size = {show(size)} must be (width, height), two whole numbers "
+                        "of pixels")
     w, h = size
     if not (1 <= w <= limit and 1 <= h <= limit):
         raise UserError(f"--size {w}x{h}: each side must be 1 to {limit} pixels")

@@ -662,7 +662,10 @@ def _limits() -> list[Case]:
         for samples, expect in (("-1", "--samples -1: must be 0 to 64"),
                                 ("65", "--samples 65: must be 0 to 64"),
                                 ("abc", "argument --samples: 'abc' is not a whole number"),
-                                ("2.5", "'2.5' is not a whole number")):
+                                ("2.5", "'2.5' is not a whole number"),
+                                # moderngl takes powers of two only: 3 was a driver error
+                                # blamed on the frame's size
+                                ("3", "--samples 3 must be 0, 1 or a power of two")):
             out.append(Case(f"{command} --samples {samples}", (command, "--samples", samples),
                             expect))
         out.append(Case(f"{command}: a frame of 16384x16384 without samples",
