@@ -261,8 +261,22 @@ def validate_files(paths: Sequence[str | os.PathLike[str]]) -> list[Result]:
     if results is None:
         # a crash, a usage error or output we could not attribute: one file at a time
         results = [_one(tool, g, o) for g, o in zip(given, operands)]
+    results = [_cut(r, f) for r, f in zip(results, files)]
     return [_entry_point(tool, r, o) if r.ok and not _defines_main(f) else r
             for r, f, o in zip(results, files, operands)]
+
+
+def _cut(result: Result, path: Path) -> Result:
+    """A file holding a NUL byte fails: glslang stops reading at it and judges only
+    what came before (a main() after it passed unread)."""
+    data = path.read_bytes()
+    if not result.ok or b"\0" not in data:
+        return result
+    at = data.index(b"\0")
+    line = data[:at].count(b"\n") + 1
+    note = (f"ERROR: a NUL byte at byte {at} (line {line}): GLSL has no such character, "
+            "and glslang reads nothing past it")
+    return Result(result.path, False, "\n".join(filter(None, [note, result.messages])))
 
 
 def validate_sources(sources: Sequence[tuple[str, str]]) -> list[Result]:

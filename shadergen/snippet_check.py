@@ -68,6 +68,10 @@ def _read(module: type[Module], path: Path) -> str:
     except UnicodeDecodeError as exc:
         raise UserError(f"module {module.name}: {path.name} is not UTF-8 text "
                         f"(byte {exc.start})") from None
+    if "\0" in source:  # glslang stops reading there: the check passed a cut snippet
+        n = source[:source.index("\0")].count("\n") + 1
+        raise UserError(f"module {module.name}: {path.name}:{n}: a NUL byte (GLSL has no "
+                        "such character; the validator stops reading at it)")
     if "#" in source.replace("#version", ""):
         for n, raw in enumerate(source.splitlines(), 1):
             if raw.lstrip().startswith("#"):

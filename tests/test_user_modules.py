@@ -88,6 +88,29 @@ def test_snippet_error_is_reported_at_the_snippets_own_line(tmp_path):
         s.Registry().register(broken)
 
 
+def test_a_nul_byte_in_a_snippet_is_refused(tmp_path):
+    """glslang stops reading at a NUL: the snippet check passed a snippet cut short,
+    and its pairs then failed to link (a fragment shader without main)."""
+    cut = _module(tmp_path, "cut", WRAP.replace("{", "{\0", 1), role="diffuse",
+                  function="wrapDiffuse", needs=frozenset({s.Need.N, s.Need.L}),
+                  params=(Param("wrap", "float", 0.5, 0.0, 1.0, "how far light wraps"),))
+    with pytest.raises(UserError, match=r"cut\.glsl:\d+: a NUL byte"):
+        s.Registry().register(cut)
+
+
+def test_a_shader_file_holding_a_nul_byte_fails_validation(tmp_path):
+    """glslang judged only what came before the NUL, so a main() after it passed."""
+    from shadergen.glslang import validate_files
+
+    good = "#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n"
+    clean, cut = tmp_path / "clean.frag", tmp_path / "cut.frag"
+    clean.write_text(good, encoding="utf-8")
+    cut.write_text(good.replace("void main", "\0void main"), encoding="utf-8")
+    results = validate_files([clean, cut])
+    assert [r.ok for r in results] == [True, False]
+    assert "a NUL byte at byte" in results[1].messages
+
+
 def test_declared_function_must_exist(tmp_path):
     wrong = _module(tmp_path, "wrongname", WRAP, role="diffuse", function="notThere",
                     needs=frozenset({s.Need.N, s.Need.L}))
