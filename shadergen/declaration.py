@@ -9,13 +9,14 @@ meanings, units) must stay on its line. Snippet files are checked by glslang in
 from __future__ import annotations
 
 import math
+import os
 
-from .errors import UserError
+from .errors import UserError, show
 from .expressions import check_expression
 from .glsl import RESERVED
 from .modules import (FRAGMENT_ARGUMENTS, IDENTIFIER, BrdfModule, Call, Derived, LightModule,
                       Module, Need, QuantizerModule)
-from .params import COMPONENTS, Param
+from .params import COMPONENTS, FLOAT32_MAX, Param
 
 GLSL_RESERVED = frozenset(
     "attribute const uniform varying layout centroid flat smooth noperspective break continue "
@@ -40,6 +41,7 @@ def check_declaration(module: object) -> None:
             raise UserError(f"module {label} must declare {attr} as a string")
     _check_text(label, "title", module.title)
     _check_text(label, "summary", module.summary)
+    _check_shapes(module, label)
     if not isinstance(module.params, tuple) or not all(isinstance(p, Param)
                                                         for p in module.params):
         raise UserError(f"module {label}: params must be a tuple of Param, "
@@ -82,6 +84,38 @@ def check_declaration(module: object) -> None:
                         f"in {module.folder()}")
 
 
+#: a module name's length: it becomes file names (pairs, snippets) and GLSL identifiers
+MAX_NAME_CHARS = 64
+
+
+def _check_shapes(module: type[Module], label: str) -> None:
+    """The declaration's containers have the types the composer reads: a wrong one
+    registered, then failed in generate with a TypeError or an IndexError."""
+    if len(module.name) > MAX_NAME_CHARS:
+        raise UserError(f"module {label}: name is {len(module.name)} characters, more than "
+                        f"{MAX_NAME_CHARS} (it names files and GLSL functions)")
+    needs = module.needs
+    if not isinstance(needs, (set, frozenset)) or not all(isinstance(n, Need) for n in needs):
+        raise UserError(f"module {label}: needs = {needs!r} must be a frozenset of "
+                        f"shadergen.Need ({', '.join(n.name for n in Need)})")
+    options = module.options
+    if not isinstance(options, dict):
+        raise UserError(f"module {label}: options = {options!r} must be a dict of variant "
+                        "axis -> tuple of option names")
+    for axis, choices in options.items():
+        if not isinstance(choices, (tuple, list)) or not choices or \
+                not all(isinstance(c, str) for c in choices):
+            raise UserError(f"module {label}: options[{axis!r}] = {choices!r} must be a "
+                            "non-empty tuple of option names (a string is not one)")
+    if module.snippet_dir is not None and not isinstance(module.snippet_dir, (str, os.PathLike)):
+        raise UserError(f"module {label}: snippet_dir = {module.snippet_dir!r} must be a "
+                        "path (str or pathlib.Path)")
+    view_params = getattr(module, "view_params", ())
+    if not isinstance(view_params, tuple) or not all(isinstance(n, str) for n in view_params):
+        raise UserError(f"module {label}: view_params = {view_params!r} must be a tuple of "
+                        "param names")
+
+
 def _check_text(label: str, what: str, text: object) -> None:
     """Text that lands in a GLSL comment: one line, no control characters."""
     if not isinstance(text, str):
@@ -97,14 +131,19 @@ def _check_param(label: str, owner: str, p: Param) -> None:
         raise UserError(f"module {label}: param {p.name} has type {p.glsl_type!r}; "
                         f"choose from: {', '.join(COMPONENTS)}")
     for bound in (p.low, p.high):
-        if not isinstance(bound, (int, float)) or math.isnan(bound):
-            raise UserError(f"module {label}: param {p.name} has a bound {bound!r} that is "
-                            "not a number")
+        if isinstance(bound, bool) or not isinstance(bound, (int, float)) or (
+                isinstance(bound, int) and abs(bound) > FLOAT32_MAX) or math.isnan(bound):
+            raise UserError(f"module {label}: param {p.name} has a bound {show(bound)} that "
+                            "is not a number within float32 (inf is one)")
     if p.low > p.high:
         raise UserError(f"module {label}: param {p.name} has low {p.low} > high {p.high}")
     if p.kind not in ("", "point", "direction", "vector", "colour"):
         raise UserError(f"module {label}: param {p.name} has kind {p.kind!r}; choose from: "
                         "point, direction, vector, colour (or leave it empty)")
+    if p.kind in ("point", "direction", "vector", "colour") and p.glsl_type != "vec3":
+        # a float 'direction' went through the view matrix: a numpy matmul error
+        raise UserError(f"module {label}: param {p.name} of kind {p.kind} must be a vec3, "
+                        f"not a {p.glsl_type}")
     _check_text(label, f"param {p.name} meaning", p.meaning)
     _check_text(label, f"param {p.name} unit", p.unit)
     p.check(owner, p.default)

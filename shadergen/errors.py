@@ -146,3 +146,11 @@ def unknown_name(what: str, given: object, choices: Iterable[str], where: str = 
     # a user's empty Registry() has no choices: say so rather than end in ": "
     listed = ", ".join(options) if options else "none (the registry holds no such module)"
     return UserError(f"{prefix}unknown {what} {show(given)}{hint}; choose from: {listed}")
+
+
+def message_of(exc: BaseException) -> str:
+    """An exception's message, even from a user's class whose __str__ raises."""
+    try:
+        return str(exc)
+    except Exception:  # noqa: BLE001 - the user's class: any failure of it is theirs
+        return "(its message cannot be read: its __str__ raised)"

@@ -202,7 +202,7 @@ class Module:
                 continue
             out[camel(p.name)] = to_camera(p.kind, view, values[p.name])
         for d in cls.derived:
-            out[camel(d.name)] = d.compute(*(values[name] for name in d.inputs))
+            out[camel(d.name)] = d.value(cls.name, *(values[name] for name in d.inputs))
         return out
 
 

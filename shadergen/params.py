@@ -8,7 +8,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Union
 
-from .errors import UserError, show
+from .errors import UserError, message_of, show
 
 Value = Union[float, tuple[float, ...]]
 
@@ -136,3 +136,25 @@ class Derived:
     inputs: tuple[str, ...]
     compute: Callable[..., Value]
     components: tuple[str, ...]
+
+    def value(self, owner: str, *args: Value) -> Value:
+        """``compute(*args)``, checked: a user's compute that raises, or gives a value
+        that is not glsl_type's count of finite float32 numbers, is a UserError naming
+        ``owner`` and this value (a ZeroDivisionError or a numpy error before)."""
+        try:
+            out = self.compute(*args)
+        except Exception as exc:  # noqa: BLE001 - the user's code: any failure is theirs
+            raise UserError(f"{owner}: derived {self.name}: its compute raised "
+                            f"{type(exc).__name__}: {message_of(exc)}") from None
+        width = COMPONENTS.get(self.glsl_type, 0)
+        plain = out.tolist() if hasattr(out, "tolist") else out  # numpy values
+        flat = tuple(plain) if isinstance(plain, (tuple, list)) else (plain,)
+        if len(flat) != width or not all(
+                isinstance(x, numbers_.Real) and not isinstance(x, bool) for x in flat):
+            raise UserError(f"{owner}: derived {self.name} ({self.glsl_type}) computed "
+                            f"{show(out)}: not {width} number(s)")
+        if not all(math.isfinite(x) and abs(x) <= FLOAT32_MAX for x in flat):
+            raise UserError(f"{owner}: derived {self.name} computed {show(out)}: not "
+                            "finite in float32 (check the parameters it reads: "
+                            f"{', '.join(self.inputs)})")
+        return out

@@ -19,7 +19,7 @@ from contextlib import contextmanager
 from pathlib import Path
 
 from .api_checks import check_registry_argument
-from .errors import UserError, show
+from .errors import UserError, message_of, show
 from .files import check_path_text
 from .modules import Module
 from .registry import DEFAULT_REGISTRY, Registry
@@ -92,7 +92,8 @@ def load_file(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> list[t
         if isinstance(exc, SystemExit):
             said = f"called sys.exit({exc.code!r}) while it was loaded"
         else:
-            said = f"{type(exc).__name__}: {exc}" if str(exc) else type(exc).__name__
+            text = message_of(exc)
+            said = f"{type(exc).__name__}: {text}" if text else type(exc).__name__
         raise UserError(f"module file {path}{where}: {said}") from None
     added = [m for m in registry.modules() if id(m) not in before]
     if not added:

@@ -19,7 +19,7 @@ def _module_default(module: type[Module], name: str) -> Any:
     if name in params:
         return _value(params[name].default)
     derived = next(d for d in module.derived if d.name == name)
-    return _value(derived.compute(*(params[i].default for i in derived.inputs)))
+    return _value(derived.value(module.name, *(params[i].default for i in derived.inputs)))
 
 
 def defaults(p: Plan, io: Interface) -> dict[str, Any]:

@@ -181,7 +181,7 @@ def _light_values(module: type[Module], params: Mapping[str, Any]) -> dict[str, 
            for p in module.params if p.uniform}
     for d in module.derived:
         out[module.uniform_name(d.name)] = _json_value(
-            d.compute(*(params[name] for name in d.inputs)))
+            d.value(module.name, *(params[name] for name in d.inputs)))
     return out
 
 

@@ -1,0 +1,100 @@
+"""User module declarations that registered and then failed later (a TypeError in
+generate, a numpy error in render, an IndexError in list): each is refused at
+registration with one line naming the module and the attribute. And a Derived value
+whose compute raises or gives a bad value is one line naming the light, not a
+ZeroDivisionError from inside the composer."""
+
+from __future__ import annotations
+
+import pytest
+
+import shadergen as s
+from shadergen import Call, Derived, Need, Param
+from shadergen.errors import UserError
+
+WRAP = """float wrapDiffuse(vec3 N, vec3 L) { return clamp(dot(N, L), 0.0, 1.0); }
+"""
+NL = frozenset({Need.N, Need.L})
+
+
+def _brdf(tmp_path, **attrs):
+    (tmp_path / "wrap.glsl").write_text(WRAP, encoding="utf-8")
+    base = {"snippet_dir": tmp_path, "name": "wrap", "title": "Wrap", "role": "diffuse",
+            "function": "wrapDiffuse", "needs": NL}
+    return type("Wrap", (s.BrdfModule,), {**base, **attrs})
+
+
+def _light(tmp_path, **attrs):
+    (tmp_path / "h.glsl").write_text("vec3 toL(vec3 P, vec3 pos) { return pos - P; }\n",
+                                     encoding="utf-8")
+    base = {"snippet_dir": tmp_path, "name": "h", "title": "H", "radiance": "color",
+            "to_light": Call("toL", "P", "pos"),
+            "params": (Param("pos", "vec3", (0.0, 1.0, 0.0), -1e30, 1e30, "p", kind="point"),
+                       Param("color", "vec3", (1.0, 1.0, 1.0), 0.0, 1.0, "c", kind="colour"),
+                       Param("a", "float", 1.0, 0.0, 10.0, "a"))}
+    return type("H", (s.LightModule,), {**base, **attrs})
+
+
+BAD = {
+    "needs = 5": (_brdf, {"needs": 5}, "needs = 5 must be a frozenset of shadergen.Need"),
+    "needs of strings": (_brdf, {"needs": frozenset({"N", "L"})}, "must be a frozenset"),
+    "options as a list": (_brdf, {"options": ["a"]}, "options = ['a'] must be a dict"),
+    "an empty option tuple": (_brdf, {"options": {"axis": ()}},
+                              "options['axis'] = () must be a non-empty tuple"),
+    "options as one string": (_brdf, {"options": {"axis": "abc"}},
+                              "options['axis'] = 'abc' must be a non-empty tuple"),
+    "snippet_dir = 5": (_brdf, {"snippet_dir": 5}, "snippet_dir = 5 must be a path"),
+    "view_params = 5": (_brdf, {"view_params": 5}, "view_params = 5 must be a tuple"),
+    "a name of 300 characters": (_brdf, {"name": "w" * 300},
+                                 "name is 300 characters, more than 64"),
+    "a bound of 400 digits": (_brdf, {"params": (Param("k", "float", 0.5, 0.0, 10 ** 400,
+                                                       "k"),)},
+                              "param k has a bound 1000"),
+    "a float of kind direction": (_light, {"params": (
+        Param("pos", "vec3", (0.0, 1.0, 0.0), -1e30, 1e30, "p", kind="point"),
+        Param("color", "vec3", (1.0, 1.0, 1.0), 0.0, 1.0, "c", kind="colour"),
+        Param("sky", "float", 1.0, -1.0, 1.0, "s", kind="direction"))},
+        "param sky of kind direction must be a vec3, not a float"),
+}
+
+
+@pytest.mark.parametrize("what", BAD)
+def test_a_bad_declaration_is_refused_at_registration(tmp_path, what):
+    make, attrs, expect = BAD[what]
+    module = make(tmp_path, **attrs)
+    with pytest.raises(UserError) as info:
+        s.Registry().register(module, check_glsl=False)
+    assert expect in str(info.value)
+    assert "\n" not in str(info.value)
+
+
+def test_the_helpers_make_a_module_that_registers(tmp_path):
+    """The baseline of the table above: without the bad attribute each registers."""
+    s.Registry().register(_brdf(tmp_path), check_glsl=False)
+    s.Registry().register(_light(tmp_path), check_glsl=False)
+
+
+def _raises(a):
+    return 1 / 0
+
+
+COMPUTES = {
+    "raises": (_raises, "derived d: its compute raised ZeroDivisionError: division by zero"),
+    "a string": (lambda a: "x", "derived d (float) computed 'x': not 1 number(s)"),
+    "two numbers for a float": (lambda a: (1.0, 2.0), "computed [1, 2]: not 1 number(s)"),
+    "nan": (lambda a: float("nan"), "derived d computed nan: not finite in float32"),
+    "1e39": (lambda a: 1e39, "not finite in float32"),
+    "the wrong arguments": (lambda: 1.0, "its compute raised TypeError"),
+}
+
+
+@pytest.mark.parametrize("what", COMPUTES)
+def test_a_derived_value_that_fails_names_the_light(tmp_path, what):
+    compute, expect = COMPUTES[what]
+    module = _light(tmp_path, derived=(Derived("d", "float", "m", ("a",), compute, ("a",)),))
+    registry = s.Registry()
+    registry.register(module, check_glsl=False)
+    with pytest.raises(UserError) as info:
+        s.LightSet((s.light("h", registry=registry),), registry).uniform_values()
+    message = str(info.value)
+    assert message.startswith("h: derived d") and expect in message, message
