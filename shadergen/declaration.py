@@ -195,7 +195,8 @@ def _check_light(module: type[LightModule], label: str) -> list[tuple[str, objec
     if (module.specular_to_light is None) != (module.specular_radiance is None):
         raise UserError(f"module {label}: declare specular_to_light and specular_radiance "
                         "together (a specular incidence is a direction and its radiance)")
-    if not isinstance(module.samples, int) or not 0 <= module.samples <= 256:
+    if isinstance(module.samples, bool) or not isinstance(module.samples, int) or \
+            not 0 <= module.samples <= 256:  # True reached the GLSL as a literal
         raise UserError(f"module {label}: samples = {module.samples!r} must be 0 to 256")
     for d in module.derived:
         for name in d.inputs:

@@ -62,6 +62,11 @@ def check_module(module: type[Module]) -> None:
         _check_functions(module, sets)
 
 
+#: a global declaration of an interface variable (a parameter line ends in , or ))
+_GLOBAL = re.compile(r"^\s*(?:(?:uniform|varying|attribute|buffer)\s|layout\s*\(|"
+                     r"(?:in|out)\s+\w+\s+\w+\s*(?:\[[^\]]*\])?\s*;)")
+
+
 def _read(module: type[Module], path: Path) -> str:
     try:
         source = read_snippet(path)
@@ -72,6 +77,11 @@ def _read(module: type[Module], path: Path) -> str:
         n = source[:source.index("\0")].count("\n") + 1
         raise UserError(f"module {module.name}: {path.name}:{n}: a NUL byte (GLSL has no "
                         "such character; the validator stops reading at it)")
+    for n, raw in enumerate(source.splitlines(), 1):
+        if _GLOBAL.match(raw):  # compiled alone it passed; in a pair it redefines one
+            raise UserError(f"module {module.name}: {path.name}:{n}: a snippet declares "
+                            f"no uniform, input or output ({raw.strip()[:60]!r}): the "
+                            "composer declares those from the module's params")
     if "#" in source.replace("#version", ""):
         for n, raw in enumerate(source.splitlines(), 1):
             if raw.lstrip().startswith("#"):

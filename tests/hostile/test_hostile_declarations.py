@@ -68,10 +68,27 @@ def test_a_bad_declaration_is_refused_at_registration(tmp_path, what):
     assert "\n" not in str(info.value)
 
 
+@pytest.mark.parametrize("line", ["uniform vec3 uKd;", "out vec4 fragColor;",
+                                  "layout(location = 1) out vec4 extra;", "in vec3 vNormal;"])
+def test_a_snippet_declaring_an_interface_variable_is_refused(tmp_path, line):
+    """Compiled alone with an empty main it passed; in a pair it redefined what the
+    composer declares (uKd, fragColor), and generate wrote pairs that did not compile."""
+    module = _brdf(tmp_path)
+    (tmp_path / "wrap.glsl").write_text(line + "\n" + WRAP, encoding="utf-8")
+    with pytest.raises(UserError, match=r"wrap\.glsl:1: a snippet declares no uniform"):
+        s.Registry().register(module)
+
+
+def test_a_light_with_samples_true_is_refused(tmp_path):
+    """bool is an int: True passed the 0 to 256 check and reached the GLSL as 'True'."""
+    with pytest.raises(UserError, match="samples = True must be 0 to 256"):
+        s.Registry().register(_light(tmp_path, samples=True), check_glsl=False)
+
+
 def test_the_helpers_make_a_module_that_registers(tmp_path):
     """The baseline of the table above: without the bad attribute each registers."""
-    s.Registry().register(_brdf(tmp_path), check_glsl=False)
-    s.Registry().register(_light(tmp_path), check_glsl=False)
+    s.Registry().register(_brdf(tmp_path))  # with the glslang check of its snippet
+    s.Registry().register(_light(tmp_path))
 
 
 def _raises(a):
