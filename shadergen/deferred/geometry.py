@@ -37,7 +37,10 @@ def geometry_program(structure: MaterialStructure, index: int, counts: LightCoun
     if p.kd_source == "texture":
         needs.add(Need.TEXCOORD)
     io = interface(replace(p, needs=frozenset(needs)))
-    uniforms = tuple(v for v in material_uniforms(io))
+    # the Kd texture's sampler belongs to no module's params: material_uniforms leaves it
+    # out, and a textured material's G-buffer program read an undeclared uKdMap
+    uniforms = tuple(material_uniforms(io)) + tuple(
+        v for v in io.fragment_uniforms if v.name == "uKdMap" and p.kd_source == "texture")
     values: dict[str, str] = {}  # field name -> the GLSL expression of its value
     lines: list[str] = []
     if Need.N in needs:

@@ -187,7 +187,8 @@ def test_textured_kd_is_sampled_by_the_geometry_pass(gl, tmp_path):
     textured = s.material("lambert", texture=str(tmp_path / "kd.png"))
     d = _layout(textured, lights=("directional",))
     geometry, = d.geometry
-    assert "vTexcoord" in geometry.vertex and "uKdMap" in geometry.fragment
+    assert "vTexcoord" in geometry.vertex
+    assert "uniform sampler2D uKdMap;" in geometry.fragment  # declared, not only read
     assert not any("exc" in sl.field.name.lower() for sl in d.layout.slots)
     assert {sl.field.name for sl in d.layout.slots} == {"N", "Kd"}
     assert all("Texcoord" not in p.fragment for p in d.programs if p.role == "lighting")
@@ -254,3 +255,33 @@ def test_an_ambient_only_scene_renders_deferred_as_forward(gl, material, gbuffer
         scene.release()
     assert c.deferred.max() > 0.0, f"{material} {gbuffer}: the deferred frame is black"
     _check(c, f"{material} {gbuffer}")
+
+
+@pytest.mark.parametrize("gbuffer", ["precise", "compact"])
+def test_a_textured_material_renders_deferred_as_forward(gl, tmp_path, gbuffer):
+    """The G-buffer program of a Kd texture read uKdMap without declaring it: no
+    textured material could be drawn deferred (a GLSL compile error)."""
+    from PIL import Image
+
+    from shadergen.runtime.primitives import uv_sphere
+    from shadergen.runtime.scene import Scene
+
+    image = np.zeros((8, 8, 3), np.uint8)
+    image[::2, :] = (200, 40, 20)
+    image[1::2, :] = (20, 160, 220)
+    Image.fromarray(image).save(tmp_path / "kd.png")
+    def draw(**pipeline) -> np.ndarray:
+        scene = Scene(gl, [s.light("directional", direction=(0.3, 0.6, 1.0))], **pipeline)
+        scene.add(uv_sphere(1.0, 32, 16),
+                  s.material("lambert", texture=str(tmp_path / "kd.png")))
+        try:
+            return render_linear(scene, (48, 40), 0)
+        finally:
+            scene.release()
+
+    forward, deferred = draw(), draw(pipeline="deferred", gbuffer=gbuffer)
+    lit = forward.max(axis=2) > 0.05
+    assert lit.sum() >= 100  # the sphere covers about 280 of the 1,920 pixels
+    # the same texel lookups (nearest or linear alike) through an RGBA32F or RGBA16F
+    # channel: a half float's relative step is 2^-11, and Kd <= 1 times N.L <= 1
+    assert np.abs(deferred - forward)[lit].max() <= 2.0 ** -10
