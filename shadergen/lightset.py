@@ -11,7 +11,7 @@ import numpy as np
 from . import api_checks
 from .errors import UserError, show
 from .modules import LightModule
-from .params import Value
+from .params import FLOAT32_MAX, Value
 from .registry import DEFAULT_REGISTRY, Registry
 
 #: the structure of a light set: (kind, count) in registry order, counts > 0
@@ -31,7 +31,7 @@ class Light:
 
     def uniform_values(self, view: np.ndarray | None = None) -> dict[str, Any]:
         """Values by uniform suffix, moved into camera space by ``view`` (matV)."""
-        return self.module.uniform_values(self.params, view)
+        return self.module.uniform_values(self.params, check_view(view))
 
     def with_params(self, **changes: object) -> Light:
         """A copy with parameter values changed, checked by the light's own module
@@ -90,6 +90,7 @@ class LightSet:
 
     def uniform_values(self, view: np.ndarray | None = None) -> dict[str, list[Any]]:
         """Per uniform GLSL name (``uSpotPosition``), the list of values, one per light."""
+        view = check_view(view)
         values: dict[str, list[Any]] = {}
         for item in self.lights:
             prefix = item.module.prefix()
@@ -110,3 +111,23 @@ def counts_of(lights: LightsLike, registry: Registry = DEFAULT_REGISTRY) -> Ligh
         out = [(kind, count) for kind, count in lights.items() if count]
         return tuple(sorted(out, key=lambda kv: registry.light_order(kv[0])))
     return LightSet(tuple(lights), registry).counts
+
+
+def check_view(view: object) -> np.ndarray | None:
+    """matV for uniform_values: None, or a 4x4 matrix of float32-finite numbers (a str was
+    a numpy ValueError, a 3x3 a matmul error, NaN gave NaN uniforms)."""
+    if view is None:
+        return None
+    try:
+        m = np.asarray(view, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise UserError(f"uniform_values(view) = {show(view)} must be a 4x4 matrix (matV)"
+                        ) from None
+    if m.shape != (4, 4):
+        raise UserError(f"uniform_values(view) must be a 4x4 matrix (matV), not of shape "
+                        f"{m.shape}")
+    if not (np.all(np.isfinite(m)) and np.all(np.abs(m) <= FLOAT32_MAX)):
+        raise UserError(f"uniform_values(view) = {show(m.tolist())} must be finite in float32")
+    if not np.any(m[:3, :3]):
+        raise UserError("uniform_values(view): its 3x3 part is zero: no direction survives")
+    return m

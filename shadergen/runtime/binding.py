@@ -20,6 +20,7 @@ import numpy as np
 from ..api_checks import check_material_argument
 from ..compose import ShaderPair, compose
 from ..compose.forms import parse_form
+from ..errors import UserError
 from ..lightset import LightSet
 from ..material import Material
 from ..targets import DEFAULT_TARGET
@@ -124,7 +125,8 @@ class MaterialBinding:
     def _texture(self) -> moderngl.Texture:
         path = self._material.texture
         if path is None:  # kd_source = "texture" with no image: a bug of the caller
-            raise ValueError("the material reads Kd from a texture but names no image")
+            raise UserError("the material reads Kd from a texture (kd_source = 'texture') but names "
+                            "no image: give material(..., texture=PATH)")
         p = Path(path)
         if not p.is_absolute() and self.folder is not None:
             p = self.folder / p

@@ -19,6 +19,7 @@ import moderngl
 import numpy as np
 
 from ..deferred import DeferredProgram, DeferredSet, compose_deferred, light_range, split_lights
+from ..errors import UserError
 from ..glsl import CONSTANTS_BY_NAME
 from ..lightset import LightSet
 from ..templating import render
@@ -232,9 +233,8 @@ class DeferredRenderer:
         gbuffer.color_mask = off if count == 1 else (off,) * count  # moderngl's two forms
         gbuffer.clear(depth=1.0)
         gbuffer.color_mask = masks
-        # moderngl 5.13 restores a single attachment's mask in its state, not in GL's,
-        # until the framebuffer is used again: without this a G-buffer of one attachment
-        # (an ambient-only scene: Ka alone) was never written and the frame was black
+        # moderngl 5.13 restores one attachment's mask in GL only at the next use(): a
+        # G-buffer of Ka alone (ambient light only) was never written, the frame black
         gbuffer.use()
         ctx.enable(moderngl.DEPTH_TEST)
         ctx.disable(moderngl.BLEND)
@@ -379,7 +379,8 @@ class DeferredRenderer:
 
     def _texture(self, path: str | None) -> moderngl.Texture:
         if path is None:
-            raise ValueError("the material reads Kd from a texture but names no image")
+            raise UserError("the material reads Kd from a texture (kd_source = 'texture') but names "
+                            "no image: give material(..., texture=PATH)")
         p = Path(path)
         if not p.is_absolute() and self.scene.folder is not None:
             p = self.scene.folder / p

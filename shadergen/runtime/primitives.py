@@ -6,7 +6,7 @@ from collections.abc import Callable
 
 import numpy as np
 
-from ..errors import unknown_name
+from ..errors import UserError, show, unknown_name
 from .mesh import Mesh
 
 
@@ -19,10 +19,33 @@ def _grid_indices(rows: int, cols: int) -> np.ndarray:
     return np.stack([np.stack([a, b, d + 1], 1), np.stack([a, d + 1, d], 1)], 1).reshape(-1, 3)
 
 
+#: the most segments, rings or subdivisions a primitive takes: 2,048 x 2,048 is 4 million
+#: vertices (20,000 x 20,000 asked for 12 GB and the process was killed)
+MAX_DIVISIONS = 2048
+
+
+def _count(argument: str, value: object, low: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) \
+            or not low <= value <= MAX_DIVISIONS:
+        raise UserError(f"{argument} = {show(value)} must be a whole number from {low} to "
+                        f"{MAX_DIVISIONS}")
+    return int(value)
+
+
+def _size(argument: str, value: object) -> float:
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)) \
+            or not 0.0 < float(value) <= 1e30:
+        raise UserError(f"{argument} = {show(value)} must be a number > 0 (at most 1e30)")
+    return float(value)
+
+
 def uv_sphere(radius: float = 1.0, segments: int = 64, rings: int = 32,
               name: str = "sphere") -> Mesh:
     """A sphere about the origin, poles on y. With ``segments`` a multiple of 4 and
     ``rings`` even, one vertex lies exactly at (0, 0, radius), facing a camera on +z."""
+    radius = _size("uv_sphere(radius)", radius)
+    segments = _count("uv_sphere(segments)", segments, 3)
+    rings = _count("uv_sphere(rings)", rings, 2)
     u = np.linspace(0.0, 1.0, segments + 1)
     v = np.linspace(0.0, 1.0, rings + 1)
     vv, uu = np.meshgrid(v, u, indexing="ij")
@@ -36,6 +59,8 @@ def uv_sphere(radius: float = 1.0, segments: int = 64, rings: int = 32,
 
 def plane(size: float = 2.0, subdivisions: int = 1, name: str = "plane") -> Mesh:
     """A square in the xz plane, facing +y, ``size`` wide, centred on the origin."""
+    size = _size("plane(size)", size)
+    subdivisions = _count("plane(subdivisions)", subdivisions, 1)
     t = np.linspace(-0.5, 0.5, subdivisions + 1)
     zz, xx = np.meshgrid(-t, t, indexing="ij")  # rows go towards -z, so v grows away
     pos = np.stack([xx * size, np.zeros_like(xx), zz * size], axis=-1).reshape(-1, 3)

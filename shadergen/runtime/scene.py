@@ -55,6 +55,11 @@ class SceneObject:
         self.binding.material = material
 
 
+#: the narrowest frame Scene.draw takes (a 16384 x 1 frame is 1.6e4): 1e-300 overflowed
+#: the projection matrix
+MIN_ASPECT = 1e-6
+
+
 class Scene:
     """Draws into whatever framebuffer is bound on ``ctx`` (a window's, or offscreen)."""
 
@@ -82,6 +87,26 @@ class Scene:
         #: ``gbuffer``: the deferred G-buffer's format, "precise" or "compact"
         self.pipeline = check_pipeline(pipeline)
         self.deferred = DeferredRenderer(self, check_format(gbuffer))
+
+    @property
+    def camera(self) -> Camera:
+        return self._camera
+
+    @camera.setter
+    def camera(self, camera: Camera) -> None:
+        if not isinstance(camera, Camera):  # a dict was an AttributeError at the draw
+            raise UserError(f"Scene.camera = {show(camera)} must be a Camera, not a "
+                            f"{type(camera).__name__}")
+        self._camera = camera
+
+    @property
+    def background(self) -> tuple[float, float, float]:
+        return self._background
+
+    @background.setter
+    def background(self, colour: object) -> None:
+        """Checked like the constructor's: (nan, nan, nan) cleared the frame to NaN."""
+        self._background = BACKGROUND.check("Scene.background", colour)
 
     @property
     def lights(self) -> LightSet:
@@ -112,9 +137,9 @@ class Scene:
     def draw(self, aspect: float, clear: bool = True) -> None:
         """One frame: clear, then every object with this frame's matrices and lights."""
         if isinstance(aspect, bool) or not isinstance(aspect, (int, float, np.number)) \
-                or not 0.0 < float(aspect) < math.inf:
+                or not MIN_ASPECT <= float(aspect) <= 1.0 / MIN_ASPECT:
             raise UserError(f"Scene.draw(aspect) = {show(aspect)} must be a width / height "
-                            "ratio > 0")
+                            f"ratio from {MIN_ASPECT:g} to {1 / MIN_ASPECT:g}")
         if self.pipeline == "deferred":
             self.deferred.draw(aspect, clear)
             return
@@ -151,6 +176,8 @@ def _light_set(lights: object) -> LightSet:
 def _model_matrix(matM: object) -> np.ndarray:
     """matM as a 4x4 float64 matrix whose float32 values and normal matrix are finite: NaN
     or 1e39 drew a black image, and a 3x3 or a singular matrix failed in numpy."""
+    if np.iscomplexobj(matM):  # numpy dropped the imaginary part with a warning
+        raise UserError(f"Scene.add(matM) = {show(matM)} must be real numbers, not complex")
     try:
         m = np.asarray(matM, dtype=np.float64)
     except (TypeError, ValueError):
@@ -160,6 +187,9 @@ def _model_matrix(matM: object) -> np.ndarray:
         raise UserError(f"Scene.add(matM) must be a 4x4 matrix, not of shape {m.shape}")
     if not finite32(m):
         raise UserError(f"Scene.add(matM) = {show(m.tolist())} must be finite in float32")
+    if not np.array_equal(m[3], (0.0, 0.0, 0.0, 1.0)):  # w = 0 put every vertex at infinity
+        raise UserError(f"Scene.add(matM): its last row {show(m[3].tolist())} must be "
+                        "(0, 0, 0, 1): a model matrix moves, turns and scales (it is affine)")
     with np.errstate(all="ignore"):
         try:
             normal = normal_matrix(m)

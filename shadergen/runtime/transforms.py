@@ -47,7 +47,29 @@ def model_matrix(translation: Vec3 = (0, 0, 0), rotation: Vec3 = (0, 0, 0),
 
 def look_at(eye: Vec3, target: Vec3, up: Vec3) -> np.ndarray:
     """matV: scene space to camera space, the camera at the origin looking down -z."""
-    e, t, u = (np.asarray(v, dtype=np.float64) for v in (eye, target, up))
+    e, t, u = (vector3(v, f"look_at({name})") for v, name in
+               ((eye, "eye"), (target, "target"), (up, "up")))
+    with np.errstate(over="raise", invalid="raise"):
+        try:
+            return _look_at(e, t, u)
+        except FloatingPointError:  # 1e308 - (-1e308): an overflow warning, then inf
+            raise UserError(f"look_at: eye {show(e.tolist())} and target "
+                            f"{show(t.tolist())} are too far apart for float64") from None
+
+
+def vector3(value: object, where: str) -> np.ndarray:
+    """Three finite numbers as float64, or a UserError naming ``where`` (a str was a numpy
+    ValueError, two numbers a broadcast error)."""
+    try:
+        v = np.asarray(value, dtype=np.float64)
+    except (TypeError, ValueError):
+        raise UserError(f"{where} = {show(value)} must be 3 numbers") from None
+    if v.shape != (3,) or not np.all(np.isfinite(v)):
+        raise UserError(f"{where} = {show(value)} must be 3 finite numbers")
+    return v
+
+
+def _look_at(e: np.ndarray, t: np.ndarray, u: np.ndarray) -> np.ndarray:
     f = t - e
     length = np.linalg.norm(f)
     if not length > 0.0:  # 0 or NaN: normalising would make the whole matrix NaN

@@ -1031,7 +1031,7 @@ def _api() -> list[ApiCase]:
 
     import shadergen as s
     from shadergen import scene_file
-    from shadergen.runtime.primitives import plane
+    from shadergen.runtime.primitives import plane, uv_sphere
     from shadergen.runtime.scene import Scene
     from shadergen.runtime.transforms import look_at
     from shadergen.scene_file import Camera
@@ -1181,7 +1181,7 @@ def _api() -> list[ApiCase]:
                 lambda: Scene(None, [spot]).add(plane(), mat, np.diag([0.0, 1.0, 1.0, 1.0])),
                 "its 3x3 part has no inverse (a zero scale)"),
         ApiCase("Scene.draw(aspect=0)", lambda: Scene(None, [spot]).draw(0.0),
-                "Scene.draw(aspect) = 0 must be a width / height ratio > 0"),
+                "Scene.draw(aspect) = 0 must be a width / height ratio from 1e-06 to 1e+06"),
         ApiCase("load_modules(None)", lambda: s.load_modules(None),
                 "load_modules(path) = None must be a path (a str), not a NoneType"),
         ApiCase("load_modules(a list)", lambda: s.load_modules(["a.py"]),
@@ -1196,6 +1196,52 @@ def _api() -> list[ApiCase]:
         ApiCase("object.material = 'phong'",
                 lambda: setattr(Scene(None, [spot]).add(plane(), mat), "material", "phong"),
                 "material = 'phong' must be a Material, not a str"),
+        # each below was a numpy or moderngl error, a warning, or a NaN or black frame
+        ApiCase("look_at(a str)", lambda: look_at("abc", (0, 0, 0), (0, 1, 0)),
+                "look_at(eye) = 'abc' must be 3 numbers"),
+        ApiCase("look_at(two numbers)", lambda: look_at((1, 0), (0, 0, 0), (0, 1, 0)),
+                "look_at(eye) = [1, 0] must be 3 finite numbers"),
+        ApiCase("look_at(1e308 from -1e308)",
+                lambda: look_at((1e308, 0, 0), (-1e308, 0, 0), (0, 1, 0)),
+                "are too far apart for float64"),
+        ApiCase("uniform_values(view = 'x')", lambda: s.LightSet((spot,)).uniform_values("x"),
+                "uniform_values(view) = 'x' must be a 4x4 matrix"),
+        ApiCase("uniform_values(view 3x3)",
+                lambda: s.LightSet((spot,)).uniform_values(np.eye(3)),
+                "must be a 4x4 matrix (matV), not of shape (3, 3)"),
+        ApiCase("uniform_values(view of NaN)",
+                lambda: s.LightSet((spot,)).uniform_values(np.full((4, 4), np.nan)),
+                "must be finite in float32"),
+        ApiCase("uniform_values(view of zeros)",
+                lambda: s.LightSet((spot,)).uniform_values(np.zeros((4, 4))),
+                "its 3x3 part is zero"),
+        ApiCase("a light's uniform_values(view = 'x')", lambda: spot.uniform_values("x"),
+                "uniform_values(view) = 'x' must be a 4x4 matrix"),
+        ApiCase("uv_sphere(segments=0)", lambda: uv_sphere(1.0, 0, 0),
+                "uv_sphere(segments) = 0 must be a whole number from 3 to 2048"),
+        ApiCase("uv_sphere(20000 x 20000)", lambda: uv_sphere(1.0, 20000, 20000),
+                "uv_sphere(segments) = 20000 must be a whole number from 3 to 2048"),
+        ApiCase("uv_sphere(radius=nan)", lambda: uv_sphere(float("nan")),
+                "uv_sphere(radius) = nan must be a number > 0"),
+        ApiCase("plane(subdivisions=0)", lambda: plane(2.0, 0),
+                "plane(subdivisions) = 0 must be a whole number from 1 to 2048"),
+        ApiCase("plane(subdivisions=-3)", lambda: plane(2.0, -3),
+                "plane(subdivisions) = -3 must be a whole number"),
+        ApiCase("plane(size=0)", lambda: plane(0.0), "plane(size) = 0 must be a number > 0"),
+        ApiCase("scene.camera = a dict", lambda: setattr(Scene(None, [spot]), "camera",
+                                                         {"fov": 3}),
+                "Scene.camera = {'fov': 3} must be a Camera, not a dict"),
+        ApiCase("scene.background = NaN", lambda: setattr(Scene(None, [spot]), "background",
+                                                          (float("nan"),) * 3),
+                "Scene.background"),
+        ApiCase("Scene.add(matM with w = 0)",
+                lambda: Scene(None, [spot]).add(plane(), mat, np.diag([1.0, 1.0, 1.0, 0.0])),
+                "its last row [0, 0, 0, 0] must be (0, 0, 0, 1)"),
+        ApiCase("Scene.add(complex matM)",
+                lambda: Scene(None, [spot]).add(plane(), mat, np.eye(4, dtype=complex)),
+                "must be real numbers, not complex"),
+        ApiCase("Scene.draw(aspect=1e-300)", lambda: Scene(None, [spot]).draw(1e-300),
+                "Scene.draw(aspect) = 1e-300 must be a width / height ratio"),
     ]
     return cases
 

@@ -42,3 +42,17 @@ def test_powers_of_two_samples_still_draw(gl):
             assert render_linear(scene, (8, 8), samples).shape == (8, 8, 3)
     finally:
         scene.release()
+
+
+@pytest.mark.parametrize("pipeline", ["forward", "deferred"])
+def test_a_kd_texture_without_an_image_is_a_user_error(gl, pipeline):
+    """The CLI checks it in the scene file; through the API it was a ValueError."""
+    from shadergen.runtime.primitives import uv_sphere
+
+    scene = Scene(gl, [s.light("directional")], pipeline=pipeline)
+    try:
+        scene.add(uv_sphere(1.0, 8, 4), s.material("lambert", kd_source="texture"))
+        with pytest.raises(s.UserError, match="kd_source = 'texture'.* but names no image"):
+            render_linear(scene, (8, 8), 0)
+    finally:
+        scene.release()
