@@ -17,6 +17,7 @@ What keeps stderr to that one line, whatever the input:
 
 from __future__ import annotations
 
+import errno
 import os
 import signal
 import sys
@@ -245,14 +246,30 @@ class _GuardedStdout:
 @contextmanager
 def _guarded_stdout() -> Iterator[None]:
     saved = sys.stdout
-    if saved is None or isinstance(saved, _GuardedStdout):
+    if isinstance(saved, _GuardedStdout):
         yield
         return
-    sys.stdout = _GuardedStdout(saved)  # type: ignore[assignment]
+    # None: descriptor 1 was closed at start (`shadergen list >&-`), and print() dropped
+    # every line without a word, exit 0
+    sys.stdout = _GuardedStdout(saved if saved is not None  # type: ignore[assignment]
+                                else _ClosedStream())
     try:
         yield
     finally:
         sys.stdout = saved
+
+
+class _ClosedStream:
+    """Standard output when the process started without descriptor 1."""
+
+    def write(self, text: str) -> int:
+        raise OSError(errno.EBADF, "it is closed (no file descriptor 1)")
+
+    def flush(self) -> None:
+        pass
+
+    def fileno(self) -> int:
+        raise OSError(errno.EBADF, "no file descriptor 1")
 
 
 def _flush_stdout() -> None:

@@ -243,3 +243,14 @@ def test_an_output_folder_without_search_permission(tmp_path, args):
     line = one_line(done)
     assert "closed" in line and "Permission denied" in line, line
     assert list(closed.iterdir()) == []
+
+
+def test_a_closed_standard_output_is_one_line(tmp_path):
+    """Started without descriptor 1 (`shadergen list >&-`), Python sets sys.stdout to
+    None and print() drops every line: exit 0, having printed nothing."""
+    script = " ".join(f"'{part}'" for part in COMMAND)
+    done = subprocess.run(["bash", "-c", f"exec >&-; {script} list"], capture_output=False,
+                          stderr=subprocess.PIPE, text=True, cwd=tmp_path, timeout=120,
+                          check=False)
+    line = one_line(done)
+    assert "cannot write to standard output" in line and "closed" in line, line
