@@ -10,6 +10,7 @@ from __future__ import annotations
 
 import math
 import os
+import unicodedata
 
 from .errors import UserError, show
 from .expressions import check_expression
@@ -120,7 +121,11 @@ def _check_text(label: str, what: str, text: object) -> None:
     """Text that lands in a GLSL comment: one line, no control characters."""
     if not isinstance(text, str):
         raise UserError(f"module {label}: {what} must be a string, got {text!r}")
-    bad = [c for c in text if ord(c) < 32 or ord(c) == 127]
+    # C0, DEL and C1 controls (category Cc), Unicode line and paragraph separators (a
+    # GLSL comment ends there in some editors), and the bidirectional overrides that
+    # reorder what a reader sees (U+202A-U+202E, U+2066-U+2069)
+    bad = [c for c in text if unicodedata.category(c) in ("Cc", "Zl", "Zp")
+           or 0x202A <= ord(c) <= 0x202E or 0x2066 <= ord(c) <= 0x2069]
     if bad:
         raise UserError(f"module {label}: {what} contains a control character "
                         f"({bad[0]!r}); it is written into a GLSL comment")

@@ -27,7 +27,7 @@ from dataclasses import dataclass
 from functools import lru_cache
 from pathlib import Path
 
-from .errors import UserError
+from .errors import UserError, escape_controls
 
 STAGES = {".vert": "vert", ".frag": "frag", ".vs": "vert", ".fs": "frag"}
 
@@ -261,9 +261,18 @@ def validate_files(paths: Sequence[str | os.PathLike[str]]) -> list[Result]:
     if results is None:
         # a crash, a usage error or output we could not attribute: one file at a time
         results = [_one(tool, g, o) for g, o in zip(given, operands)]
-    results = [_cut(r, f) for r, f in zip(results, files)]
+    results = [_cut(_escaped(r, o), f) for r, f, o in zip(results, files, operands)]
     return [_entry_point(tool, r, o) if r.ok and not _defines_main(f) else r
             for r, f, o in zip(results, files, operands)]
+
+
+def _escaped(result: Result, operand: str) -> Result:
+    """glslang prints the file's name ahead of its messages: a newline or an escape
+    sequence in it forged a line of the report, or recoloured the terminal."""
+    shown = escape_controls(operand)
+    if shown == operand or operand not in result.messages:
+        return result
+    return Result(result.path, result.ok, result.messages.replace(operand, shown))
 
 
 def _cut(result: Result, path: Path) -> Result:

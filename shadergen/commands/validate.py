@@ -6,7 +6,7 @@ import argparse
 import os
 import sys
 
-from ..errors import UserError, ValidationFailure
+from ..errors import UserError, ValidationFailure, escape_controls
 from ..targets import get_target
 
 #: exit status when glslangValidator cannot run at all (missing, a shared library
@@ -75,9 +75,14 @@ def _run(args: argparse.Namespace) -> int:
         return 0
     results = validate_files(args.files)
     failed = [r for r in results if not r.ok]
-    for r in results:
-        print(f"{'ok  ' if r.ok else 'FAIL'} {r.path}")
+    for r in results:  # a name's escape sequences or newlines printed raw before
+        print(f"{'ok  ' if r.ok else 'FAIL'} {_shown(r.path)}")
     print(f"{len(results)} files: {len(results) - len(failed)} valid, {len(failed)} failed")
     if failed:
-        raise ValidationFailure("\n".join(f"{r.path}:\n{r.messages}" for r in failed))
+        raise ValidationFailure("\n".join(f"{_shown(r.path)}:\n{r.messages}" for r in failed))
     return 0
+
+
+def _shown(path: str) -> str:
+    """A file name as given, its control characters escaped (never cut: it is a listing)."""
+    return escape_controls(os.fsdecode(path))

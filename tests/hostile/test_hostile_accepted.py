@@ -97,3 +97,18 @@ def test_a_scene_with_keys_of_a_few_dotted_parts_and_long_float_lines_is_read(tm
                      "[[objects]]\nmaterial.diffuse = 'lambert'\n", encoding="utf-8")
     status, _, err = run(capfd, "generate", str(scene), "-o", str(tmp_path / "out"))
     assert status == 0, err
+
+
+def test_validate_escapes_control_characters_in_the_names_it_lists(tmp_path, capfd,
+                                                                    monkeypatch):
+    """A file named with an escape sequence or a newline is validated, and listed with
+    them escaped: raw, they recoloured the terminal or forged a line of the report."""
+    monkeypatch.chdir(tmp_path)
+    good, bad = "e\x1b[31m.frag", "x\nok   forged.frag"
+    (tmp_path / good).write_text("#version 330 core\nout vec4 c;\nvoid main() { c = vec4(1.0); }\n")
+    (tmp_path / bad).write_text("#version 330 core\nvoid main() { nothing(); }\n")
+    status, out, err = run(capfd, "validate", good, bad)
+    assert status == 1, err
+    assert "\x1b" not in out + err and "e\\x1b[31m.frag" in out
+    assert "x\\nok   forged.frag" in out + err
+    assert not any(line.startswith("ok   forged") for line in (out + err).splitlines())

@@ -50,6 +50,12 @@ BAD = {
     "a bound of 400 digits": (_brdf, {"params": (Param("k", "float", 0.5, 0.0, 10 ** 400,
                                                        "k"),)},
                               "param k has a bound 1000"),
+    "a C1 control in a title": (_brdf, {"title": "Wrap\x9b31m"},
+                                "title contains a control character ('\\x9b')"),
+    "a line separator in a summary": (_brdf, {"summary": "one\u2028two"},
+                                      "summary contains a control character"),
+    "a bidi override in a title": (_brdf, {"title": "Wrap\u202e"},
+                                   "title contains a control character"),
     "a float of kind direction": (_light, {"params": (
         Param("pos", "vec3", (0.0, 1.0, 0.0), -1e30, 1e30, "p", kind="point"),
         Param("color", "vec3", (1.0, 1.0, 1.0), 0.0, 1.0, "c", kind="colour"),
