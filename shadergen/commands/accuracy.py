@@ -7,7 +7,7 @@ import argparse
 import sys
 from pathlib import Path
 
-from ..errors import UserError
+from ..errors import UserError, show_path
 from ..registry import DEFAULT_REGISTRY
 from ._common import (MAX_ACCURACY_SAMPLES, check_count, check_frames, check_framebuffer,
                       check_output_file, check_size, whole_number)
@@ -152,6 +152,9 @@ def _deferred(args: argparse.Namespace) -> int:
     check_output_file(args.json, "--json", (), "")
     # every scene file is read before anything is drawn: a bad one costs no GL time
     scenes = [(Path(f).name, scene_file.load(Path(f))) for f in args.scene]
+    for f, (_, description) in zip(args.scene, scenes):
+        if not description.objects:  # 0 pixels compared: a row that passed vacuously
+            raise UserError(f"--scene {show_path(f)}: no [[objects]]: nothing to compare")
     from ..runtime import deferred_rows, showcase
     from ..runtime.context import check_gl_limits, shared_headless
 

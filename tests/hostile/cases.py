@@ -960,6 +960,10 @@ def _deferred() -> list[Case]:
                                                  "--size", "7000x7000", "--samples", "0"),
              "--size 7000x7000 --pipeline deferred: the G-buffer and light target would take",
              readme=True),
+        # a scene without objects compared 0 pixels and passed (exit 0)
+        Case("accuracy of a scene without objects", ("accuracy", "--cases", "deferred",
+                                                      "--scene", "bad.toml"),
+             "--scene bad.toml: no [[objects]]: nothing to compare", toml(LIGHT)),
     ]
 
 
