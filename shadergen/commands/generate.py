@@ -141,7 +141,9 @@ def run(args: argparse.Namespace) -> int:
     pairs = _from_scene(args) if args.scene else _from_flags(args)
     files: dict[str, str] = {}
     for name, pair, mat, lights in pairs:
-        base = check_file_name(name or pair.name, "--name")
+        # the structure's own name can pass the file-name rule's length: say so, and how
+        base = check_file_name(name, "--name") if name else check_file_name(
+            pair.name, "the pair's name (from its structure; give a shorter one with --name)")
         files[f"{base}.vert"] = pair.vertex
         files[f"{base}.frag"] = pair.fragment
         files[f"{base}.json"] = pair.manifest_json(mat, lights)
