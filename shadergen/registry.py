@@ -50,9 +50,11 @@ class Registry:
         ``check_glsl`` is false (the built-ins are checked by ``validate --all``)."""
         check_declaration(module)
         if check_glsl:
+            from .pair_check import check_composed
             from .snippet_check import check_module
 
             check_module(module)
+            check_composed(module)
         table = self._table(module)
         table[module.name] = module
         self._identities.pop(module, None)

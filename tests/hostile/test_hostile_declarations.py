@@ -85,6 +85,20 @@ def test_a_snippet_declaring_an_interface_variable_is_refused(tmp_path, line):
         s.Registry().register(module)
 
 
+def test_a_snippet_that_compiles_alone_but_not_composed_is_refused(tmp_path):
+    """The declaration's param makes the composer pass three arguments; the snippet's
+    function takes two. Compiled alone it passed, and generate wrote pairs (exit 0) that
+    glslang then rejected."""
+    module = _brdf(tmp_path, params=(Param("wrap", "float", 0.5, 0.0, 1.0, "wrap"),))
+    with pytest.raises(UserError, match=r"module wrap: its snippets compile alone, but the "
+                       r"pair wrap\+nospecular__directional1__glsl330 does not: ERROR: .*"
+                       r"'wrapDiffuse' : no matching overloaded function"):
+        s.Registry().register(module)
+    fixed = WRAP.replace("vec3 L)", "vec3 L, float wrap)")
+    (tmp_path / "wrap.glsl").write_text(fixed, encoding="utf-8")
+    s.Registry().register(module)  # the signature that takes the param registers
+
+
 def test_a_light_with_samples_true_is_refused(tmp_path):
     """bool is an int: True passed the 0 to 256 check and reached the GLSL as 'True'."""
     with pytest.raises(UserError, match="samples = True must be 0 to 256"):
