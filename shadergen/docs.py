@@ -68,6 +68,8 @@ def sections() -> dict[tuple[str, str], str]:
 
 def rewrite(text: str) -> str:
     for (begin, end), body in sections().items():
+        if begin not in text:  # README.md holds the example, docs/modules.md the table
+            continue
         start, stop = text.index(begin), text.index(end) + len(end)
         text = text[:start] + body + text[stop:]
     return text

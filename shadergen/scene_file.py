@@ -1,7 +1,7 @@
 """Scene files (TOML, read with tomllib): camera, lights, objects with materials.
 
 Every key is checked: a typo is an error naming the key and the closest valid
-one, never silently ignored. The schema is documented in the README.
+one, never silently ignored. The schema is documented in docs/scenes.md.
 
     name = "demo"                       # optional, names the output files
     target = "glsl330"                  # optional

@@ -1,6 +1,7 @@
-"""The README's troubleshooting table is exactly what scripts/troubleshooting.py writes
-from the hostile suite's cases marked readme=True (tests/hostile/cases.py); the hostile
-suite itself checks each case (status 2, one line naming the input, no file left)."""
+"""The troubleshooting table of docs/troubleshooting.md is exactly what
+scripts/troubleshooting.py writes from the hostile suite's cases marked readme=True
+(tests/hostile/cases.py); the hostile suite itself checks each case (status 2, one line
+naming the input, no file left)."""
 
 from __future__ import annotations
 
@@ -23,8 +24,8 @@ def test_the_table_comes_from_the_hostile_cases():
     assert len(troubleshooting.CASES) >= 24
 
 
-def test_readme_table_is_current():
-    text = (ROOT / "README.md").read_text(encoding="utf-8")
+def test_the_documented_table_is_current():
+    text = (ROOT / "docs" / "troubleshooting.md").read_text(encoding="utf-8")
     begin, end = troubleshooting.BEGIN, troubleshooting.END
     assert begin in text, "add the table: python scripts/troubleshooting.py --write"
     current = text[text.index(begin):text.index(end) + len(end)]

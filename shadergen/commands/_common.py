@@ -90,7 +90,7 @@ def add_light_form_flags(parser: argparse.ArgumentParser, loops_flag: bool = Fal
     parser.add_argument("--light-form", metavar="FORM",
                         help="how several lights of a kind are written: auto (by cost), "
                         "unrolled, loops, or loopsK (a loop of K lights per pass); "
-                        f"default {default} (README: Light forms)")
+                        f"default {default} (docs/lights.md: Light forms)")
     if loops_flag:
         parser.add_argument("--light-loops", action="store_true",
                             help="the same as --light-form loops")

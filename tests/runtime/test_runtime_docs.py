@@ -1,4 +1,4 @@
-"""The runtime docs stay true: the README's complete scene example is the example file,
+"""The runtime docs stay true: docs/scenes.md's complete scene example is the example file,
 docs/runtime.md's code runs and names every flag."""
 
 from __future__ import annotations
@@ -8,11 +8,11 @@ from pathlib import Path
 
 ROOT = Path(__file__).resolve().parents[2]
 DOC = (ROOT / "docs" / "runtime.md").read_text()
-README = (ROOT / "README.md").read_text()
+SCENES = (ROOT / "docs" / "scenes.md").read_text()
 
 
 def test_the_complete_scene_example_is_examples_course_toml():
-    blocks = re.findall(r"```toml\n(.*?)```", README, re.S)
+    blocks = re.findall(r"```toml\n(.*?)```", SCENES, re.S)
     assert blocks == [(ROOT / "examples" / "course.toml").read_text()]
 
 

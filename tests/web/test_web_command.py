@@ -233,8 +233,8 @@ def test_the_runtime_and_the_page_read_the_same_manifest_version():
 
 def test_the_readme_section_and_its_picture():
     root = SCENES["textured"].parents[3]
-    text = (root / "README.md").read_text(encoding="utf-8")
-    assert "## In the browser: `shadergen web`" in text
-    assert "(docs/web.png)" in text
+    text = (root / "docs" / "web.md").read_text(encoding="utf-8")
+    assert "# In the browser: `shadergen web`" in text
+    assert "(web.png)" in text
     with Image.open(root / "docs" / "web.png") as img:
         assert img.size == (640, 800)
