@@ -1,5 +1,6 @@
 """The README and docs/ stay true: their generated parts are current, their Python runs,
-their scene file and commands run, their links resolve, and the README stays a five-minute read."""
+their scene file and commands run, their links resolve, the uniforms they name exist,
+and the README stays a five-minute read."""
 
 from __future__ import annotations
 
@@ -263,3 +264,56 @@ def test_a_broken_link_is_found(tmp_path):
     assert broken_links(tmp_path / "a.md") == ["c.md: no such file",
                                                "b.md#nope: no heading #nope in b.md"]
 
+
+# -- uniform names ----------------------------------------------------------------------
+
+_UNIFORM = re.compile(r"(?<![\w<])u[A-Z]\w*")
+
+
+def _declared_uniforms() -> set[str]:
+    """Every uniform a composed pair declares (forward: each BRDF, the toon steps, each
+    Kd source, each light kind, one and two of it; deferred: both G-buffers, scissored
+    and proxy-sphere volumes) and every uniform a built-in module's parameters feed."""
+    import shadergen as s
+    from shadergen.deferred import compose_deferred
+
+    reg = s.DEFAULT_REGISTRY
+    sources = []
+    mats = [s.material(d) for d in reg.diffuse] + \
+        [s.material("lambert", sp) for sp in reg.specular] + \
+        [s.material("lambert", "blinn_phong", toon=True),
+         s.material("lambert", kd_source="vertex"),
+         s.material("lambert", texture="kd.png")]
+    for mat in mats:
+        pair = s.compose(mat, {"ambient": 1, "directional": 1})
+        sources += [pair.vertex, pair.fragment]
+    for kind in reg.lights:
+        for n in (1, 2):
+            pair = s.compose(s.material("lambert", "blinn_phong"), {kind: n})
+            sources += [pair.vertex, pair.fragment]
+    lights = s.LightSet((s.light("ambient"), s.light("spot"),
+                         s.light("positional", range=4.0)))
+    structures = [s.material("lambert", "blinn_phong").structure]
+    for gbuffer in ("precise", "compact"):
+        for volumes in ("scissor", "sphere"):
+            for program in compose_deferred(structures, lights, gbuffer=gbuffer,
+                                            volumes=volumes).programs:
+                sources += [program.vertex, program.fragment]
+    declaration = re.compile(r"^\s*uniform\s+(?:(?:lowp|mediump|highp)\s+)?\w+\s+(u\w+)", re.M)
+    names = {name for src in sources for name in declaration.findall(src)}
+    for module in [*reg.lights.values(), *reg.diffuse.values(), *reg.specular.values(),
+                   *reg.quantizers.values()]:
+        names |= {module.uniform_name(p.name) for p in module.params if p.uniform}
+        names |= {module.uniform_name(d.name) for d in module.derived}
+    return names
+
+
+def test_every_uniform_the_docs_name_exists():
+    """A uniform named in README.md or docs/*.md (`uSpotConeScale`, in prose or code) is
+    declared by some composed pair or a built-in module (the spot's cone was two floats,
+    not `uSpotCone`, for a round while the README still said so)."""
+    declared = _declared_uniforms()
+    assert {"uKd", "uSpotConeScale", "uMatN", "uVolume", "uInvMatP"} <= declared
+    named = {(p.name, n) for p in (README, *DOCS) for n in _UNIFORM.findall(_text(p))}
+    assert len(named) >= 20
+    assert sorted((f, n) for f, n in named if n not in declared) == []
