@@ -6,6 +6,8 @@ number of lights of that kind, plus one ambient light, whose pair stays within a
 five budgets of ``shadergen.compose.limits`` (in practice the fragment uniform vectors).
 Found by binary search on the count over ``limits()``; only the interface is built,
 no GLSL. Targets whose columns agree everywhere share one column.
+docs/lights.md ("What a target can hold") holds this table; tests/test_docs.py checks
+that it is current.
 
     .venv/bin/python scripts/light_budget_table.py
 """

@@ -265,6 +265,19 @@ def test_a_broken_link_is_found(tmp_path):
                                                "b.md#nope: no heading #nope in b.md"]
 
 
+def test_the_light_budget_table_is_current():
+    """docs/lights.md's "What a target can hold" holds what scripts/light_budget_table.py
+    prints today (the counts come from the packing, so a uniform added to a light kind
+    changes them)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("light_budget_table",
+                                                  ROOT / "scripts" / "light_budget_table.py")
+    script = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(script)
+    section = _section(_text(ROOT / "docs" / "lights.md"), "## What a target can hold")
+    assert script.table() in section, "paste: python scripts/light_budget_table.py"
+
 # -- uniform names ----------------------------------------------------------------------
 
 _UNIFORM = re.compile(r"(?<![\w<])u[A-Z]\w*")
