@@ -3,13 +3,15 @@
 from __future__ import annotations
 
 import argparse
+from dataclasses import dataclass
 
 from .. import scene_file
-from ..compose import ShaderPair, compose
 from ..api_checks import MAX_LIGHTS
+from ..compose import ShaderPair, compose
+from ..deferred.files import deferred_files
 from ..errors import UserError, show, show_path
 from ..files import check_file_name, check_path_text, write_all
-from ..lightset import LightSet, no_lights
+from ..lightset import LightSet, light, no_lights
 from ..material import Material
 from ..registry import DEFAULT_REGISTRY
 from ._common import (add_light_form_flags, add_target_flags, gbuffer_of, key_values,
@@ -77,10 +79,39 @@ def _light_counts(items: list[str]) -> dict[str, int]:
     return counts
 
 
-Generated = tuple[str | None, ShaderPair, Material, LightSet | None]
+@dataclass(frozen=True)
+class Chosen:
+    """What SCENE or the material and light flags choose, read once for either pipeline
+    (each pipeline read the flags itself, and the deferred one dropped --toon with a
+    scene file and took --param diffuse=... over --diffuse)."""
+
+    #: the scene's objects' materials in order, or the one the flags give
+    materials: tuple[Material, ...]
+    #: the scene's lights, with their values; None when --light gives counts
+    scene_lights: LightSet | None
+    #: --light's kinds and counts (empty with a scene file)
+    counts: dict[str, int]
+    target: str
+    light_form: str
+
+    def light_set(self) -> LightSet:
+        """The lights as a set: the scene's, or each counted kind at its default values."""
+        if self.scene_lights is not None:
+            return self.scene_lights
+        return LightSet(tuple(light(kind) for kind, n in self.counts.items()
+                              for _ in range(n)))
 
 
-def _from_flags(args: argparse.Namespace) -> list[Generated]:
+#: flags that choose the material or lights, which a scene file sets itself
+MATERIAL_FLAGS = ("diffuse", "specular", "toon", "kd_source", "light", "param", "variant")
+
+
+def choose(args: argparse.Namespace) -> Chosen:
+    """The materials, lights, target and light form of ``generate``'s SCENE or flags."""
+    return _from_scene(args) if args.scene else _from_flags(args)
+
+
+def _from_flags(args: argparse.Namespace) -> Chosen:
     if not args.light:
         raise no_lights()
     table: dict[str, object] = {"diffuse": args.diffuse or "lambert",
@@ -95,33 +126,53 @@ def _from_flags(args: argparse.Namespace) -> list[Generated]:
     if variants:
         table["variants"] = variants
     mat = scene_file.material_from_table(table, "--param", variants_where="--variant")
-    pair = compose(mat, _light_counts(args.light), args.target or "glsl330", args.precision,
-                   light_form=light_form_of(args), allow_over_limits=args.allow_over_limits)
-    return [(args.name, pair, mat, None)]
+    return Chosen((mat,), None, _light_counts(args.light), args.target or "glsl330",
+                  light_form_of(args))
 
 
-def _from_scene(args: argparse.Namespace) -> list[Generated]:
-    for flag in ("diffuse", "specular", "kd_source", "light", "param", "variant"):
+def _from_scene(args: argparse.Namespace) -> Chosen:
+    for flag in MATERIAL_FLAGS:
         if getattr(args, flag):
             raise UserError(f"--{flag.replace('_', '-')} cannot be combined with a scene "
                             "file: set it in the scene")
-    if args.toon:
-        raise UserError("--toon cannot be combined with a scene file: set it in the scene")
     scene = scene_file.load(args.scene)
     if not scene.objects:
         raise UserError(f"{args.scene}: no [[objects]]: nothing to generate")
-    target = args.target or scene.target
+    return Chosen(tuple(obj.material for obj in scene.objects), scene.lights, {},
+                  args.target or scene.target, light_form_of(args, scene.light_form))
+
+
+def _forward_files(args: argparse.Namespace, chosen: Chosen) -> dict[str, str]:
+    """NAME.vert, NAME.frag and NAME.json per distinct material structure."""
+    lights = chosen.scene_lights if chosen.scene_lights is not None else chosen.counts
     pairs: dict[str, tuple[ShaderPair, Material]] = {}
-    for obj in scene.objects:
-        pair = compose(obj.material, scene.lights, target, args.precision,
-                       light_form=light_form_of(args, scene.light_form),
-                       allow_over_limits=args.allow_over_limits)
+    for mat in chosen.materials:
+        pair = compose(mat, lights, chosen.target, args.precision,
+                       light_form=chosen.light_form, allow_over_limits=args.allow_over_limits)
         # the manifest's values: the scene's lights, and the first object of the structure
-        pairs.setdefault(pair.key, (pair, obj.material))
+        pairs.setdefault(pair.key, (pair, mat))
     if args.name and len(pairs) > 1:
         raise UserError(f"--name {args.name}: the scene has {len(pairs)} distinct materials; "
                         "leave --name out to use the structural names")
-    return [(args.name, pair, mat, scene.lights) for pair, mat in pairs.values()]
+    files: dict[str, str] = {}
+    for pair, mat in pairs.values():
+        # the structure's own name can pass the file-name rule's length: say so, and how
+        base = check_file_name(args.name, "--name") if args.name else check_file_name(
+            pair.name, "the pair's name (from its structure; give a shorter one with --name)")
+        files[f"{base}.vert"] = pair.vertex
+        files[f"{base}.frag"] = pair.fragment
+        files[f"{base}.json"] = pair.manifest_json(mat, chosen.scene_lights)
+    return files
+
+
+def _check_deferred_flags(args: argparse.Namespace) -> None:
+    """The forward-only flags, refused with the deferred pipeline before anything is read."""
+    if args.precision != "highp":
+        raise UserError(f"--precision {args.precision}: the deferred pipeline is highp "
+                        "(its G-buffer formats set the precision)")
+    if args.allow_over_limits:
+        raise UserError("--allow-over-limits: the deferred pipeline draws one light per "
+                        "volume pass, so no lighting program is over a limit to allow")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -131,22 +182,14 @@ def run(args: argparse.Namespace) -> int:
         check_file_name(args.name, "--name")
     check_path_text(args.output, "-o")
     if args.pipeline == "deferred":
-        from ..deferred.files import deferred_files
-
-        files, summary = deferred_files(args, _light_counts)
+        _check_deferred_flags(args)
+        chosen = choose(args)
+        files, summary = deferred_files([m.structure for m in chosen.materials],
+                                        chosen.light_set(), chosen.target, args.gbuffer,
+                                        chosen.light_form, args.name)
         print(summary)
-        for path in write_all(args.output, files):
-            print(path)
-        return 0
-    pairs = _from_scene(args) if args.scene else _from_flags(args)
-    files: dict[str, str] = {}
-    for name, pair, mat, lights in pairs:
-        # the structure's own name can pass the file-name rule's length: say so, and how
-        base = check_file_name(name, "--name") if name else check_file_name(
-            pair.name, "the pair's name (from its structure; give a shorter one with --name)")
-        files[f"{base}.vert"] = pair.vertex
-        files[f"{base}.frag"] = pair.fragment
-        files[f"{base}.json"] = pair.manifest_json(mat, lights)
+    else:
+        files = _forward_files(args, choose(args))
     for path in write_all(args.output, files):
         print(path)
     return 0

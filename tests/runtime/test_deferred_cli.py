@@ -69,6 +69,33 @@ def test_generate_deferred_writes_valid_programs_and_manifests(tmp_path, capsys)
         assert all(r.ok for r in results), [r for r in results if not r.ok]
 
 
+
+def test_generate_reads_the_material_flags_alike_in_both_pipelines(tmp_path, capsys):
+    """One reading of SCENE and the flags for both pipelines: the deferred one wrote a
+    scene's programs without toon under --toon (exit 0), where forward refuses the flag,
+    and took --param diffuse=... over --diffuse, where forward says to use --diffuse."""
+    scene = tmp_path / "plain.toml"
+    scene.write_text('[[lights]]\nkind = "positional"\nposition = [0, 2, 2]\n'
+                     '[[objects]]\nmesh = "sphere"\n')
+    for pipeline in ("forward", "deferred"):
+        out = tmp_path / pipeline
+        capsys.readouterr()
+        assert main(["generate", str(scene), "--toon", "--pipeline", pipeline,
+                     "-o", str(out)]) == 2
+        err = capsys.readouterr().err
+        assert "--toon cannot be combined with a scene file" in err and err.count("\n") == 1
+        assert not out.exists()
+        assert main(["generate", "--light", "positional", "--param", "diffuse=minnaert",
+                     "--pipeline", pipeline, "-o", str(out)]) == 2
+        assert "--param diffuse: use --diffuse instead" in capsys.readouterr().err
+        assert not out.exists()
+        # from flags, both pipelines shade toon: every program's structure says so
+        assert main(["generate", "--light", "positional", "--toon", "--pipeline", pipeline,
+                     "-o", str(out)]) == 0
+        written = sorted(p.name for p in out.iterdir())
+        assert written and all("+toon" in name for name in written), written
+
+
 VIEW = textwrap.dedent("""
     import json, sys
     import numpy as np
