@@ -12,23 +12,18 @@ kinds, their pairs and their keys.
 
 from __future__ import annotations
 
-from collections.abc import Callable, Mapping, Sequence
-from typing import TYPE_CHECKING
+from collections.abc import Mapping
 
 import numpy as np
 
 from shadergen.modules import Call
 from shadergen.params import Param, Value
+from shadergen.precision import Precision, subtraction_condition
 
 from ._geometry import INF, to_camera_point
 from .positional import MIN_DISTANCE, Positional, point_light, point_light_error
 from .spot import Spot
 
-if TYPE_CHECKING:
-    from shadergen.accuracy.budget import Precision
-    from shadergen.accuracy.cases import Case
-    from shadergen.accuracy.inputs import Group
-    from shadergen.registry import Registry
 
 RANGE = Param("range", "float", 10.0, 0.0, INF, "distance past which the light brings "
               "nothing (under 1 cm counts as 1 cm)", open_low=True)
@@ -71,8 +66,6 @@ def _budget(params: Mapping[str, Value], P: np.ndarray, radiance: np.ndarray,
             unwindowed: np.ndarray, p: Precision) -> np.ndarray:
     """The unbounded kind's error on the windowed radiance (its relative error), one
     more product (u), and the window's error times the unwindowed radiance."""
-    from shadergen.accuracy.budget import subtraction_condition
-
     u = p.u
     # d = L.(position - P) as in positionalRadiance: 12u and the subtraction's condition
     cond = subtraction_condition(params, P)
@@ -117,10 +110,6 @@ class PositionalWindowed(Positional):
         return (point_light_error(params, P, radiance, p)
                 + _budget(params, P, radiance, unwindowed, p))
 
-    @classmethod
-    def stiff_cases(cls) -> tuple[Case, ...]:
-        return range_cases(cls.name)
-
 
 class SpotWindowed(Spot):
     """A spot light with a range: the spot's radiance times saturate(1 - (d/r)^4)^2."""
@@ -157,56 +146,3 @@ class SpotWindowed(Spot):
         # computed on the unwindowed radiance and scaled by the window (<= 1)
         spot_err = Spot.light_error_budget(params, P, cone, p) * w
         return spot_err + _budget(params, P, radiance, cone, p)
-
-    @classmethod
-    def stiff_cases(cls) -> tuple[Case, ...]:
-        return range_cases(cls.name)
-
-
-def range_cases(kind: str) -> tuple[Case, ...]:
-    from shadergen.accuracy.cases import Case
-
-    return (
-        Case(f"{kind}-at-range", "fragments at d = r (r = 2) and one float32 step either side",
-             "0 at d = r, continuously (the window's slope is 0 there)",
-             "derived: 1 - (d/r)^4 cancels near d = r, so its error is absolute (err_q^2 "
-             "term)", range_case(kind, 2.0, (2.0 * (1 - 2.0 ** -23), 2.0, 2.0 * (1 + 2.0 ** -23),
-                                             1.9, 1.0, 0.5))),
-        Case(f"{kind}-past-range", "fragments at d = 1.01 r, 2 r, 100 r and 1e6 (r = 2)",
-             "exactly 0: no light past its range", "derived",
-             range_case(kind, 2.0, (2.02, 4.0, 200.0, 1e6)), expect=_unlit),
-        Case(f"{kind}-range-0", "r = 1e-30 and 1e-3 (below the 1 cm floor), fragments at "
-             "d = 0, 1e-3, 0.01 and 1", "r counts as 1 cm: 1 / (1 cm)^2 at d = 0, 0 from "
-             "d = 1 cm on; no 0 / 0",
-             "derived", lambda p, r: range_case(kind, 1e-30, (0.0, 1e-3, 0.01, 1.0))(p, r)
-             + range_case(kind, 1e-3, (0.0, 1e-3, 0.01, 1.0))(p, r)),
-    )
-
-
-def _unlit(group: Group, p: Precision) -> np.ndarray:
-    """No light reaches a fragment past the range, and the material has no ambient."""
-    return np.zeros((len(group.positions), 3))
-
-
-def range_case(kind: str, reach: float, distances: Sequence[float]
-               ) -> Callable[[Precision | None, Registry], list[Group]]:
-    """A build: one light of ``kind`` at (0, 0, -1), pointing down -z (spots), with
-    range ``reach``; fragments facing it at each distance below it, the light's
-    position and the fragments rounded to float32."""
-    from shadergen.accuracy.cases import Z, groups_of, pair_material
-    from shadergen.accuracy.inputs import f32
-    from shadergen.lightset import light
-
-    def build(p: Precision | None, registry: Registry) -> list[Group]:
-        position = np.array([0.0, 0.0, -1.0])
-        extra = {"direction": (0.0, 0.0, -1.0), "angle_min": 30.0,
-                 "angle_max": 60.0} if kind.startswith("spot") else {}
-        lt = light(kind, registry=registry, position=tuple(position), range=reach,
-                   color=(1.0, 1.0, 1.0), **extra)
-        far = [d for d in distances if p is None or p.name == "highp" or d < 256.0]
-        P = f32(np.array([position + np.array([0.0, 0.0, -d]) for d in far]))
-        N = np.broadcast_to(Z, P.shape)
-        mats = [pair_material("lambert", None, "blinn_phong", None, registry),
-                pair_material("oren_nayar", None, "cook_torrance", None, registry)]
-        return groups_of(mats, [(P, N, (lt,))])
-    return build

@@ -1,17 +1,15 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING
 
 import numpy as np
 
 from shadergen.modules import Call, LightModule
 from shadergen.params import Param, Value
+from shadergen.precision import Precision, subtraction_condition
 
 from ._geometry import INF, rows, to_camera_point, unit_or_zero
 
-if TYPE_CHECKING:
-    from shadergen.accuracy.budget import Precision
 
 #: the light's smallest distance, 1 cm (Filament; the MIN_DISTANCE constant of shadergen.glsl)
 MIN_DISTANCE = 0.01
@@ -63,8 +61,6 @@ def point_light(P: np.ndarray, position: tuple[float, float, float], color: Valu
 def point_light_error(params: Mapping[str, Value], P: np.ndarray, radiance: np.ndarray,
                       p: Precision) -> np.ndarray:
     """Absolute error (n, 3) a point light's own arithmetic adds to ``radiance``."""
-    from shadergen.accuracy.budget import subtraction_condition
-
     u = p.u
     # point lights: toLight = position - P rounds by u (|position| + |P|), relative to
     # d that is the subtraction's condition number. The mediump form (positional_mediump

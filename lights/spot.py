@@ -1,23 +1,18 @@
 from __future__ import annotations
 
 import math
-from collections.abc import Callable, Mapping
-from typing import TYPE_CHECKING
+from collections.abc import Mapping
 
 import numpy as np
 
 from shadergen.errors import UserError
 from shadergen.modules import Call, Derived, LightModule
 from shadergen.params import Param, Value
+from shadergen.precision import Precision
 
 from ._geometry import INF, check_direction, to_camera_direction, to_camera_point
 from .positional import point_light, point_light_error
 
-if TYPE_CHECKING:
-    from shadergen.accuracy.budget import Precision
-    from shadergen.accuracy.cases import Case
-    from shadergen.accuracy.inputs import Group
-    from shadergen.registry import Registry
 
 #: narrowest cone transition in cosine: makes angle_min = angle_max well defined
 MIN_CONE_WIDTH = 1.0 / 1024.0
@@ -111,51 +106,3 @@ class Spot(LightModule):
         # scale and offset: 4u scale (|x| <= 1, |offset| <= scale); smoothstep's slope
         # is at most 1.5, its own 4 operations 4u
         return err + np.abs(unfactored) * (6.0 * u * scale + 4.0 * u)
-
-    @classmethod
-    def stiff_cases(cls) -> tuple[Case, ...]:
-        from shadergen.accuracy.cases import Case
-
-        return (
-            Case("spot-equal-angles", "angle_min = angle_max = 30 degrees",
-                 "a step at 30 degrees, 1/1024 wide in cosine (the cone's floor)",
-                 "derived: t = x scale + offset with scale = 1024 amplifies x's rounding "
-                 "1024 times",
-                 cone_case(cls.name, 30.0, 30.0, True)),
-            Case("spot-90", "angle_max = 90 degrees (cos = 0), angle_min = 60", "smoothstep "
-                 "over [0, 0.5] in cosine", "derived", cone_case(cls.name, 60.0, 90.0, False)),
-            Case("spot-cone-edges", "fragments on the inner and outer cone edges (20 and 35 "
-                 "degrees) and 1e-4 degree either side",
-                 "1 on the inner edge, 0 on the outer", "derived",
-                 cone_case(cls.name, 20.0, 35.0, True)),
-        )
-
-
-def cone_case(kind: str, angle_min: float, angle_max: float, on_edges: bool
-              ) -> Callable[[Precision | None, Registry], list[Group]]:
-    """A stiff case's build: a spot at the origin-side point (0, 0, -1) pointing down -z;
-    fragments on the plane z = -3 at the angles around the cone's edges."""
-    from shadergen.accuracy.cases import Z, groups_of, pair_material
-    from shadergen.accuracy.inputs import f32
-    from shadergen.lightset import light
-
-    def build(p: Precision | None, registry: Registry) -> list[Group]:
-        position = np.array([0.0, 0.0, -1.0])
-        lt = light(kind, registry=registry, position=tuple(position),
-                   direction=(0.0, 0.0, -1.0), angle_min=angle_min, angle_max=angle_max)
-        angles = [0.0, 0.5 * (angle_min + angle_max), angle_min, angle_max,
-                  max(angle_min - 1.0, 0.0), min(angle_max + 1.0, 89.9)]
-        if on_edges:
-            # just inside and outside each edge by one float32 step of the cosine
-            angles += [angle_min - 1e-4, angle_min + 1e-4, angle_max - 1e-4, angle_max + 1e-4]
-        pts = []
-        for a in angles:
-            a = min(max(a, 0.0), 89.9)
-            r = 2.0 * math.tan(math.radians(a))
-            pts.append(position + np.array([r, 0.0, -2.0]))
-            pts.append(position + np.array([0.0, -r, -2.0]))
-        P = f32(np.array(pts))
-        N = np.broadcast_to(Z, P.shape)
-        mats = [pair_material("lambert", None, "blinn_phong", None, registry)]
-        return groups_of(mats, [(P, N, (lt,))])
-    return build

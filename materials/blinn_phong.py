@@ -1,17 +1,15 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
+from shadergen.precision import Precision
 
 from ._reference import dot, exponent, half_vector, half_vector_planes, power
-
-if TYPE_CHECKING:
-    from shadergen.accuracy.budget import Precision
 
 
 class BlinnPhong(BrdfModule):

@@ -1,19 +1,16 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from shadergen.glsl import CONSTANTS_BY_NAME
 from shadergen.modules import BrdfModule, Call, Need
 from shadergen.params import Param
+from shadergen.precision import Precision
 
 from ._reference import column, dot, half_vector, half_vector_planes
-
-if TYPE_CHECKING:
-    from shadergen.accuracy.budget import Precision
-    from shadergen.accuracy.cases import Case
 
 
 class CookTorrance(BrdfModule):
@@ -179,27 +176,3 @@ class CookTorrance(BrdfModule):
             # homogeneous in |N|, |H|): 6u; the division 5u, squared: 2 (11u) + u
             rel = rel + 23.0 * u
         return np.asarray(rel, dtype=np.float64)
-
-    @classmethod
-    def stiff_cases(cls) -> tuple[Case, ...]:
-        from shadergen.accuracy.cases import VIEWS, Z, Case, brdf_case, pairs_with
-
-        return (
-            Case("ggx-roughness-0-1", "roughness 0 and 1 at the peak (N.H = 1), at N.H < 1 "
-                 "and grazing",
-                 "roughness 0: alpha = the model's floor (0.002025 fp32 / 0.007921 fp16), so "
-                 "the peak is 1/(pi alpha^2) and the rest ~0",
-                 "derived: the plain form's 1 - NoH^2 (a^2 - 1) cancels near the peak: its "
-                 "relative error is 4 x 32u / d there (CookTorrance.relative_error), the "
-                 "Filament form's is not",
-                 brdf_case(lambda r: [m.with_params(roughness=v)
-                                      for m in pairs_with(r, cls.name) for v in (0.0, 1.0)], Z,
-                           np.vstack([VIEWS[:3], [[-0.6, 0.0, 0.8]]]),
-                           [(0.6, 0.0, 0.8), (0.0, 0.0, 1.0), (0.99, 0.0, 0.141)])),
-            Case("fresnel-f0-0-1", "F0 = 1 (a mirror, eta = inf) and F0 = 0 (eta = 1)",
-                 "F = 1 and F = 0 at every angle",
-                 "derived",
-                 brdf_case(lambda r: [m.with_params(f0=v) for m in pairs_with(r, cls.name)
-                                      for v in (0.0, 1.0)], Z, VIEWS,
-                           [(0.6, 0.0, 0.8), (0.99, 0.0, 0.141)])),
-        )

@@ -1,16 +1,14 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from shadergen.modules import BrdfModule, Need
+from shadergen.precision import Precision
 
 from ._reference import dot
-
-if TYPE_CHECKING:
-    from shadergen.accuracy.budget import Precision
 
 
 class Lambert(BrdfModule):

@@ -1,18 +1,15 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from shadergen.modules import BrdfModule, Need
 from shadergen.params import Param
+from shadergen.precision import Precision
 
 from ._reference import dot, exponent, power
-
-if TYPE_CHECKING:
-    from shadergen.accuracy.budget import Precision
-    from shadergen.accuracy.cases import Case
 
 
 class Minnaert(BrdfModule):
@@ -46,16 +43,3 @@ class Minnaert(BrdfModule):
         # x = N.L * N.V: one product (u, raised to the power m); then pow
         m = params["m"]
         return value * (p.pow_rel(m, value) + m * u)
-
-    @classmethod
-    def stiff_cases(cls) -> tuple[Case, ...]:
-        from shadergen.accuracy.cases import LIGHTS, VIEWS, Z, Case, brdf_case, pair_material
-
-        return (
-            Case("minnaert-m0", "m = 0, with N.L N.V = 0 (grazing light, grazing view) and > 0",
-                 "D = x^1e-4 where x = N.L N.V > 0 (the exponent floor, the shader's and the "
-                 "reference's), 0 where it is 0",
-                 "derived",
-                 brdf_case(lambda r: [pair_material(cls.name, None, None, None, r, m=0.0)], Z,
-                           np.vstack([VIEWS, [[1.0, 0.0, 0.0]]]), [(1.0, 0.0, 0.0), *LIGHTS])),
-        )

@@ -1,18 +1,15 @@
 from __future__ import annotations
 
 from collections.abc import Mapping
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
 from shadergen.modules import BrdfModule, Need
 from shadergen.params import Param
+from shadergen.precision import Precision
 
 from ._reference import column, dot, unit_or_zero
-
-if TYPE_CHECKING:
-    from shadergen.accuracy.budget import Precision
-    from shadergen.accuracy.cases import Case
 
 
 class OrenNayar(BrdfModule):
@@ -103,26 +100,3 @@ class OrenNayar(BrdfModule):
             big = np.maximum(np.maximum(nl, nv), 1e-30)
             err = err + np.where(nl > 0, b * p.trig * (2.0 + 2.0 / big), 0.0)
         return err
-
-    @classmethod
-    def stiff_cases(cls) -> tuple[Case, ...]:
-        from shadergen.accuracy.cases import LIGHTS, VIEWS, Z, Case, brdf_case, pair_material
-
-        return (
-            Case("oren-nayar-sigma", "sigma^2 = 0 and 1, at 7 views x 5 lights",
-                 "sigma^2 = 0: Lambert; sigma^2 = 1: a = 0.68, b = 0.41",
-                 "derived",
-                 brdf_case(lambda r: [pair_material(cls.name, {"form": o}, None, None, r,
-                                                    sigma2=s)
-                                      for o in cls.options["form"]
-                                      for s in (0.0, 1.0)], Z, VIEWS, LIGHTS)),
-            Case("oren-nayar-view-below", "views below the horizon of N (N.V = -0.3, -0.9, "
-                 "-1 + 1e-6 and -1: V = -N), sigma^2 = 1, both forms, 5 lights",
-                 "the grazing view in V's azimuth (N.V' = 0); V = -N has none: D = a N.L",
-                 "derived",
-                 brdf_case(lambda r: [pair_material(cls.name, {"form": o}, None, None, r,
-                                                    sigma2=1.0)
-                                      for o in cls.options["form"]], Z,
-                           np.array([[0.9539, 0.0, -0.3], [0.0, 0.4359, -0.9],
-                                     [0.0014142, 0.0, -0.999999], [0.0, 0.0, -1.0]]), LIGHTS)),
-        )

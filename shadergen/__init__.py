@@ -9,7 +9,7 @@ from __future__ import annotations
 
 from . import _startup  # noqa: F401, I001 - first: a Ctrl-C during the imports below
 
-__version__ = "0.1.0"
+from .version import __version__  # noqa: E402
 
 from .compose import PairSpec, ShaderPair, Variable, clear_cache, compose  # noqa: E402
 from .errors import ComposeError, UserError, ValidationFailure  # noqa: E402
@@ -18,6 +18,7 @@ from .material import Material, material  # noqa: E402
 from .modules import BrdfModule, Call, Derived, LightModule, Need, QuantizerModule, Uniform  # noqa: E402
 from .params import Param  # noqa: E402
 from .registry import DEFAULT_REGISTRY, Registry  # noqa: E402
+from . import module_check  # noqa: E402, F401 - installs the GLSL check of registration
 from .user_modules import load_file as load_modules, register  # noqa: E402
 from .targets import TARGETS, Target  # noqa: E402
 

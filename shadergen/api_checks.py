@@ -4,7 +4,9 @@ TypeError from deep inside.
 
 Each ``check_*`` returns the argument in the form the function reads (a list of
 lights becomes a tuple, numpy integers become ints), so a generator is consumed
-once, here. ``compose()``, ``material()``, ``light()`` and ``LightSet`` call them.
+once, here. ``compose()``, ``material()``, ``light()`` and ``LightSet`` call them; the checks of
+a Material and of a list of lights live beside their types (material.py, lightset.py),
+which import this module.
 
 ``MAX_LIGHTS`` bounds a light set before anything is allocated per light: no GL
 target holds more (see its comment). Exact per-target budgets may lower it.
@@ -12,13 +14,14 @@ target holds more (see its comment). Exact per-target budgets may lower it.
 
 from __future__ import annotations
 
-import itertools
 import numbers
 import os
-from collections.abc import Iterable, Mapping
+from collections.abc import Mapping
 from typing import Any
 
-from .errors import UserError, show, type_name
+from .errors import UserError, show, type_name, unknown_name
+from .registry import Registry
+from .targets import PRECISIONS, TARGETS, get_target
 
 #: The most lights a light set may hold, all kinds together. The largest fragment
 #: uniform budget drivers offer is 4096 vec4 (GL_MAX_FRAGMENT_UNIFORM_VECTORS on
@@ -82,12 +85,12 @@ def check_light_count(kind: str, count: object, where: str = "lights") -> int:
     if value < 0:
         raise UserError(f"{where}: count {kind} = {value} must be a whole number >= 0")
     if value > MAX_LIGHTS:
-        raise _too_many(where, value)
+        raise too_many(where, value)
     return value
 
 
 def check_light_counts(counts: Mapping[object, object], where: str = "lights",
-                       registry: Any = None) -> dict[str, int]:
+                       registry: Registry | None = None) -> dict[str, int]:
     """``{"spot": 2}``: known kinds, whole counts, at most MAX_LIGHTS in all."""
     out: dict[str, int] = {}
     for kind, count in counts.items():
@@ -98,53 +101,12 @@ def check_light_counts(counts: Mapping[object, object], where: str = "lights",
         out[name] = out.get(name, 0) + check_light_count(name, count, where)
     total = sum(out.values())
     if total > MAX_LIGHTS:
-        raise _too_many(where, total)
+        raise too_many(where, total)
     return out
-
-
-def check_lights_argument(lights: object, registry: Any = None,
-                          argument: str = "lights") -> Any:
-    """compose()'s ``lights``: a LightSet, an iterable of ``light(...)`` values, or
-    counts such as ``{"spot": 2}``. Returns the LightSet, a tuple of lights or a dict."""
-    from .lightset import Light, LightSet
-
-    if isinstance(lights, LightSet):
-        return lights
-    if isinstance(lights, Mapping):
-        return check_light_counts(lights, argument, registry)
-    if isinstance(lights, Light):
-        raise UserError(f"{argument} = {show(lights.kind)} light: give a list of lights, "
-                        f"e.g. [light({lights.kind!r})]")
-    if isinstance(lights, (str, bytes)) or not isinstance(lights, Iterable):
-        raise UserError(f"{argument} = {show(lights)} must be a LightSet, a list of "
-                        f"light(...) values or counts such as {{'spot': 2}}, not "
-                        f"{type_name(lights)}")
-    items = tuple(itertools.islice(lights, MAX_LIGHTS + 1))
-    if len(items) > MAX_LIGHTS:
-        raise _too_many(argument, len(items), more=True)
-    for i, item in enumerate(items):
-        if not isinstance(item, Light):
-            raise UserError(f"{argument}[{i}] = {show(item)} must be a light(...) value, not "
-                            f"{type_name(item)}")
-    return items
-
-
-def check_material_argument(material: object, argument: str = "material") -> Any:
-    """A Material (from ``material(...)``) or a MaterialStructure."""
-    from .material import Material, MaterialStructure
-
-    if isinstance(material, (Material, MaterialStructure)):
-        return material
-    hint = f"; build one with material({material!r})" if isinstance(material, str) else \
-        "; build one with material(...)"
-    raise UserError(f"{argument} = {show(material)} must be a Material, not "
-                    f"{type_name(material)}{hint}")
 
 
 def check_target_argument(target: object, argument: str = "target") -> str:
     """A target name (``"es300"``) among shadergen.TARGETS."""
-    from .targets import TARGETS, get_target
-
     if not isinstance(target, str):
         raise UserError(f"{argument} = {show(target)} must be a target name (a str), not "
                         f"{type_name(target)}; choose from: {', '.join(sorted(TARGETS))}")
@@ -154,9 +116,6 @@ def check_target_argument(target: object, argument: str = "target") -> str:
 
 def check_precision_argument(precision: object, argument: str = "precision") -> str:
     """``"highp"`` or ``"mediump"``."""
-    from .errors import unknown_name
-    from .targets import PRECISIONS
-
     if not isinstance(precision, str):
         raise UserError(f"{argument} = {show(precision)} must be a str, not "
                         f"{type_name(precision)}; choose from: {', '.join(PRECISIONS)}")
@@ -165,30 +124,15 @@ def check_precision_argument(precision: object, argument: str = "precision") -> 
     return precision
 
 
-def check_registry_argument(registry: object, argument: str = "registry") -> Any:
+def check_registry_argument(registry: object, argument: str = "registry") -> Registry | None:
     """A Registry or None (the built-in one)."""
-    from .registry import Registry
-
     if registry is None or isinstance(registry, Registry):
         return registry
     raise UserError(f"{argument} = {show(registry)} must be a Registry or None, not "
                     f"{type_name(registry)}")
 
 
-def check_compose_arguments(material: object, lights: object, target: object,
-                            precision: object, registry: object = None,
-                            light_loops: object = False) -> tuple[Any, ...]:
-    """Every argument of compose(), checked in order; returns them as compose reads them:
-    ``material, lights, target, precision, registry, light_loops``."""
-    material = check_material_argument(material)
-    registry = check_registry_argument(registry)
-    reg = registry if registry is not None else getattr(material, "registry", None)
-    return (material, check_lights_argument(lights, reg), check_target_argument(target),
-            check_precision_argument(precision), registry,
-            check_bool_argument(light_loops, "light_loops"))
-
-
-def _too_many(where: str, count: int, more: bool = False) -> UserError:
+def too_many(where: str, count: int, more: bool = False) -> UserError:
     told = f"more than {MAX_LIGHTS}" if more else str(count)
     return UserError(f"{where}: {told} lights is more than a GL target can hold (at most "
                      f"{MAX_LIGHTS} in all)")
@@ -199,8 +143,7 @@ def _no_nul(text: str, argument: str) -> None:
         raise UserError(f"{argument} = {show(text)} holds a NUL byte")
 
 
-__all__ = ["MAX_LIGHTS", "check_bool_argument", "check_compose_arguments",
-           "check_light_count", "check_light_counts", "check_lights_argument",
-           "check_mapping_argument", "check_material_argument", "check_name_argument",
-           "check_precision_argument", "check_registry_argument", "check_target_argument",
-           "check_texture_argument"]
+__all__ = ["MAX_LIGHTS", "check_bool_argument", "check_light_count", "check_light_counts",
+           "check_mapping_argument", "check_name_argument", "check_precision_argument",
+           "check_registry_argument", "check_target_argument", "check_texture_argument",
+           "too_many"]

@@ -28,6 +28,7 @@ from functools import lru_cache
 from pathlib import Path
 
 from .errors import UserError, escape_controls
+from .files import check_path_text
 
 STAGES = {".vert": "vert", ".frag": "frag", ".vs": "vert", ".fs": "frag"}
 
@@ -156,9 +157,7 @@ def stage_of(path: Path) -> str:
 
 
 def _check_input(given: str | os.PathLike[str]) -> Path:
-    from .files import check_path_text  # a name past 255 bytes: pathlib raised
-
-    p = check_path_text(given, "shader file")
+    p = check_path_text(given, "shader file")  # a name past 255 bytes: pathlib raised
     if p.is_dir():
         raise UserError(f"not a file: {given} is a folder")
     if not p.exists():

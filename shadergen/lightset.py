@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import itertools
 from collections.abc import Iterable, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Union
@@ -9,7 +10,7 @@ from typing import Any, Union
 import numpy as np
 
 from . import api_checks
-from .errors import UserError, show
+from .errors import UserError, show, type_name
 from .modules import LightModule
 from .params import FLOAT32_MAX, Value
 from .registry import DEFAULT_REGISTRY, Registry
@@ -71,7 +72,7 @@ class LightSet:
     registry: Registry = field(default=DEFAULT_REGISTRY, compare=False, repr=False)
 
     def __post_init__(self) -> None:  # the argument checks: a tuple of Light, bounded
-        lights = api_checks.check_lights_argument(self.lights, argument="LightSet(lights)")
+        lights = check_lights_argument(self.lights, argument="LightSet(lights)")
         if not isinstance(lights, tuple):
             raise UserError(f"LightSet(lights) = {show(self.lights)} must be a list of "
                             "light(...) values; counts such as {'spot': 2} go to compose()")
@@ -99,6 +100,32 @@ class LightSet:
         return values
 
 
+def check_lights_argument(lights: object, registry: Registry | None = None,
+                          argument: str = "lights"
+                          ) -> LightSet | tuple[Light, ...] | dict[str, int]:
+    """compose()'s ``lights``: a LightSet, an iterable of ``light(...)`` values, or
+    counts such as ``{"spot": 2}``. Returns the LightSet, a tuple of lights or a dict."""
+    if isinstance(lights, LightSet):
+        return lights
+    if isinstance(lights, Mapping):
+        return api_checks.check_light_counts(lights, argument, registry)
+    if isinstance(lights, Light):
+        raise UserError(f"{argument} = {show(lights.kind)} light: give a list of lights, "
+                        f"e.g. [light({lights.kind!r})]")
+    if isinstance(lights, (str, bytes)) or not isinstance(lights, Iterable):
+        raise UserError(f"{argument} = {show(lights)} must be a LightSet, a list of "
+                        f"light(...) values or counts such as {{'spot': 2}}, not "
+                        f"{type_name(lights)}")
+    items = tuple(itertools.islice(lights, api_checks.MAX_LIGHTS + 1))
+    if len(items) > api_checks.MAX_LIGHTS:
+        raise api_checks.too_many(argument, len(items), more=True)
+    for i, item in enumerate(items):
+        if not isinstance(item, Light):
+            raise UserError(f"{argument}[{i}] = {show(item)} must be a light(...) value, not "
+                            f"{type_name(item)}")
+    return items
+
+
 LightsLike = Union[LightSet, Iterable[Light], Mapping[str, int]]
 
 
@@ -106,7 +133,7 @@ def counts_of(lights: LightsLike, registry: Registry = DEFAULT_REGISTRY) -> Ligh
     """The structure of ``lights``: a LightSet, a list of Light, or {kind: count}."""
     if isinstance(lights, LightSet):
         return lights.counts
-    lights = api_checks.check_lights_argument(lights, registry)
+    lights = check_lights_argument(lights, registry)
     if isinstance(lights, Mapping):
         out = [(kind, count) for kind, count in lights.items() if count]
         return tuple(sorted(out, key=lambda kv: registry.light_order(kv[0])))

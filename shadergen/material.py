@@ -7,7 +7,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from . import api_checks
-from .errors import UserError
+from .errors import UserError, show, type_name, unknown_name
 from .modules import BrdfModule, QuantizerModule, camel
 from .params import INF_PARAM_RANGE, Param, Value
 from .registry import DEFAULT_REGISTRY, Registry
@@ -146,7 +146,6 @@ def material(
     if texture is not None:
         kd_source = "texture"
     if kd_source not in KD_SOURCES:
-        from .errors import unknown_name
         raise unknown_name("kd source", str(kd_source), KD_SOURCES)
     d = _term(registry.brdf("diffuse", diffuse), diffuse_params or {}, diffuse_options) \
         if diffuse else None
@@ -170,3 +169,14 @@ def material(
     if d is None and kd_source != "uniform":
         raise UserError(f"kd_source = '{kd_source}' needs a diffuse term")
     return Material(d, s, q, qparams, colours, kd_source, texture, registry)
+
+
+def check_material_argument(material: object, argument: str = "material"
+                            ) -> Material | MaterialStructure:
+    """A Material (from ``material(...)``) or a MaterialStructure."""
+    if isinstance(material, (Material, MaterialStructure)):
+        return material
+    hint = f"; build one with material({material!r})" if isinstance(material, str) else \
+        "; build one with material(...)"
+    raise UserError(f"{argument} = {show(material)} must be a Material, not "
+                    f"{type_name(material)}{hint}")

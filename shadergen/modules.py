@@ -4,6 +4,12 @@ A module is a class with class attributes only (data, not behaviour), plus one
 or more real ``.glsl`` files beside it. The composer, validation, the manifest,
 ``shadergen list``, the accuracy harness and the docs all read these
 declarations; adding a module never touches the composer.
+
+This module is data and the rules that read it; it knows no layer above it. The hooks
+the accuracy harness calls (a module's float64 ``reference``, its ``error_budget``,
+its ``stiff_cases``) are the harness's interface, declared as Protocols in
+shadergen/accuracy/hooks.py; a module that is in the accuracy table defines them as
+classmethods beside its declaration.
 """
 
 from __future__ import annotations
@@ -14,17 +20,13 @@ from collections.abc import Mapping
 from dataclasses import dataclass
 from enum import Enum
 from pathlib import Path
-from typing import TYPE_CHECKING, Any, ClassVar
+from typing import Any, ClassVar
 
 import numpy as np
 
 from .errors import UserError, unknown_name
 from .params import Derived, Param, Value, resolve
 from .spaces import to_camera
-
-if TYPE_CHECKING:  # the accuracy hooks' types; shadergen.accuracy imports this module
-    from .accuracy.budget import Precision
-    from .accuracy.cases import Case
 
 IDENTIFIER = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 
@@ -257,32 +259,6 @@ class LightModule(Module):
         needs.discard(Need.L)
         return frozenset(needs)
 
-    # -- the accuracy contract: what `shadergen accuracy` checks (docs/accuracy.md) --
-    @classmethod
-    def reference(cls, P: np.ndarray, values: Mapping[str, Value],
-                  view: np.ndarray | None = None) -> Any:
-        """float64 reference at camera-space fragments ``P`` (n, 3), ``values`` in scene
-        space moved by ``view`` (matV): (L, radiance), both (n, 3); an ambient light
-        returns its radiance (n, 3) alone."""
-        raise UserError(f"module {cls.name!r} has no float64 `reference` (it declares none); "
-                        "declare reference(cls, P, values, view=None) -> (L, radiance)")
-
-    @classmethod
-    def light_error_budget(cls, params: Mapping[str, Value], P: np.ndarray,
-                           radiance: np.ndarray, p: Precision) -> np.ndarray:
-        """Absolute error (n, 3) the light's own arithmetic adds to ``radiance``; by
-        default none where the radiance is a colour parameter: a uniform, whose float32
-        rounding is in the composite's budget (tolerance.py)."""
-        if isinstance(cls.radiance, str):
-            return np.zeros_like(radiance)
-        raise UserError(f"light {cls.name!r} computes its radiance but declares no error "
-                        "budget: declare light_error_budget(cls, params, P, radiance, p) -> "
-                        "the absolute error (n, 3) its own arithmetic adds (budget.py's rules)")
-
-    @classmethod
-    def stiff_cases(cls) -> tuple[Case, ...]:
-        """The light's own stiff cases (shadergen.accuracy.cases.Case); none by default."""
-        return ()
 
 
 class BrdfModule(Module):
@@ -312,31 +288,6 @@ class BrdfModule(Module):
     def requires(cls) -> frozenset[Need]:
         return frozenset(cls.needs)
 
-    # -- the accuracy contract: what `shadergen accuracy` checks (docs/accuracy.md) --
-    @classmethod
-    def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,
-                  options: Mapping[str, str] | None = None, precision: str = "highp",
-                  **params: Any) -> np.ndarray:
-        """float64 D or S (n,) at unit rows N, L, V (n, 3): the exact formula of the
-        ``options`` chosen, ``params`` scalars or (n,); where it has no value, its limit."""
-        raise UserError(f"module {cls.name!r} has no float64 `reference` (it declares none); "
-                        "declare reference(cls, N, L, V, *, options, precision, **params)")
-
-    @classmethod
-    def error_budget(cls, options: Mapping[str, str], N: np.ndarray, L: np.ndarray,
-                     V: np.ndarray, params: Mapping[str, Any], value: np.ndarray,
-                     p: Precision) -> np.ndarray:
-        """Absolute error (n,) the term's own arithmetic (divisions, pow, trig,
-        cancellation) adds to ``value``, its reference at exact inputs; the inputs'
-        rounding is explored on the reference (budget.py, tolerance.py)."""
-        raise UserError(f"module {cls.name!r} declares no error budget: declare "
-                        "error_budget(cls, options, N, L, V, params, value, p) -> the absolute "
-                        "error (n,) its own arithmetic adds (budget.py's precision rules)")
-
-    @classmethod
-    def stiff_cases(cls) -> tuple[Case, ...]:
-        """The term's own stiff cases (shadergen.accuracy.cases.Case); none by default."""
-        return ()
 
 
 class QuantizerModule(Module):
@@ -367,25 +318,3 @@ class QuantizerModule(Module):
         folder = cls.folder()
         return [p for p in (folder / f"{stem}.glsl", folder / f"{stem}_{precision}.glsl")
                 if p.is_file()]
-
-    # -- the accuracy contract: what `shadergen accuracy` checks (docs/accuracy.md) --
-    @classmethod
-    def reference(cls, D: np.ndarray, S: np.ndarray, **params: Any
-                  ) -> tuple[np.ndarray, np.ndarray]:
-        """float64 remapped (D, S), each (n,), from the terms' references."""
-        raise UserError(f"module {cls.name!r} has no float64 `reference` (it declares none); "
-                        "declare reference(cls, D, S, **params) -> (D, S)")
-
-    @classmethod
-    def error_budget(cls, params: Mapping[str, Any], D: np.ndarray | None,
-                     S: np.ndarray | None, err_d: np.ndarray, err_s: np.ndarray
-                     ) -> tuple[np.ndarray, np.ndarray]:
-        """Absolute errors of the remapped D and S (None: no such term), which carry
-        the errors ``err_d`` and ``err_s``."""
-        raise UserError(f"module {cls.name!r} declares no error budget: declare "
-                        "error_budget(cls, params, D, S, err_d, err_s) -> (error of D, of S)")
-
-    @classmethod
-    def stiff_cases(cls) -> tuple[Case, ...]:
-        """The quantizer's own stiff cases (shadergen.accuracy.cases.Case); none by default."""
-        return ()

@@ -8,19 +8,18 @@ with built-in partners, and has glslang validate both stages.
 
 from __future__ import annotations
 
+from .compose import compose
 from .errors import UserError
 from .glslang import validate_sources
+from .material import material
 from .modules import BrdfModule, LightModule, Module
+from .registry import DEFAULT_REGISTRY
 
 
 def check_composed(module: type[Module]) -> None:
     """Raise UserError naming the module and glslang's first error in a pair that uses
     it: under one light of its own kind (a light), under one directional light (a BRDF
     or quantizer), in the default target."""
-    from .compose import compose
-    from .material import material
-    from .registry import DEFAULT_REGISTRY
-
     registry = DEFAULT_REGISTRY.copy()
     registry.register(module, check_glsl=False)
     try:

@@ -8,7 +8,7 @@ from collections.abc import Callable, Mapping
 from dataclasses import dataclass
 from typing import Union
 
-from .errors import UserError, message_of, show
+from .errors import UserError, message_of, show, unknown_name
 
 Value = Union[float, tuple[float, ...]]
 
@@ -110,8 +110,6 @@ def _as_numbers(label: str, value: object, n: int, glsl_type: str) -> list[float
 
 def resolve(owner: str, params: tuple[Param, ...], given: Mapping[str, object]) -> dict[str, Value]:
     """Defaults overlaid with ``given``, each value checked; unknown names refused."""
-    from .errors import unknown_name
-
     known = {p.name: p for p in params}
     for name in given:
         if name not in known:

@@ -6,6 +6,12 @@ GLSL, a built-in snippet edited on disk) has a digest of its declaration and its
 snippet files; the digests of a pair's modules are part of its key. So a changed
 module never meets a program composed from its old self, in this registry or
 any other. Each registry keeps its own cache of composed pairs.
+
+The registry knows declarations and nothing above them: registering checks the
+declaration (declaration.py) and then runs :data:`GLSL_CHECK` on the module's GLSL, a
+callable that the validation layer above installs (shadergen/module_check.py: the
+snippets compiled alone, then one composed pair), so this module imports neither
+glslang nor the composer.
 """
 
 from __future__ import annotations
@@ -13,18 +19,35 @@ from __future__ import annotations
 import hashlib
 import os
 from collections import OrderedDict
+from collections.abc import Callable
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 from .declaration import check_declaration
 from .errors import UserError, unknown_name
+from .lights import BUILTIN_LIGHTS
+from .materials import BUILTIN_DIFFUSE, BUILTIN_QUANTIZERS, BUILTIN_SPECULAR
 from .modules import BrdfModule, LightModule, Module, QuantizerModule
 
-if TYPE_CHECKING:
-    from .compose.pair import ShaderPair
-
 _CACHE_SIZE = 512
+
+
+class CachedPair(Protocol):
+    """What the pair cache holds (shadergen.compose's ShaderPair): a value with a key."""
+
+    @property
+    def key(self) -> str: ...
+
+
+#: the check registration runs on a module's GLSL unless ``check_glsl`` is false:
+#: installed by shadergen.module_check (the validation layer, which the package imports)
+GLSL_CHECK: list[Callable[[type[Module]], None]] = []
+
+
+def install_glsl_check(check: Callable[[type[Module]], None]) -> None:
+    """Make ``check`` the GLSL check of every registration (replacing any earlier one)."""
+    GLSL_CHECK[:] = [check]
 
 
 @dataclass
@@ -41,20 +64,20 @@ class Registry:
     specular: dict[str, type[BrdfModule]] = field(default_factory=dict)
     quantizers: dict[str, type[QuantizerModule]] = field(default_factory=dict)
     #: composed pairs by key (an LRU)
-    pairs: OrderedDict[str, ShaderPair] = field(default_factory=OrderedDict, repr=False)
+    pairs: OrderedDict[str, CachedPair] = field(default_factory=OrderedDict, repr=False)
     _identities: dict[type[Module], _Identity] = field(default_factory=dict, repr=False)
 
     def register(self, module: type[Module], check_glsl: bool = True) -> type[Module]:
         """Add a module class (usable as a decorator), replacing one of the same name.
         Its declaration is checked, then its snippets are compiled by glslang unless
-        ``check_glsl`` is false (the built-ins are checked by ``validate --all``)."""
+        ``check_glsl`` is false (the built-ins are checked by ``validate --all``): the
+        check the validation layer installed (:data:`GLSL_CHECK`)."""
         check_declaration(module)
         if check_glsl:
-            from .pair_check import check_composed
-            from .snippet_check import check_module
-
-            check_module(module)
-            check_composed(module)
+            if not GLSL_CHECK:
+                raise RuntimeError("no GLSL check is installed: import shadergen (its "
+                                   "module_check installs one) before registering")
+            GLSL_CHECK[0](module)
         table = self._table(module)
         table[module.name] = module
         self._identities.pop(module, None)
@@ -104,13 +127,13 @@ class Registry:
 
     # -- the pair cache ------------------------------------------------------------
 
-    def cached(self, key: str) -> ShaderPair | None:
+    def cached(self, key: str) -> CachedPair | None:
         pair = self.pairs.get(key)
         if pair is not None:
             self.pairs.move_to_end(key)
         return pair
 
-    def remember(self, pair: ShaderPair) -> None:
+    def remember(self, pair: CachedPair) -> None:
         self.pairs[pair.key] = pair
         if len(self.pairs) > _CACHE_SIZE:
             self.pairs.popitem(last=False)
@@ -180,9 +203,6 @@ def _stable(value: Any) -> str:
 
 
 def _builtin() -> Registry:
-    from .lights import BUILTIN_LIGHTS
-    from .materials import BUILTIN_DIFFUSE, BUILTIN_QUANTIZERS, BUILTIN_SPECULAR
-
     registry = Registry()
     for module in (*BUILTIN_LIGHTS, *BUILTIN_DIFFUSE, *BUILTIN_SPECULAR, *BUILTIN_QUANTIZERS):
         registry.register(module, check_glsl=False)

@@ -18,6 +18,7 @@ from collections.abc import Iterator
 from contextlib import contextmanager
 from pathlib import Path
 
+from . import module_check  # noqa: F401 - installs the GLSL check registration runs
 from .api_checks import check_registry_argument
 from .errors import UserError, message_of, show
 from .files import check_path_text

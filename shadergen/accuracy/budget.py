@@ -30,50 +30,16 @@ its reasons beside it), gathered by ``own_error`` and ``light_own_error`` below.
 
 from __future__ import annotations
 
-import math
 from collections.abc import Mapping
-from dataclasses import dataclass
-from typing import TYPE_CHECKING, Any
+from typing import Any
 
 import numpy as np
 
-from . import contract
+from shadergen.modules import BrdfModule, LightModule
+# the precision rules are a utility the declarations' own budgets read too
+from shadergen.precision import HIGHP, MEDIUMP, Precision, precision, subtraction_condition
 
-if TYPE_CHECKING:
-    from shadergen.modules import BrdfModule, LightModule
-
-
-@dataclass(frozen=True)
-class Precision:
-    name: str
-    #: unit roundoff
-    u: float
-    #: absolute error of one trig call (sin, cos, tan, acos)
-    trig: float
-    #: largest finite value (mediump outputs saturate there: Filament's saturateMediump)
-    max: float
-    #: smallest normal value: GLSL lets a GPU flush anything smaller to 0
-    tiny: float
-
-    @property
-    def vector(self) -> float:
-        """Relative error of a unit vector, a dot product of two of them, and the
-        half vector or reflection made from them (module docstring): 32u."""
-        return 32.0 * self.u
-
-    def pow_rel(self, y: np.ndarray | float, result: np.ndarray) -> np.ndarray:
-        """Relative error of pow(x, y) = exp2(y log2 x) giving ``result``."""
-        with np.errstate(divide="ignore"):
-            log_result = np.where(result > 0, np.abs(np.log2(np.maximum(result, 1e-300))), 0.0)
-        return math.log(2.0) * (8.0 * self.u * np.abs(y) + self.u * log_result) + 6.0 * self.u
-
-
-HIGHP = Precision("highp", 2.0 ** -24, 2.0 ** -11, 3.4028234663852886e38, 2.0 ** -126)
-MEDIUMP = Precision("mediump", 2.0 ** -11, 2.0 ** -9, 65504.0, 2.0 ** -14)
-
-
-def precision(name: str) -> Precision:
-    return HIGHP if name == "highp" else MEDIUMP
+from . import contract, hooks
 
 
 def own_error(module: type[BrdfModule], options: Mapping[str, str], N: np.ndarray,
@@ -82,7 +48,7 @@ def own_error(module: type[BrdfModule], options: Mapping[str, str], N: np.ndarra
     """Absolute error a model's own arithmetic adds to ``value`` (its D or S at exact
     inputs), beyond what its inputs' errors cause: the module's ``error_budget``
     (a clear UserError for a module that declares none)."""
-    given = contract.call(module, "error_budget", module.error_budget, options, N, L, V,
+    given = contract.call(module, "error_budget", hooks.error_budget(module), options, N, L, V,
                           params, value, p)
     return contract.values(module, "error_budget", given, len(N), nonnegative=True)
 
@@ -91,16 +57,10 @@ def light_own_error(module: type[LightModule], params: Mapping[str, Any], P: np.
                     radiance: np.ndarray, p: Precision) -> np.ndarray:
     """Absolute error (n, 3) a light's own arithmetic adds to its radiance: the
     module's ``light_error_budget``."""
-    given = contract.call(module, "light_error_budget", module.light_error_budget, params, P,
-                          radiance, p)
+    given = contract.call(module, "light_error_budget", hooks.light_error_budget(module),
+                          params, P, radiance, p)
     return contract.values(module, "light_error_budget", given, len(P), 3, nonnegative=True)
 
 
-def subtraction_condition(params: Mapping[str, object], P: np.ndarray,
-                          name: str = "position") -> np.ndarray:
-    """(|light position| + |P|) / d: how much toLight = position - P amplifies rounding
-    (``name``: the light's point parameter)."""
-    lp = np.asarray(params[name], dtype=np.float64)
-    d = np.linalg.norm(lp - P, axis=1)
-    size = np.linalg.norm(lp) + np.linalg.norm(P, axis=1)
-    return np.where(d > 0, size / np.maximum(d, 1e-300), 0.0)
+__all__ = ["HIGHP", "MEDIUMP", "Precision", "light_own_error", "own_error", "precision",
+           "subtraction_condition"]

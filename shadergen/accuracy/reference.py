@@ -13,11 +13,10 @@ from typing import Any
 
 import numpy as np
 
-from shadergen.errors import UserError
 from shadergen.material import Material, Term
 from shadergen.materials._reference import unit_or_zero
 
-from . import contract
+from . import contract, hooks
 from .budget import MEDIUMP, Precision
 from .inputs import Group
 
@@ -44,14 +43,9 @@ class Terms:
 
 
 def reference_of(module: type) -> Callable[..., Any]:
-    """A module's float64 ``reference``: the hook of :mod:`shadergen.modules`, whose
-    default raises a UserError naming a module that declares none."""
-    ref = getattr(module, "reference", None)
-    if ref is None:
-        raise UserError(f"module {getattr(module, 'name', module)!r} has no float64 "
-                        "`reference` classmethod, which shadergen accuracy compares against "
-                        "(see docs/accuracy.md)")
-    return ref  # type: ignore[no-any-return]
+    """A module's float64 ``reference`` (hooks.py: a UserError naming a module that
+    declares none)."""
+    return hooks.reference(module)
 
 
 def term_value(term: Term, N: np.ndarray, L: np.ndarray, V: np.ndarray,

@@ -19,7 +19,7 @@ from typing import TYPE_CHECKING
 
 import numpy as np
 
-from . import budget
+from . import budget, hooks
 from .budget import Precision
 from .inputs import Group
 from .reference import Terms, colour, quantize, terms
@@ -99,9 +99,9 @@ def tolerance(group: Group, p: Precision) -> tuple[np.ndarray, np.ndarray]:
         D, S = lt.D, lt.S
         if m.quantizer is not None:
             D, S = quantize(m, D, S)
-            e_d, e_s = m.quantizer.error_budget(m.quantizer_params, lt.D, lt.S,
-                                                e_d + math.sqrt(3.0) * dev_d[i],
-                                                e_s + math.sqrt(3.0) * dev_s[i])
+            e_d, e_s = hooks.error_budget(m.quantizer)(m.quantizer_params, lt.D, lt.S,
+                                                       e_d + math.sqrt(3.0) * dev_d[i],
+                                                       e_s + math.sqrt(3.0) * dev_s[i])
         shade_err = np.zeros((n, 3))
         shade = np.zeros((n, 3))
         if D is not None:

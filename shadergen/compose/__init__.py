@@ -10,11 +10,11 @@ from __future__ import annotations
 
 from collections.abc import Mapping
 
-from .. import __version__
-from ..api_checks import check_bool_argument, check_compose_arguments, check_registry_argument
+from ..api_checks import (check_bool_argument, check_precision_argument, check_registry_argument,
+                          check_target_argument)
 from ..errors import unknown_name
-from ..lightset import LightsLike, counts_of
-from ..material import Material, MaterialStructure
+from ..lightset import Light, LightSet, LightsLike, check_lights_argument, counts_of
+from ..material import Material, MaterialStructure, check_material_argument
 from ..modules import Need
 from ..registry import DEFAULT_REGISTRY, Registry
 from ..targets import DEFAULT_TARGET, PRECISIONS, get_target
@@ -28,6 +28,7 @@ from .forms import form_of, parse_form
 from .pair import ShaderPair
 from .plan import Plan, plan
 from .spec import PairSpec, pair_name, spec_of
+from ..version import __version__
 
 __all__ = ["Interface", "PairSpec", "Plan", "ShaderPair", "Variable", "cache_size",
            "clear_cache", "compose", "compose_spec", "describe_counts", "spec_of"]
@@ -64,7 +65,7 @@ def compose(
     name = parse_form(light_form)
     if light_loops is not None:
         name = "loops" if check_bool_argument(light_loops, "light_loops") else "unrolled"
-    material, lights, target, precision, registry, _ = check_compose_arguments(
+    material, lights, target, precision, registry = _checked_arguments(
         material, lights, target, precision, registry)
     if registry is None:
         registry = material.registry if isinstance(material, Material) else DEFAULT_REGISTRY
@@ -75,6 +76,18 @@ def compose(
     loops, step = form_of(name, structure, counts_of(lights, registry), target, registry)
     return compose_spec(spec_of(material, lights, target, precision, registry, loops, step),
                         registry, allow_over_limits)
+
+
+def _checked_arguments(material: object, lights: object, target: object, precision: object,
+                       registry: object) -> tuple[Material | MaterialStructure,
+                                                  LightSet | tuple[Light, ...] | dict[str, int],
+                                                  str, str, Registry | None]:
+    """Every argument of compose(), checked in order, as compose reads them."""
+    material = check_material_argument(material)
+    registry = check_registry_argument(registry)
+    reg = registry if registry is not None else getattr(material, "registry", None)
+    return (material, check_lights_argument(lights, reg), check_target_argument(target),
+            check_precision_argument(precision), registry)
 
 
 def compose_spec(spec: PairSpec, registry: Registry = DEFAULT_REGISTRY,
