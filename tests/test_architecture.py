@@ -1,10 +1,15 @@
-"""The codebase's shape and the module contract, end to end: no import cycles, small
-files, a registry whose identity reaches the key, and user modules (a light kind
+"""The codebase's shape and the module contract, end to end: no import cycles with
+every import counted (docs/design.md, "Layers"), small files, a registry whose identity reaches the key, and user modules (a light kind
 that needs N, a BRDF) used from the API, the command line and scene files."""
 
 from __future__ import annotations
 
 import ast
+import os
+import re
+import shutil
+import subprocess
+import sys
 import textwrap
 from pathlib import Path
 
@@ -22,10 +27,11 @@ PACKAGE_DIRS = {"shadergen": ROOT / "shadergen", "shadergen.lights": ROOT / "lig
 MAX_LINES = 400
 
 
-def _package_files() -> dict[str, Path]:
-    """Module name -> file, for every Python file the package installs."""
+def _package_files(dirs: dict[str, Path] | None = None) -> dict[str, Path]:
+    """Module name -> file, for every Python file the package installs (or ``dirs``:
+    package name -> folder)."""
     out = {}
-    for package, folder in PACKAGE_DIRS.items():
+    for package, folder in (PACKAGE_DIRS if dirs is None else dirs).items():
         for path in folder.rglob("*.py"):
             rel = path.relative_to(folder).with_suffix("")
             parts = [p for p in rel.parts if p != "__init__"]
@@ -34,27 +40,49 @@ def _package_files() -> dict[str, Path]:
 
 
 def _imports(name: str, path: Path, known: set[str]) -> set[str]:
-    """The package modules ``name`` imports at import time (not inside functions)."""
+    """Every package module ``name`` imports, wherever the import is written: at top
+    level, inside a function or a class, under ``if TYPE_CHECKING``. A function-level
+    import runs later than a top-level one, but an import that exists to dodge a cycle
+    is the cycle (its module still needs the one that needs it)."""
     tree = ast.parse(path.read_text(encoding="utf-8"))
     package = name if path.name == "__init__.py" else name.rpartition(".")[0]
     found: set[str] = set()
-    for node in tree.body:  # top level only: a function-level import runs later
-        if isinstance(node, ast.If) and "TYPE_CHECKING" in ast.unparse(node.test):
-            continue
-        for sub in ast.walk(node) if not isinstance(node, (ast.FunctionDef,
-                                                           ast.ClassDef)) else []:
-            if isinstance(sub, ast.ImportFrom):
-                base = sub.module or ""
-                if sub.level:
-                    parent = package.split(".")
-                    parent = parent[:len(parent) - sub.level + 1]
-                    base = ".".join(parent + ([base] if base else []))
-                for alias in sub.names:
-                    full = f"{base}.{alias.name}"
-                    found.add(full if full in known else base)
-            elif isinstance(sub, ast.Import):
-                found |= {a.name for a in sub.names}
+    for sub in ast.walk(tree):
+        if isinstance(sub, ast.ImportFrom):
+            base = sub.module or ""
+            if sub.level:
+                parent = package.split(".")
+                parent = parent[:len(parent) - sub.level + 1]
+                base = ".".join(parent + ([base] if base else []))
+            for alias in sub.names:
+                full = f"{base}.{alias.name}"
+                found.add(full if full in known else base)
+        elif isinstance(sub, ast.Import):
+            found |= {a.name for a in sub.names}
     return {m for m in found if m in known and m != name}
+
+
+def _graph(dirs: dict[str, Path] | None = None) -> dict[str, set[str]]:
+    """Module -> the package modules it imports, every import counted (:func:`_imports`),
+    and the packages whose ``__init__`` those imports run: importing ``a.b.c`` runs
+    ``a.b``'s ``__init__``, which is an edge unless ``a.b`` is a package the importer
+    itself is inside (that ``__init__`` is running already). An explicit
+    ``from shadergen import X`` inside the package is an edge to the package's
+    ``__init__`` like any other: a partially initialised module when it is a cycle."""
+    files = _package_files(dirs)
+    known = set(files)
+    graph = {}
+    for name, path in files.items():
+        deps = _imports(name, path, known)
+        parents = set()
+        for dep in deps:
+            parts = dep.split(".")
+            for i in range(1, len(parts)):
+                package = ".".join(parts[:i])
+                if package in known and package != name and not name.startswith(package + "."):
+                    parents.add(package)
+        graph[name] = deps | parents
+    return graph
 
 
 def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
@@ -92,34 +120,257 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
     return out
 
 
-def _graph() -> dict[str, set[str]]:
-    files = _package_files()
-    known = set(files)
-    # a package's __init__ importing its own submodules is how packages work, and a
-    # submodule importing a sibling through the package is not a cycle of concerns
-    graph = {}
-    for name, path in files.items():
-        deps = _imports(name, path, known)
-        graph[name] = {d for d in deps if not (d.startswith(name + ".")
-                                               or name.startswith(d + ".") and
-                                               files[d].name == "__init__.py")}
-    return graph
+#: cycles known and being removed, each with its reason; a cycle not named here fails,
+#: and one named here that has gone is fine (then remove its line)
+KNOWN_CYCLES: dict[frozenset[str], str] = {
+    frozenset({"shadergen.runtime.deferred", "shadergen.runtime.scene"}):
+        "issue 22: runtime/scene <-> runtime/deferred at top level; the split of "
+        "DeferredRenderer.draw into its passes removes it",
+}
 
 
 def test_no_import_cycle_between_the_package_modules():
-    assert _cycles(_graph()) == []
+    assert [c for c in _cycles(_graph()) if frozenset(c) not in KNOWN_CYCLES] == []
 
 
 def test_the_cycle_check_finds_a_cycle():
     graph = _graph()
     graph["shadergen.modules"] = graph["shadergen.modules"] | {"shadergen.compose.spec"}
     assert _cycles(graph), "a cycle through modules -> compose -> registry -> modules"
+    graph = _graph()
+    # the registry composing a pair again (what Registry.register did through pair_check)
+    graph["shadergen.registry"] = graph["shadergen.registry"] | {"shadergen.compose"}
+    cycles = _cycles(graph)
+    assert cycles and {"shadergen.registry", "shadergen.compose"} <= set(cycles[0])
+
+
+def _scratch(tmp_path: Path, files: dict[str, str]) -> dict[str, set[str]]:
+    """The graph of a scratch package ``scratch`` made of ``files`` (path -> text)."""
+    folder = tmp_path / "scratch"
+    for rel, text in files.items():
+        (folder / rel).parent.mkdir(parents=True, exist_ok=True)
+        (folder / rel).write_text(textwrap.dedent(text), encoding="utf-8")
+    return _graph({"scratch": folder})
+
+
+def test_a_function_level_import_cycle_is_found(tmp_path):
+    graph = _scratch(tmp_path, {
+        "__init__.py": "",
+        "low.py": """
+            def checks(x):
+                from .high import High  # lazy: only to dodge the cycle
+                return isinstance(x, High)
+            """,
+        "high.py": """
+            from .low import checks
+
+            class High:
+                pass
+            """,
+    })
+    assert _cycles(graph) == [["scratch.high", "scratch.low"]]
+
+
+def test_a_type_checking_import_cycle_is_found(tmp_path):
+    graph = _scratch(tmp_path, {
+        "__init__.py": "",
+        "low.py": """
+            from typing import TYPE_CHECKING
+            if TYPE_CHECKING:
+                from .high import High
+            """,
+        "high.py": "from . import low\n",
+    })
+    assert _cycles(graph) == [["scratch.high", "scratch.low"]]
+
+
+def test_an_import_through_a_package_init_is_counted(tmp_path):
+    # low imports sub.leaf, which runs sub/__init__, which imports top, which imports low
+    graph = _scratch(tmp_path, {
+        "__init__.py": "",
+        "low.py": "from .sub.leaf import X\n",
+        "sub/__init__.py": "from ..top import Y\n",
+        "sub/leaf.py": "X = 1\n",
+        "top.py": "from .low import X as Y\n",
+    })
+    assert _cycles(graph) == [["scratch.low", "scratch.sub", "scratch.top"]]
+
+
+def test_a_module_importing_its_package_init_is_counted(tmp_path):
+    # what `from shadergen import BrdfModule` inside materials/ was
+    graph = _scratch(tmp_path, {
+        "__init__.py": "from .inner.mod import M\n",
+        "inner/__init__.py": "",
+        "inner/mod.py": "from scratch import M\n",
+    })
+    assert _cycles(graph) == [["scratch", "scratch.inner.mod"]]
+
+
+def test_an_acyclic_scratch_package_has_no_cycle(tmp_path):
+    graph = _scratch(tmp_path, {
+        "__init__.py": "from .high import High\n",
+        "low.py": "def checks(x):\n    return x\n",
+        "high.py": "from .low import checks\n\nclass High:\n    pass\n",
+    })
+    assert _cycles(graph) == []
+
+
+DESIGN = ROOT / "docs" / "design.md"
+
+
+def _design_section(heading: str) -> str:
+    text = DESIGN.read_text(encoding="utf-8")
+    start = text.index(f"\n{heading}\n")
+    stop = text.find("\n## ", start + len(heading) + 2)
+    return text[start:stop if stop >= 0 else len(text)]
+
+
+def _layers() -> list[tuple[str, set[str]]]:
+    """docs/design.md's layer table, lowest first: (name, the top-level names of the
+    package it holds: ``compose`` for ``compose/``, ``""`` for the package's ``__init__``)."""
+    (block,) = re.findall(r"^```\n(.*?)^```", _design_section("## Layers"), re.M | re.S)
+    out = []
+    for line in reversed(block.strip().splitlines()):
+        number, rest = line.split(" ", 1)
+        name, items = re.split(r"\s{2,}", rest.strip(), maxsplit=1)
+        items = re.sub(r"\([^)]*\)", "", items)
+        names = {i.strip().rstrip("/") for i in items.split(",")}
+        out.append((name, {"" if n == "__init__" else n for n in names}))
+        assert int(number) == len(out), line
+    return out
+
+
+def _layer_of(module: str, layers: list[tuple[str, set[str]]]) -> int:
+    first = module.removeprefix("shadergen").lstrip(".").split(".")[0]
+    found = [i for i, (_, names) in enumerate(layers) if first in names]
+    assert len(found) == 1, f"{module} is in {len(found)} lines of docs/design.md's layers"
+    return found[0]
+
+
+def _upward(graph: dict[str, set[str]]) -> list[str]:
+    layers = _layers()
+    return sorted(f"{a} ({layers[_layer_of(a, layers)][0]}) imports {b} "
+                  f"({layers[_layer_of(b, layers)][0]})"
+                  for a, deps in graph.items() for b in deps
+                  if _layer_of(b, layers) > _layer_of(a, layers))
+
+
+def test_each_layer_imports_only_the_layers_below():
+    """docs/design.md draws the layers one line each; every module is on one line and
+    imports nothing from a line above its own, every import counted."""
+    assert len(_layers()) == 9
+    assert _upward(_graph()) == []
+
+
+def test_an_upward_import_fails_the_layer_check():
+    graph = _graph()
+    # what modules.py did: the declaration base class knowing the accuracy harness
+    graph["shadergen.modules"] = graph["shadergen.modules"] | {"shadergen.accuracy.cases"}
+    assert _upward(graph) == ["shadergen.modules (declarations) imports "
+                              "shadergen.accuracy.cases (accuracy)"]
+
+
+def _scratch_copy(tmp_path: Path) -> Path:
+    """The package's source laid out as it installs (lights/, materials/, templates/
+    inside shadergen/), without caches."""
+    copy = tmp_path / "copy"
+    ignore = shutil.ignore_patterns("__pycache__")
+    shutil.copytree(ROOT / "shadergen", copy / "shadergen", ignore=ignore)
+    for folder in ("lights", "materials", "templates"):
+        shutil.copytree(ROOT / folder, copy / "shadergen" / folder, ignore=ignore)
+    return copy
+
+
+_RECIPE_CHECK = """
+import sys
+from pathlib import Path
+import shadergen as s
+from shadergen.glslang import validate_sources
+from shadergen.snippet_check import check_module
+assert Path(s.__file__).resolve().parent == Path(sys.argv[1]).resolve(), s.__file__
+wrap = s.DEFAULT_REGISTRY.diffuse["wrap"]
+check_module(wrap)
+pair = s.compose(s.material("wrap", "blinn_phong"), [s.light("directional")])
+assert "wrapDiffuse(" in pair.fragment
+results = validate_sources([(pair.name + ".vert", pair.vertex), (pair.name + ".frag", pair.fragment)])
+assert all(r.ok for r in results), [r.messages for r in results]
+print("built-in", wrap.__module__, pair.name)
+"""
+
+
+def _add_builtin(copy: Path, source: str, glsl: str) -> subprocess.CompletedProcess[str]:
+    """materials/wrap.py and wrap.glsl, the class in materials/__init__.py's tuple (as
+    docs/design.md says), then the package imported from ``copy`` in a new process."""
+    materials = copy / "shadergen" / "materials"
+    (materials / "wrap.py").write_text(source, encoding="utf-8")
+    (materials / "wrap.glsl").write_text(glsl, encoding="utf-8")
+    init = materials / "__init__.py"
+    text = init.read_text(encoding="utf-8")
+    head, tuple_line = "from .toon import Toon\n", "BUILTIN_DIFFUSE = (Lambert, Minnaert, OrenNayar"
+    assert head in text and tuple_line in text  # the recipe's two edits have their anchors
+    text = text.replace(head, head + "from .wrap import Wrap\n")
+    text = text.replace(tuple_line, tuple_line + ", Wrap")
+    init.write_text(text, encoding="utf-8")
+    env = {**os.environ, "PYTHONPATH": str(copy)}
+    return subprocess.run([sys.executable, "-c", _RECIPE_CHECK, str(copy / "shadergen")],
+                          cwd=copy, env=env, capture_output=True, text=True, timeout=120)
+
+
+def _recipe() -> tuple[str, str, str]:
+    """The BRDF recipe's user-module block, its built-in block and its snippet."""
+    section = _design_section("## Adding a BRDF: two files")
+    blocks = re.findall(r"^```python\n(.*?)^```", section, re.M | re.S)
+    (glsl,) = re.findall(r"^```glsl\n(.*?)^```", section, re.M | re.S)
+    user = next(b for b in blocks if "@register" in b)
+    builtin = next(b for b in blocks if "@register" not in b)
+    return user, builtin, glsl
+
+
+def test_the_built_in_brdf_recipe_works_as_written(tmp_path):
+    _, builtin, glsl = _recipe()
+    copy = _scratch_copy(tmp_path)
+    done = _add_builtin(copy, builtin, glsl)
+    assert done.returncode == 0, done.stderr
+    assert done.stdout.startswith("built-in shadergen.materials.wrap "), done.stdout
+    assert _cycles(_graph({"shadergen": copy / "shadergen"})) == []
+
+
+def test_the_user_module_recipe_as_a_built_in_is_an_import_cycle(tmp_path):
+    """Why the built-in recipe differs: the user-module block (``from shadergen import
+    BrdfModule``) inside materials/ imports a partially initialised package."""
+    user, _, glsl = _recipe()
+    copy = _scratch_copy(tmp_path)
+    done = _add_builtin(copy, user, glsl)
+    assert done.returncode != 0 and "ImportError" in done.stderr
+    assert "partially initialized" in done.stderr
+    cycles = _cycles(_graph({"shadergen": copy / "shadergen"}))
+    assert any("shadergen.materials.wrap" in c and "shadergen" in c for c in cycles)
+
+
+#: the files the 400-line rule reads: the package's Python, its JavaScript, its templates
+LINE_RULED = ("*.py", "*.js", "*.j2")
+#: files over the limit, each with the reason it is allowed to be, for now (issue 22)
+OVER_THE_LIMIT = {
+    "shadergen/web/shadergen.js": "957 lines in eight banner sections: issue 22 asks for it "
+    "split into ES modules at its sections; until then the rule names it here, not by a "
+    "skip",
+}
+
+
+def _line_ruled_files() -> list[Path]:
+    folders = [*PACKAGE_DIRS.values(), ROOT / "templates"]
+    return sorted({p for folder in folders for pattern in LINE_RULED
+                   for p in folder.rglob(pattern)})
 
 
 def test_no_package_file_over_the_limit():
-    long = {str(p.relative_to(ROOT)): n for p in _package_files().values()
+    files = _line_ruled_files()
+    assert {p.suffix for p in files} >= {".py", ".js", ".j2"}  # the rule reads all three
+    long = {str(p.relative_to(ROOT)): n for p in files
             if (n := len(p.read_text(encoding="utf-8").splitlines())) > MAX_LINES}
-    assert long == {}
+    assert {k: v for k, v in long.items() if k not in OVER_THE_LIMIT} == {}
+    # an exception that no longer needs to be one is removed from the list
+    assert set(OVER_THE_LIMIT) <= set(long), set(OVER_THE_LIMIT) - set(long)
 
 
 def test_nothing_points_outside_the_repository():
