@@ -252,3 +252,25 @@ def test_same_named_modules_of_two_registries_get_two_keys(tmp_path, gl):
     assert (s.compose(s.material("lambert", registry=builtin), {"directional": 1},
                       registry=builtin).key
             == s.compose(s.material("lambert"), {"directional": 1}).key)
+
+
+def test_registration_runs_the_validation_layer_s_check(tmp_path, monkeypatch):
+    """The registry imports neither glslang nor the composer: the GLSL check that
+    Registry.register runs (snippets alone, then one composed pair) is the one
+    shadergen.module_check installs; without it a checked registration is refused
+    rather than silently unchecked."""
+    from shadergen import module_check, registry
+
+    assert registry.GLSL_CHECK == [module_check.check_glsl]
+    seen = []
+    monkeypatch.setattr(registry, "GLSL_CHECK", [seen.append])
+    wrap = _module(tmp_path, "wrap", WRAP, role="diffuse", function="wrapDiffuse",
+                   needs=frozenset({s.Need.N, s.Need.L}),
+                   params=(Param("wrap", "float", 0.5, 0.0, 1.0, "wrap"),))
+    s.Registry().register(wrap)
+    assert seen == [wrap]
+    s.Registry().register(wrap, check_glsl=False)
+    assert seen == [wrap]
+    monkeypatch.setattr(registry, "GLSL_CHECK", [])
+    with pytest.raises(RuntimeError, match="no GLSL check is installed"):
+        s.Registry().register(wrap)

@@ -90,3 +90,42 @@ def test_shadergen_own_modules_are_not_wrapped():
     assert contract.values(Lambert, "reference", np.array([np.nan]), 1).shape == (1,)
     with pytest.raises(UserError):  # a user module's NaN is refused
         contract.values(type("Mine", (), {"name": "mine"}), "reference", [np.nan], 1)
+
+
+# -- the hooks' lookup (accuracy/hooks.py, cases.stiff_cases) --------------------------
+
+
+def test_a_built_in_s_stiff_cases_are_found_by_class_and_inherited():
+    """The built-ins' own cases live in accuracy/own_cases.py (the declarations import
+    nothing of the harness); a subclass of a built-in inherits them, named by its own
+    name, as it inherited the classmethod; one that declares its own gets those."""
+    import shadergen as s
+    from shadergen.accuracy.cases import Case, stiff_cases
+
+    spot = s.DEFAULT_REGISTRY.lights["spot"]
+    assert "stiff_cases" not in vars(spot)  # not the declaration's: the harness's
+    assert [c.name for c in stiff_cases(spot)()] == ["spot-equal-angles", "spot-90",
+                                                     "spot-cone-edges"]
+    windowed = s.DEFAULT_REGISTRY.lights["spot_windowed"]  # a Spot subclass with its own
+    assert [c.name for c in stiff_cases(windowed)()][0] == "spot_windowed-at-range"
+    mine = type("MySpot", (spot,), {"name": "my_spot"})
+    assert all(isinstance(c, Case) for c in stiff_cases(mine)())
+    own = type("Own", (spot,), {"name": "own", "stiff_cases": classmethod(lambda cls: ())})
+    assert stiff_cases(own)() == ()
+    assert stiff_cases(s.DEFAULT_REGISTRY.diffuse["lambert"])() == ()  # none by default
+
+
+def test_a_missing_hook_names_the_signature_to_declare():
+    import shadergen as s
+    from shadergen.accuracy import hooks
+
+    bare = type("Bare", (s.LightModule,), {"name": "bare", "radiance": s.Call("f", "P")})
+    with pytest.raises(UserError, match=r"module 'bare' has no float64 `reference` \(it "
+                       r"declares none\); declare reference\(cls, P, values, view=None\)"):
+        hooks.reference(bare)
+    with pytest.raises(UserError, match="light 'bare' computes its radiance but declares no "
+                       "error budget"):
+        hooks.light_error_budget(bare)
+    flat = type("Flat", (s.LightModule,), {"name": "flat", "radiance": "color"})
+    radiance = np.ones((2, 3))
+    assert not hooks.light_error_budget(flat)({}, np.zeros((2, 3)), radiance, None).any()
