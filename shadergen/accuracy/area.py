@@ -17,6 +17,7 @@ from dataclasses import dataclass
 import moderngl
 import numpy as np
 
+from shadergen.lights import _area
 from shadergen.lightset import light
 from shadergen.material import Material, material
 from shadergen.registry import DEFAULT_REGISTRY, Registry
@@ -126,8 +127,6 @@ def chunked(g: Group, p: Precision, size: int = 16) -> np.ndarray:
 def reference_change(gs: Sequence[Group], p: Precision, k: int = 16) -> float:
     """max |reference - reference at twice the nodes| / max(|reference|, 1e-3), on the
     first ``k`` fragments of each group."""
-    from shadergen.lights import _area
-
     sub = [Group(g.positions[:k], g.normals[:k], g.material, g.lights, g.model_view)
            for g in gs]
     coarse = np.concatenate([chunked(g, p) for g in sub])
