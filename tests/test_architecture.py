@@ -277,7 +277,8 @@ def _scratch_copy(tmp_path: Path) -> Path:
     ignore = shutil.ignore_patterns("__pycache__")
     shutil.copytree(ROOT / "shadergen", copy / "shadergen", ignore=ignore)
     for folder in ("lights", "materials", "templates"):
-        shutil.copytree(ROOT / folder, copy / "shadergen" / folder, ignore=ignore)
+        shutil.copytree(ROOT / folder, copy / "shadergen" / folder, ignore=ignore,
+                        dirs_exist_ok=True)
     return copy
 
 
