@@ -1,6 +1,7 @@
 """The codebase's shape and the module contract, end to end: no import cycles with
-every import counted (docs/design.md, "Layers"), small files, a registry whose identity reaches the key, and user modules (a light kind
-that needs N, a BRDF) used from the API, the command line and scene files."""
+every import counted, layers that import only those below them (docs/design.md,
+"Layers"), small files, a registry whose identity reaches the key, and user modules (a
+light kind that needs N, a BRDF) used from the API, the command line and scene files."""
 
 from __future__ import annotations
 
@@ -293,7 +294,8 @@ wrap = s.DEFAULT_REGISTRY.diffuse["wrap"]
 check_module(wrap)
 pair = s.compose(s.material("wrap", "blinn_phong"), [s.light("directional")])
 assert "wrapDiffuse(" in pair.fragment
-results = validate_sources([(pair.name + ".vert", pair.vertex), (pair.name + ".frag", pair.fragment)])
+results = validate_sources([(pair.name + ".vert", pair.vertex),
+                            (pair.name + ".frag", pair.fragment)])
 assert all(r.ok for r in results), [r.messages for r in results]
 print("built-in", wrap.__module__, pair.name)
 """
@@ -307,7 +309,8 @@ def _add_builtin(copy: Path, source: str, glsl: str) -> subprocess.CompletedProc
     (materials / "wrap.glsl").write_text(glsl, encoding="utf-8")
     init = materials / "__init__.py"
     text = init.read_text(encoding="utf-8")
-    head, tuple_line = "from .toon import Toon\n", "BUILTIN_DIFFUSE = (Lambert, Minnaert, OrenNayar"
+    head = "from .toon import Toon\n"
+    tuple_line = "BUILTIN_DIFFUSE = (Lambert, Minnaert, OrenNayar"
     assert head in text and tuple_line in text  # the recipe's two edits have their anchors
     text = text.replace(head, head + "from .wrap import Wrap\n")
     text = text.replace(tuple_line, tuple_line + ", Wrap")
