@@ -20,6 +20,7 @@ from ..registry import DEFAULT_REGISTRY, Registry
 from ..targets import DEFAULT_TARGET, PRECISIONS, get_target
 from ..templating import read_snippet, render
 from ..glsl import library_for
+from ..version import __version__
 from .defaults import defaults
 from .fragment import fragment
 from .interface import Interface, Variable, interface
@@ -28,7 +29,6 @@ from .forms import form_of, parse_form
 from .pair import ShaderPair
 from .plan import Plan, plan
 from .spec import PairSpec, pair_name, spec_of
-from ..version import __version__
 
 __all__ = ["Interface", "PairSpec", "Plan", "ShaderPair", "Variable", "cache_size",
            "clear_cache", "compose", "compose_spec", "describe_counts", "spec_of"]
