@@ -1,9 +1,10 @@
 """The course's Material role: a composed program, its uniforms, its texture.
 
 ``select(mesh, matP, matVM)`` makes the material current: it fetches the
-program from the shared cache, writes the matrices, material values and the
-lights' camera-space values, binds the texture, and asks the mesh for the
-vertex array that links the buffers this program reads. ``deselect()`` undoes
+program from the shared cache, writes the matrices, material values and texture
+(:func:`bind_object`, which the deferred pipeline's geometry pass uses too) and the
+lights' camera-space values, and asks the mesh for the vertex array that links the
+buffers this program reads. ``deselect()`` undoes
 it. With moderngl a draw names its program and vertex array, so "current" is
 the binding's state: selecting twice without deselecting is refused.
 """
@@ -96,15 +97,8 @@ class MaterialBinding:
             raise RuntimeError(f"material already selected for mesh {self._selected.name}: "
                                "call deselect() first")
         prog = self.program
-        _write(prog, "uMatP", gl_bytes(matP))
-        _write(prog, "uMatVM", gl_bytes(matVM))
-        if "uMatN" in prog:
-            _write(prog, "uMatN", gl_bytes(normal_matrix(matVM)))
-        _write_uniforms(prog, self._material.uniform_values())
-        _write_uniforms(prog, self._light_values)
-        if "uKdMap" in prog:
-            _write(prog, "uKdMap", np.int32(TEXTURE_UNIT).tobytes())
-            self._texture().use(TEXTURE_UNIT)
+        bind_object(prog, self._material, matP, matVM, self.resources, self.folder)
+        write_uniforms(prog, self._light_values)
         vao = mesh.vertex_array(prog)
         self._selected = mesh
         return vao
@@ -122,26 +116,52 @@ class MaterialBinding:
         """Undo :meth:`select` (moderngl leaves no program or buffer bound between draws)."""
         self._selected = None
 
-    def _texture(self) -> moderngl.Texture:
-        path = self._material.texture
-        if path is None:  # kd_source = "texture" with no image: a bug of the caller
-            raise UserError("the material reads Kd from a texture (kd_source = 'texture') but names "
-                            "no image: give material(..., texture=PATH)")
-        p = Path(path)
-        if not p.is_absolute() and self.folder is not None:
-            p = self.folder / p
-        return self.resources.texture(p)
 
-
-def _write(prog: moderngl.Program, name: str, data: bytes) -> None:
+def write_uniform(prog: moderngl.Program, name: str, data: bytes) -> None:
+    """Write ``data`` into the uniform ``name`` of ``prog`` (a TypeError when the program's
+    member of that name is an attribute or a block)."""
     member = prog[name]
     if not isinstance(member, moderngl.Uniform):  # an attribute or block of that name
         raise TypeError(f"{name} is a {type(member).__name__} of the program, not a uniform")
     member.write(data)
 
 
-def _write_uniforms(prog: moderngl.Program, values: Mapping[str, Any]) -> None:
-    """Write each value the program has; a program declares only what it uses."""
+def write_uniforms(prog: moderngl.Program, values: Mapping[str, Any]) -> None:
+    """Write each value the program has, as float32; a program declares only what it uses."""
     for name, value in values.items():
         if name in prog:
-            _write(prog, name, np.asarray(value, dtype=np.float32).tobytes())
+            write_uniform(prog, name, np.asarray(value, dtype=np.float32).tobytes())
+
+
+def write_sampler(prog: moderngl.Program, name: str, unit: int) -> None:
+    """Point the sampler uniform ``name`` at texture unit ``unit``."""
+    write_uniform(prog, name, np.int32(unit).tobytes())
+
+
+def bind_object(prog: moderngl.Program, material: Material, mat_p: np.ndarray,
+                mat_vm: np.ndarray, resources: Resources, folder: Path | None) -> None:
+    """What drawing one object writes, in either pipeline (a forward pair, or a deferred
+    geometry program): matP, matVM, matN where the program reads it, the material's
+    values, and its Kd image on TEXTURE_UNIT where the program samples one."""
+    write_uniform(prog, "uMatP", gl_bytes(mat_p))
+    write_uniform(prog, "uMatVM", gl_bytes(mat_vm))
+    if "uMatN" in prog:
+        write_uniform(prog, "uMatN", gl_bytes(normal_matrix(mat_vm)))
+    write_uniforms(prog, material.uniform_values())
+    if "uKdMap" in prog:
+        write_sampler(prog, "uKdMap", TEXTURE_UNIT)
+        material_texture(material, resources, folder).use(TEXTURE_UNIT)
+
+
+def material_texture(material: Material, resources: Resources, folder: Path | None
+                     ) -> moderngl.Texture:
+    """The image ``material`` reads Kd from, a relative path looked for in ``folder`` (a
+    scene file's), loaded once through ``resources``."""
+    path = material.texture
+    if path is None:  # kd_source = "texture" with no image: a bug of the caller
+        raise UserError("the material reads Kd from a texture (kd_source = 'texture') but names "
+                        "no image: give material(..., texture=PATH)")
+    p = Path(path)
+    if not p.is_absolute() and folder is not None:
+        p = folder / p
+    return resources.texture(p)

@@ -12,43 +12,26 @@ from __future__ import annotations
 
 import math
 import time
+from collections.abc import Sequence
 from pathlib import Path
-from typing import TYPE_CHECKING, Any
+from typing import Any, Protocol
 
 import moderngl
 import numpy as np
 
 from ..deferred import DeferredProgram, DeferredSet, compose_deferred, light_range, split_lights
-from ..errors import UserError
 from ..glsl import CONSTANTS_BY_NAME
-from ..lightset import LightSet
+from ..lightset import Light, LightSet
+from ..scene_file import Camera
 from ..templating import render
-from .binding import TEXTURE_UNIT, _write, _write_uniforms
+from .binding import bind_object, write_sampler, write_uniforms
+from .frame import SceneObject, projection_matrix, view_matrix
 from .mesh import Mesh
 from .primitives import uv_sphere
-from .transforms import gl_bytes, normal_matrix
-
-if TYPE_CHECKING:
-    from .scene import Scene
+from .resources import Resources
+from .screen_rects import Rect, intersect, screen_bounds, union
 
 MIN_DISTANCE = float(CONSTANTS_BY_NAME["MIN_DISTANCE"].highp)
-
-_COPY = """{version}
-// shadergen - the lit image into the bound framebuffer
-uniform sampler2D uImage; // the lighting passes' sum (linear RGB)
-uniform sampler2D uDepth; // the G-buffer's depth: 1 where no surface was drawn
-out vec4 fragColor; // linear RGB, not clamped
-
-void main()
-{{
-    ivec2 texel = ivec2(gl_FragCoord.xy);
-    // no surface: the framebuffer keeps its background
-    if (texelFetch(uDepth, texel, 0).r == 1.0) discard;
-    // min: a sum past the lit image's format (+inf on GPUs that do not saturate a
-    // float16 blend; llvmpipe does) stops at its largest value
-    fragColor = vec4(min(texelFetch(uImage, texel, 0).rgb, vec3({largest})), 1.0);
-}}
-"""
 
 #: the largest finite value of the lit image's format, per G-buffer format (light target
 #: RGBA32F with the precise G-buffer, RGBA16F with the compact one)
@@ -57,60 +40,43 @@ LIT_LARGEST = {"precise": "3.4e38", "compact": "65504.0"}
 
 def copy_sources(gbuffer: str) -> tuple[str, str]:
     """The copy pass's vertex and fragment sources for the lit image of ``gbuffer``."""
+    version = "#version 330 core"
     vertex = render("screen_vertex.glsl.j2", {
-        "version_line": "#version 330 core", "es": False, "generator": "shadergen",
+        "version_line": version, "es": False, "generator": "shadergen",
         "title": "copy of the lit image", "key": "-"})
-    return vertex, _COPY.format(version="#version 330 core", largest=LIT_LARGEST[gbuffer])
+    fragment = render("deferred_copy.glsl.j2", {"version_line": version,
+                                                "largest": LIT_LARGEST[gbuffer]})
+    return vertex, fragment
 
 
-def screen_bounds(center: np.ndarray, radius: float, mat_p: np.ndarray, near: float,
-                  far: float, size: tuple[int, int]) -> tuple[int, int, int, int] | None:
-    """The pixel rectangle (x, y, w, h) that a camera-space sphere covers, None when it
-    is off screen. The sphere's box is projected; a box that reaches the near plane
-    covers the whole screen (conservative: no pixel it lights is left out)."""
-    w, h = size
-    z = float(center[2])
-    if z - radius > -near or z + radius < -far:  # behind the near plane, past the far one
-        return None
-    if z + radius > -near:
-        return (0, 0, w, h)
-    corners = np.array([[center[0] + sx * radius, center[1] + sy * radius,
-                         z + sz * radius, 1.0]
-                        for sx in (-1, 1) for sy in (-1, 1) for sz in (-1, 1)])
-    clip = corners @ np.asarray(mat_p, dtype=np.float64).T
-    ndc = clip[:, :2] / clip[:, 3:4]
-    lo = np.clip(ndc.min(axis=0), -1.0, 1.0)
-    hi = np.clip(ndc.max(axis=0), -1.0, 1.0)
-    x0, y0 = int(np.floor((lo[0] + 1) * 0.5 * w)), int(np.floor((lo[1] + 1) * 0.5 * h))
-    x1, y1 = int(np.ceil((hi[0] + 1) * 0.5 * w)), int(np.ceil((hi[1] + 1) * 0.5 * h))
-    if x1 <= x0 or y1 <= y0:
-        return None
-    return (x0, y0, x1 - x0, y1 - y0)
+class DeferredScene(Protocol):
+    """What a deferred frame reads of its scene (a runtime.scene.Scene)."""
 
-
-Rect = tuple[int, int, int, int]
-
-
-def _union(a: Rect | None, b: Rect | None) -> Rect | None:
-    if a is None or b is None:
-        return a or b
-    x0, y0 = min(a[0], b[0]), min(a[1], b[1])
-    return (x0, y0, max(a[0] + a[2], b[0] + b[2]) - x0, max(a[1] + a[3], b[1] + b[3]) - y0)
-
-
-def _intersect(a: Rect | None, b: Rect | None) -> Rect | None:
-    if a is None or b is None:
-        return None
-    x0, y0 = max(a[0], b[0]), max(a[1], b[1])
-    x1, y1 = min(a[0] + a[2], b[0] + b[2]), min(a[1] + a[3], b[1] + b[3])
-    return (x0, y0, x1 - x0, y1 - y0) if x1 > x0 and y1 > y0 else None
+    @property
+    def ctx(self) -> moderngl.Context: ...
+    @property
+    def resources(self) -> Resources: ...
+    @property
+    def folder(self) -> Path | None: ...
+    @property
+    def objects(self) -> Sequence[SceneObject]: ...
+    @property
+    def lights(self) -> LightSet: ...
+    @property
+    def camera(self) -> Camera: ...
+    @property
+    def background(self) -> tuple[float, float, float]: ...
+    @property
+    def target(self) -> str: ...
+    @property
+    def light_form(self) -> str: ...
 
 
 class DeferredRenderer:
     """The deferred frame of ``scene``; its G-buffer follows the viewport's size."""
 
-    def __init__(self, scene: Scene, gbuffer: str = "precise", volumes: str = "scissor"
-                 ) -> None:
+    def __init__(self, scene: DeferredScene, gbuffer: str = "precise",
+                 volumes: str = "scissor") -> None:
         self.scene = scene
         self.gbuffer = gbuffer
         #: "scissor" or "sphere": how a bounded light's pass covers its pixels
@@ -139,20 +105,15 @@ class DeferredRenderer:
         scene = self.scene
         structures = [obj.material.structure for obj in scene.objects]
         key = (tuple(dict.fromkeys(structures)), scene.lights.counts, scene.target,
-               self.gbuffer, self._light_form(), self.volumes)
+               self.gbuffer, scene.light_form, self.volumes)
         if self._set is None or key != self._set_key:
             registry = scene.objects[0].material.registry if scene.objects else \
                 scene.lights.registry
             self._set = compose_deferred(structures, scene.lights, scene.target,
                                          self.gbuffer, registry, volumes=self.volumes,
-                                         light_form=self._light_form())
+                                         light_form=scene.light_form)
             self._set_key = key
         return self._set
-
-    def _light_form(self) -> str:
-        """The scene's light form (compose's), for the full-screen pass."""
-        scene = self.scene
-        return getattr(scene, "light_form", "loops" if scene.light_loops else "unrolled")
 
     def program(self, p: DeferredProgram) -> moderngl.Program:
         prog = self._programs.get(p.key)
@@ -209,20 +170,31 @@ class DeferredRenderer:
     # -- a frame -------------------------------------------------------------------------
 
     def draw(self, aspect: float, clear: bool = True) -> None:
-        from .scene import projection_matrix, view_matrix
-
-        scene, ctx = self.scene, self.scene.ctx
-        bound = ctx.fbo
-        viewport = ctx.viewport
+        """One frame into the framebuffer bound on the scene's context: the geometry pass,
+        the lighting passes, then the copy of their sum."""
+        ctx, camera = self.scene.ctx, self.scene.camera
+        bound, viewport = ctx.fbo, ctx.viewport
         size = (int(viewport[2]), int(viewport[3]))
         programs = self.programs
         self._ensure_targets(size)
         if self.profile:
             ctx.finish()
             self._since = time.perf_counter()
-        mat_v = view_matrix(scene.camera)
-        mat_p = projection_matrix(scene.camera, aspect)
-        # geometry: every object's values into the G-buffer
+        mat_v = view_matrix(camera)
+        mat_p = projection_matrix(camera, aspect)
+        self._geometry_pass(programs, mat_v, mat_p)
+        self._lap("geometry")
+        self._lighting_pass(programs, mat_v, mat_p, size)
+        self._lap("lighting")
+        bound.use()
+        ctx.viewport = viewport
+        self._copy_pass(clear)
+        self._lap("copy")
+
+    def _geometry_pass(self, programs: DeferredSet, mat_v: np.ndarray, mat_p: np.ndarray
+                       ) -> None:
+        """Every object's values into the G-buffer, depth-tested."""
+        scene, ctx = self.scene, self.scene.ctx
         gbuffer = self._targets["gbuffer"]
         gbuffer.use()
         # depth only: where no surface is drawn the colour attachments keep what they
@@ -239,20 +211,17 @@ class DeferredRenderer:
         ctx.enable(moderngl.DEPTH_TEST)
         ctx.disable(moderngl.BLEND)
         for obj in scene.objects:
-            geo = programs.geometry[programs.material_id(obj.material.structure)]
-            prog = self.program(geo)
-            mat_vm = mat_v @ obj.matM
-            _write(prog, "uMatP", gl_bytes(mat_p))
-            _write(prog, "uMatVM", gl_bytes(mat_vm))
-            if "uMatN" in prog:
-                _write(prog, "uMatN", gl_bytes(normal_matrix(mat_vm)))
-            _write_uniforms(prog, obj.material.uniform_values())
-            if "uKdMap" in prog:
-                _write(prog, "uKdMap", np.int32(TEXTURE_UNIT).tobytes())
-                self._texture(obj.material.texture).use(TEXTURE_UNIT)
+            prog = self.program(programs.geometry[programs.material_id(
+                obj.material.structure)])
+            bind_object(prog, obj.material, mat_p, mat_v @ obj.matM, scene.resources,
+                        scene.folder)
             obj.mesh.vertex_array(prog).render(moderngl.TRIANGLES)
-        self._lap("geometry")
-        # lighting: each pass adds into the float target
+
+    def _lighting_pass(self, programs: DeferredSet, mat_v: np.ndarray, mat_p: np.ndarray,
+                       size: tuple[int, int]) -> None:
+        """Each light's contribution, read from the G-buffer, added into the float target:
+        the full-screen pass per material, then each bounded light over its volume."""
+        ctx = self.scene.ctx
         lit = self._targets["lit"]
         lit.use()
         lit.clear(0.0, 0.0, 0.0, 1.0)
@@ -267,7 +236,7 @@ class DeferredRenderer:
         common = {"uInvMatP": np.linalg.inv(mat_p).T.astype(np.float32),
                   "uViewportSize": (float(size[0]), float(size[1]))}
         regions = self._regions(programs, mat_v, mat_p, size)
-        screen, bounded = split_lights(scene.lights)
+        screen, bounded = split_lights(self.scene.lights)
         if screen is not None:
             values = screen.uniform_values(mat_v)
             for p, region in zip(programs.screen, regions):
@@ -276,55 +245,60 @@ class DeferredRenderer:
                     self._light_pass(p, values, common, depth_unit)
             ctx.scissor = None
         self.volume_pixels = 0
-        camera = scene.camera
         for item in bounded:
-            one = LightSet((item,), scene.lights.registry)
-            values = one.uniform_values(mat_v)
-            position = mat_v @ np.array([*item.params["position"], 1.0])  # type: ignore[misc]
-            # the window counts a range under MIN_DISTANCE as MIN_DISTANCE
-            reach = max(light_range(item) or 0.0, MIN_DISTANCE)
-            rect = screen_bounds(position[:3], reach, mat_p, camera.near, camera.far, size)
-            if rect is None:
-                continue
-            near = position[2] + reach > -camera.near  # the sphere reaches the near plane
-            proxy = bool(programs.spheres) and not near
-            volume = {"uMatP": mat_p.T.astype(np.float32),
-                      "uVolume": (*(float(x) for x in position[:3]), reach)} if proxy else {}
-            if proxy:
-                ctx.enable(moderngl.CULL_FACE)
-                ctx.cull_face = "front"  # back faces: one fragment per pixel
-            kind = (programs.spheres if proxy else programs.volumes)[item.kind]
-            for p, region in zip(kind, regions):
-                both = _intersect(rect, region)
-                if p is None or both is None:
-                    continue
-                self.volume_pixels += both[2] * both[3]
-                ctx.scissor = both
-                self._light_pass(p, {**values, **volume}, common, depth_unit,
-                                 self._sphere_mesh() if proxy else None)
-            ctx.disable(moderngl.CULL_FACE)
-            ctx.scissor = None
+            self._volume_pass(programs, item, regions, mat_v, mat_p, size, common,
+                              depth_unit)
         ctx.disable(moderngl.BLEND)
-        self._lap("lighting")
-        # the sum into the framebuffer that was bound
-        bound.use()
-        ctx.viewport = viewport
+
+    def _volume_pass(self, programs: DeferredSet, item: Light, regions: list[Rect | None],
+                     mat_v: np.ndarray, mat_p: np.ndarray, size: tuple[int, int],
+                     common: dict[str, Any], depth_unit: int) -> None:
+        """One bounded light, over the pixels its sphere of influence covers: a scissor
+        rectangle, or a proxy sphere's back faces (volumes = "sphere")."""
+        scene, ctx, camera = self.scene, self.scene.ctx, self.scene.camera
+        values = LightSet((item,), scene.lights.registry).uniform_values(mat_v)
+        position = mat_v @ np.array([*item.params["position"], 1.0])  # type: ignore[misc]
+        # the window counts a range under MIN_DISTANCE as MIN_DISTANCE
+        reach = max(light_range(item) or 0.0, MIN_DISTANCE)
+        rect = screen_bounds(position[:3], reach, mat_p, camera.near, camera.far, size)
+        if rect is None:
+            return
+        near = position[2] + reach > -camera.near  # the sphere reaches the near plane
+        proxy = bool(programs.spheres) and not near
+        volume = {"uMatP": mat_p.T.astype(np.float32),
+                  "uVolume": (*(float(x) for x in position[:3]), reach)} if proxy else {}
+        if proxy:
+            ctx.enable(moderngl.CULL_FACE)
+            ctx.cull_face = "front"  # back faces: one fragment per pixel
+        kind = (programs.spheres if proxy else programs.volumes)[item.kind]
+        for p, region in zip(kind, regions):
+            both = intersect(rect, region)
+            if p is None or both is None:
+                continue
+            self.volume_pixels += both[2] * both[3]
+            ctx.scissor = both
+            self._light_pass(p, {**values, **volume}, common, depth_unit,
+                             self._sphere_mesh() if proxy else None)
+        ctx.disable(moderngl.CULL_FACE)
+        ctx.scissor = None
+
+    def _copy_pass(self, clear: bool) -> None:
+        """The lit image into the framebuffer bound now, where a surface was drawn."""
         if clear:
-            ctx.clear(*scene.background, 1.0, depth=1.0)
+            self.scene.ctx.clear(*self.scene.background, 1.0, depth=1.0)
         copy = self._copy_program()
         self._targets["light"].use(0)
         self._targets["depth"].use(1)
-        _write(copy, "uImage", np.int32(0).tobytes())
-        _write(copy, "uDepth", np.int32(1).tobytes())
+        write_sampler(copy, "uImage", 0)
+        write_sampler(copy, "uDepth", 1)
         self._vertex_array(copy).render(moderngl.TRIANGLES, vertices=3)
-        self._lap("copy")
 
     def _regions(self, programs: DeferredSet, mat_v: np.ndarray, mat_p: np.ndarray,
-                 size: tuple[int, int]) -> list[tuple[int, int, int, int] | None]:
+                 size: tuple[int, int]) -> list[Rect | None]:
         """Per material id, the screen rectangle its objects' bounding spheres cover
         (None: off screen): its lighting passes run there only."""
         camera = self.scene.camera
-        out: list[tuple[int, int, int, int] | None] = [None] * len(programs.structures)
+        out: list[Rect | None] = [None] * len(programs.structures)
         for obj in self.scene.objects:
             mesh_radius = self._radii.get(id(obj.mesh))
             if mesh_radius is None:
@@ -334,7 +308,7 @@ class DeferredRenderer:
             radius = mesh_radius * float(np.linalg.norm(obj.matM[:3, :3], 2))  # largest stretch
             rect = screen_bounds(mat_vm[:3, 3], radius, mat_p, camera.near, camera.far, size)
             i = programs.material_id(obj.material.structure)
-            out[i] = _union(out[i], rect)
+            out[i] = union(out[i], rect)
         return out
 
     def _lap(self, what: str) -> None:
@@ -361,11 +335,11 @@ class DeferredRenderer:
         prog = self.program(p)
         for i in range(len(self._targets["colour"])):
             if f"uGBuffer{i}" in prog:
-                _write(prog, f"uGBuffer{i}", np.int32(i).tobytes())
+                write_sampler(prog, f"uGBuffer{i}", i)
         if "uGDepth" in prog:
-            _write(prog, "uGDepth", np.int32(depth_unit).tobytes())
-        _write_uniforms(prog, common)
-        _write_uniforms(prog, values)
+            write_sampler(prog, "uGDepth", depth_unit)
+        write_uniforms(prog, common)
+        write_uniforms(prog, values)
         if mesh is not None:
             mesh.vertex_array(prog).render(moderngl.TRIANGLES)
         else:
@@ -376,15 +350,6 @@ class DeferredRenderer:
         if vao is None:
             vao = self._vaos[id(prog)] = self.scene.ctx.vertex_array(prog, [])
         return vao
-
-    def _texture(self, path: str | None) -> moderngl.Texture:
-        if path is None:
-            raise UserError("the material reads Kd from a texture (kd_source = 'texture') but names "
-                            "no image: give material(..., texture=PATH)")
-        p = Path(path)
-        if not p.is_absolute() and self.scene.folder is not None:
-            p = self.scene.folder / p
-        return self.scene.resources.texture(p)
 
     def release(self) -> None:
         for vao in self._vaos.values():

@@ -7,9 +7,7 @@ matVM = matV · matM; the lights are moved into camera space once, on the CPU
 
 from __future__ import annotations
 
-import math
 from collections.abc import Iterable, Mapping
-from dataclasses import dataclass, field
 from pathlib import Path
 
 import moderngl
@@ -24,35 +22,12 @@ from ..targets import DEFAULT_TARGET, get_target
 from ..deferred import check_format, check_pipeline
 from .binding import MaterialBinding
 from .deferred import DeferredRenderer
+from .frame import SceneObject, projection_matrix, view_matrix
 from .mesh import Mesh
 from .resources import Resources
-from .transforms import finite32, look_at, normal_matrix, perspective
+from .transforms import finite32, normal_matrix
 
-
-def view_matrix(camera: Camera) -> np.ndarray:
-    return look_at(camera.position, camera.look_at, camera.up)
-
-
-def projection_matrix(camera: Camera, aspect: float) -> np.ndarray:
-    return perspective(camera.fov, aspect, camera.near, camera.far)
-
-
-@dataclass
-class SceneObject:
-    """A mesh placed by ``matM`` and drawn with a material."""
-
-    name: str
-    mesh: Mesh
-    binding: MaterialBinding
-    matM: np.ndarray = field(default_factory=lambda: np.eye(4))
-
-    @property
-    def material(self) -> Material:
-        return self.binding.material
-
-    @material.setter
-    def material(self, material: Material) -> None:
-        self.binding.material = material
+__all__ = ["MIN_ASPECT", "Scene", "SceneObject", "projection_matrix", "view_matrix"]
 
 
 #: the narrowest frame Scene.draw takes (a 16384 x 1 frame is 1.6e4): 1e-300 overflowed

@@ -24,7 +24,7 @@ from shadergen.accuracy.probe import ROW, probe_vertex_source
 from shadergen.deferred import compose_deferred, light_range
 from shadergen.errors import UserError
 from shadergen.lightset import LightSet
-from shadergen.runtime.binding import _write_uniforms
+from shadergen.runtime.binding import write_uniforms
 from shadergen.runtime.transforms import gl_bytes, normal_matrix
 from shadergen.targets import get_target
 
@@ -71,7 +71,7 @@ def _draw(ctx, group, gbuffer: str) -> np.ndarray | None:
             prog["uMatVM"].write(gl_bytes(group.model_view))
         if "uMatN" in prog:
             prog["uMatN"].write(gl_bytes(normal_matrix(group.model_view)))
-        _write_uniforms(prog, group.material.uniform_values())
+        write_uniforms(prog, group.material.uniform_values())
         vao.render(moderngl.POINTS, vertices=n)
         lfbo.use()
         lfbo.clear(0.0, 0.0, 0.0, 0.0)
@@ -97,9 +97,9 @@ def _draw(ctx, group, gbuffer: str) -> np.ndarray | None:
                     lp[f"uGBuffer{i}"].value = i
             if "uGDepth" in lp:
                 lp["uGDepth"].value = len(colour)
-            _write_uniforms(lp, {"uInvMatP": np.eye(4, dtype=np.float32),
+            write_uniforms(lp, {"uInvMatP": np.eye(4, dtype=np.float32),
                                  "uViewportSize": (float(width), float(height))})
-            _write_uniforms(lp, values.uniform_values(None))
+            write_uniforms(lp, values.uniform_values(None))
             empty = ctx.vertex_array(lp, [])
             made.append(empty)
             empty.render(moderngl.TRIANGLES, vertices=3)
