@@ -60,7 +60,7 @@ from .lightset import Light, LightSet, light
 from .material import COLOUR_PARAMS, KD_SOURCES, Material, material
 from .params import Param
 from .registry import DEFAULT_REGISTRY, Registry
-from .runtime.transforms import check_camera_frame, check_camera_space, check_depth_range
+from .scene_checks import check_camera_frame, check_camera_space, check_depth_range
 from .targets import DEFAULT_TARGET, get_target
 
 PRIMITIVES = ("sphere", "cube", "plane", "torus")

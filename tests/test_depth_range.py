@@ -19,7 +19,7 @@ from shadergen.errors import UserError
 from shadergen.runtime.primitives import plane
 from shadergen.runtime.render import render_linear
 from shadergen.runtime.scene import Scene
-from shadergen.runtime.transforms import MAX_DEPTH_RANGE, check_depth_range
+from shadergen.scene_checks import MAX_DEPTH_RANGE, check_depth_range
 from shadergen.runtime.view import Orbit
 from shadergen.scene_file import Camera, parse
 

@@ -4,12 +4,13 @@ from __future__ import annotations
 
 import moderngl
 
+from ..scene_checks import check_object_meshes
 from ..scene_file import SceneDescription
 from ..targets import DEFAULT_TARGET, get_target
 from .loading import mesh_from_name
 from .mesh import Mesh
 from .scene import Scene
-from .transforms import check_object_meshes, model_matrix
+from .transforms import model_matrix
 
 
 def runtime_target(target: str) -> str:

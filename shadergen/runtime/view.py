@@ -21,11 +21,11 @@ from typing import Any
 import numpy as np
 
 from ..errors import UserError
+from ..scene_checks import MAX_DEPTH_RANGE
 from ..scene_file import Camera, SceneDescription
 from .assemble import build_scene
 from .context import attach_current, captured_stderr, check_gl_limits, driver_said
 from .controls import Controls
-from .transforms import MAX_DEPTH_RANGE
 
 GL_FRAMEBUFFER_SRGB = 0x8DB9  # writes to an sRGB-capable framebuffer get sRGB-encoded
 

@@ -178,7 +178,7 @@ def _meshes(description: SceneDescription, ids: Mapping[str, str],
     """Each mesh's layout (for scene.json) and its bytes: the streams its programs read,
     float32, then the indices, uint32, each block at a multiple of 4 bytes."""
     from ..runtime.loading import mesh_from_name
-    from ..runtime.transforms import check_object_meshes
+    from ..scene_checks import check_object_meshes
 
     loaded = {name: mesh_from_name(name, description.folder) for name in ids}
     check_object_meshes(description, loaded)
