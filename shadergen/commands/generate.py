@@ -8,7 +8,6 @@ from dataclasses import dataclass
 from .. import scene_file
 from ..api_checks import MAX_LIGHTS
 from ..compose import ShaderPair, compose
-from ..deferred.files import deferred_files
 from ..errors import UserError, show, show_path
 from ..files import check_file_name, check_path_text, write_all
 from ..lightset import LightSet, light, no_lights
@@ -182,6 +181,9 @@ def run(args: argparse.Namespace) -> int:
         check_file_name(args.name, "--name")
     check_path_text(args.output, "-o")
     if args.pipeline == "deferred":
+        # here, not at the top: every CLI start imports each command (validate.py says so)
+        from ..deferred.files import deferred_files
+
         _check_deferred_flags(args)
         chosen = choose(args)
         files, summary = deferred_files([m.structure for m in chosen.materials],
