@@ -121,17 +121,8 @@ def _cycles(graph: dict[str, set[str]]) -> list[list[str]]:
     return out
 
 
-#: cycles known and being removed, each with its reason; a cycle not named here fails,
-#: and one named here that has gone is fine (then remove its line)
-KNOWN_CYCLES: dict[frozenset[str], str] = {
-    frozenset({"shadergen.runtime.deferred", "shadergen.runtime.scene"}):
-        "issue 22: runtime/scene <-> runtime/deferred at top level; the split of "
-        "DeferredRenderer.draw into its passes removes it",
-}
-
-
 def test_no_import_cycle_between_the_package_modules():
-    assert [c for c in _cycles(_graph()) if frozenset(c) not in KNOWN_CYCLES] == []
+    assert _cycles(_graph()) == []
 
 
 def test_the_cycle_check_finds_a_cycle():
