@@ -22,6 +22,7 @@ import html
 import io
 import json
 import math
+import re
 from collections.abc import Mapping
 from dataclasses import asdict
 from pathlib import Path
@@ -148,8 +149,18 @@ def index_html(title: str) -> str:
     for name, text in (("shadergen.js", runtime), ("app.js", app)):
         if "</script" in text.lower():  # would end the inline script early
             raise AssertionError(f"{name} holds '</script': it cannot be inlined")
-    return (page.replace("@TITLE@", html.escape(title)).replace("@RUNTIME@", runtime)
-            .replace("@APP@", app))
+    return fill(page, {"TITLE": html.escape(title), "RUNTIME": runtime, "APP": app})
+
+
+def fill(template: str, values: Mapping[str, str]) -> str:
+    """``@NAME@`` placeholders replaced in one pass: a value is never scanned again, so a
+    scene named ``@APP@`` (or a runtime that mentions one) stays as it is."""
+    def value(m: re.Match[str]) -> str:
+        if m[1] not in values:
+            raise AssertionError(f"the page has a placeholder @{m[1]}@ with no value")
+        return values[m[1]]
+
+    return re.sub(r"@([A-Z]+)@", value, template)
 
 
 def material_values(material: Material, texture: int | None) -> dict[str, Any]:

@@ -17,8 +17,8 @@ from shadergen.cli import main
 from shadergen.compose import compose
 from shadergen.files import TEMP_PREFIX
 from shadergen.runtime.transforms import model_matrix
-from shadergen.web import runtime_source
-from shadergen.web.page import GENERATOR
+from shadergen.web import HERE, runtime_source
+from shadergen.web.page import GENERATOR, fill, index_html
 
 from .helpers import SCENES, description, has_several_of_a_kind, write_page
 
@@ -238,3 +238,14 @@ def test_the_readme_section_and_its_picture():
     assert "(web.png)" in text
     with Image.open(root / "docs" / "web.png") as img:
         assert img.size == (640, 800)
+
+
+def test_the_placeholders_are_filled_in_one_pass():
+    page = index_html("@APP@ and @RUNTIME@ & @TITLE@")
+    assert "<title>@APP@ and @RUNTIME@ &amp; @TITLE@ - shadergen</title>" in page
+    assert page.count(runtime_source()) == 1
+    app = (HERE / "app.js").read_text(encoding="utf-8")
+    assert page.count(app) == 1
+    assert fill("@A@@B@", {"A": "@B@", "B": "@A@"}) == "@B@@A@"  # never rescanned
+    with pytest.raises(AssertionError, match="@C@"):
+        fill("@C@", {"A": ""})
