@@ -102,7 +102,7 @@ class Chosen:
 
 
 #: flags that choose the material or lights, which a scene file sets itself
-MATERIAL_FLAGS = ("diffuse", "specular", "toon", "kd_source", "light", "param", "variant")
+MATERIAL_FLAGS = ("diffuse", "specular", "kd_source", "light", "param", "variant", "toon")
 
 
 def choose(args: argparse.Namespace) -> Chosen:
