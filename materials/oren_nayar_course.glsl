@@ -15,7 +15,8 @@ OrenNayarView orenNayarView(vec3 N, vec3 V, float sigma2)
     return OrenNayarView(a, b, acos(saturate(VoN)), safeNormalize(V - N * VoN));
 }
 
-float orenNayar(vec3 N, vec3 L, vec3 V, OrenNayarView view)
+// V reaches the lobe through the view alone (view.angleV, view.Vt)
+float orenNayar(vec3 N, vec3 L, OrenNayarView view)
 {
     float NoL = clamp(dot(N, L), -1.0, 1.0); // clamp: acos of a dot product rounded past +-1 is NaN
     float angleL = acos(NoL);

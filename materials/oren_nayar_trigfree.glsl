@@ -10,12 +10,17 @@ struct OrenNayarView { float a; float b; float NoV; vec3 V; }; // A, B, N.V in [
 OrenNayarView orenNayarView(vec3 N, vec3 V, float sigma2)
 {
     float VoN = dot(N, V);
-    // safeNormalize: V along -N has no azimuth (no V': s = 0)
-    vec3 seen = VoN < 0.0 ? safeNormalize(V - N * VoN) : V;
-    return OrenNayarView(1.0 - 0.5 * sigma2 / (sigma2 + 0.57), 0.45 * sigma2 / (sigma2 + 0.09), saturate(VoN), seen);
+    // V' for every view, with no select: V - N min(N.V, 0) is V itself above the horizon
+    // (normalised again: a rounding), V's projection on the tangent plane below it (a
+    // select costs both sides on a SIMD rasteriser); safeNormalize: V along -N has no
+    // azimuth (no V': s = 0)
+    vec3 seen = safeNormalize(V - N * min(VoN, 0.0));
+    float a = 1.0 - 0.5 * sigma2 / (sigma2 + 0.57);
+    return OrenNayarView(a, 0.45 * sigma2 / (sigma2 + 0.09), saturate(VoN), seen);
 }
 
-float orenNayar(vec3 N, vec3 L, vec3 V, OrenNayarView view)
+// V reaches the lobe through the view alone (view.V: the view it sees)
+float orenNayar(vec3 N, vec3 L, OrenNayarView view)
 {
     float NoL = saturate(dot(N, L));
     float s = max(0.0, dot(L, view.V) - NoL * view.NoV);

@@ -125,7 +125,7 @@ def test_view_terms_are_computed_once_before_the_loop():
                  "CookTorranceView viewCookTorrance = cookTorranceView(N, V, "
                  "uCookTorranceRoughness);"):
         assert 0 <= main.index(line) < main.index("for (")
-    assert "(uKd * orenNayar(N, L, V, viewOrenNayar) + uKs * cookTorrance(N, L, V, H, viewCookTorrance, uCookTorranceF0))" in main
+    assert "(uKd * orenNayar(N, L, viewOrenNayar) + uKs * cookTorrance(N, L, V, H, viewCookTorrance, uCookTorranceF0))" in " ".join(main.split())  # long lines are wrapped
     unrolled = compose(mat, {"positional": 8}, light_form="unrolled").fragment
     assert "viewOrenNayar" not in unrolled
-    assert "orenNayar(N, L, V, orenNayarView(N, V, uOrenNayarSigma2))" in unrolled
+    assert "orenNayar(N, L, orenNayarView(N, V, uOrenNayarSigma2))" in unrolled

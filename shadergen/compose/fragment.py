@@ -3,11 +3,14 @@
 Nothing here writes GLSL syntax: calls are :class:`Expr` trees of names, and the
 template (``templates/fragment.glsl.j2``) spells them. The BRDF of a pair is
 written once: inline in ``main`` when a single light (or one loop) evaluates it,
-else as ``shade()``, which each light calls.
+else as ``shade()``, which each light calls. Which statement declares ``L``, ``H`` and
+``color`` and which assigns them is decided here too (:func:`_sequence`), so that the
+template only spells what each evaluation says; :func:`wrap` breaks its long lines.
 """
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, replace
 from pathlib import Path
 
@@ -81,6 +84,14 @@ class Light:
     terms: tuple[Term, ...] = ()
     half: bool = False  # the terms read H
     samples: int = 0  # > 0: a loop over k sums this many evaluations
+    #: ``vec3 L = ...`` (True) or ``L = ...``, the name declared before; the same for H
+    declares_L: bool = True
+    declares_H: bool = True
+    #: how the value reaches the colour: "declare" (``vec3 color = ...``), "add"
+    #: (``color += ...``) or "output" (the pair's one contribution, straight out)
+    into: str = "add"
+    #: a sum over samples: ``vec3 color = vec3(0.0);`` first, where none is declared yet
+    declares_color: bool = False
 
 
 @dataclass(frozen=True)
@@ -90,6 +101,8 @@ class Block:
     loop: int = 0  # a for loop over this many lights
     step: int = 1  # lights per pass of the loop: ``lights`` are i, i + 1, ...
     lights: tuple[Light, ...] = ()
+    into: str = "add"  # how the ambient sum reaches the colour (as Light.into)
+    declares_color: bool = False  # a loop: ``vec3 color = vec3(0.0);`` before it
 
 
 @dataclass(frozen=True)
@@ -109,6 +122,13 @@ class Fragment:
     blocks: tuple[Block, ...]
     #: where main's ``vec3 Kd`` comes from: "texture", "vertex", or None (uKd or no Kd)
     kd: str | None
+    #: main ends by writing ``color`` out (False: the one contribution was written out)
+    writes_color: bool = True
+
+    @staticmethod
+    def wrap(line: str) -> str:
+        """``line`` broken where it is longer than :data:`WIDTH` (:func:`wrap`)."""
+        return wrap(line)
 
 
 def origin(path: Path) -> str:
@@ -172,8 +192,23 @@ def _view_call(mod: type[BrdfModule]) -> Expr:
                 *(ref(mod.uniform_name(n)) for n in mod.view_params))
 
 
-def _brdf_call(mod: type[BrdfModule], loops: bool) -> Expr:
-    args = [ref(NAMES[n]) for n in VECTOR_ORDER if n in mod.needs]
+def parameter_names(function: str, sources: list[str]) -> set[str] | None:
+    """The parameter names of ``function``'s definition in ``sources`` (None: not found)."""
+    pattern = re.compile(rf"^\s*\w+\s+{re.escape(function)}\s*\(([^)]*)\)\s*(?:\{{|$)", re.M)
+    for source in sources:
+        m = pattern.search(source)
+        if m:
+            return {part.split()[-1] for part in m.group(1).split(",") if part.split()}
+    return None
+
+
+def _brdf_call(mod: type[BrdfModule], loops: bool, sources: list[str]) -> Expr:
+    # the vectors the module needs, in VECTOR_ORDER, but one its function does not take: a
+    # module with a view function may read V there alone (Oren-Nayar's view holds the
+    # view its lobe sees), and its function then has no V
+    takes = parameter_names(mod.function, sources) if mod.view_function else None
+    args = [ref(NAMES[n]) for n in VECTOR_ORDER if n in mod.needs
+            and (takes is None or NAMES[n] in takes)]
     if mod.view_function:
         args.append(ref(f"view{mod.prefix()}") if loops else _view_call(mod))
     in_view = set(mod.view_params)
@@ -181,13 +216,13 @@ def _brdf_call(mod: type[BrdfModule], loops: bool) -> Expr:
     return call(mod.function, *args)
 
 
-def _terms(p: Plan, kd: Expr) -> tuple[Term, ...]:
+def _terms(p: Plan, kd: Expr, sources: list[str]) -> tuple[Term, ...]:
     q = p.quantizer
     terms = []
     for mod, colour, part in ((p.diffuse, kd, "diffuse"), (p.specular, ref("uKs"), "specular")):
         if mod is None:
             continue
-        value = _brdf_call(mod, p.spec.light_loops)
+        value = _brdf_call(mod, p.spec.light_loops, sources)
         if q is not None:
             names = q.diffuse_params if part == "diffuse" else q.specular_params
             fn = q.diffuse_function if part == "diffuse" else q.specular_function
@@ -207,6 +242,7 @@ def fragment(p: Plan) -> Fragment:
     inline = evaluations == 1 or p.extended
     brdf: Brdf | None = None
     views: tuple[View, ...] = ()
+    snippets = _snippets(p)
     if p.lit:
         half = any(Need.H in m.needs for m in p.terms)
         if loops:
@@ -223,7 +259,7 @@ def fragment(p: Plan) -> Fragment:
         title = " + ".join(f"{m.title} {m.role}" for m in p.terms)
         if p.quantizer is not None:
             title += f", {p.quantizer.title}"
-        brdf = Brdf(_terms(p, kd), half, params, title)
+        brdf = Brdf(_terms(p, kd, [sn.source for sn in snippets]), half, params, title)
     blocks = []
     for mod, count in p.lights:
         title = f"{mod.title} light" + ("s" if count > 1 else "")
@@ -261,12 +297,104 @@ def fragment(p: Plan) -> Fragment:
             first = lights[:len(lights) // step]
             blocks.append(Block(f"{title} after the loop", lights=tuple(
                 _at(light, i) for i in range(passes, count) for light in first)))
-    snippets = _snippets(p)
     named = {"safeNormalize"} if p.needs & {Need.N, Need.V, Need.TANGENT, Need.H} else set()
     named.add("MAX_VALUE")  # main clamps the output (inf past the largest float)
     library = library_for([s.source for s in snippets] + [" ".join(sorted(named))],
                           p.spec.precision)
-    return Fragment(library, tuple(snippets), brdf, views, tuple(blocks), kd_main)
+    sequenced, writes_color = _sequence(tuple(blocks))
+    return Fragment(library, tuple(snippets), brdf, views, sequenced, kd_main, writes_color)
+
+
+def _sequence(blocks: tuple[Block, ...]) -> tuple[tuple[Block, ...], bool]:
+    """Which statement declares ``color``, ``L`` and ``H`` and which assigns them, in the
+    order main writes the blocks; and whether main ends by writing ``color`` out. A pair
+    with one contribution (one ambient or one incident light, unrolled, not sampled)
+    writes it straight out, with no ``color`` at all. A loop body and a sum over samples
+    declare their own ``L`` and ``H`` (their own scope); ``color`` is declared once."""
+    lights = [light for b in blocks for light in b.lights]
+    single = (len(blocks) == 1 and not blocks[0].loop and not any(x.samples for x in lights)
+              and len(blocks[0].ambient) + len(lights) == 1)
+    color = declared_L = declared_H = False
+    out = []
+    for block in blocks:
+        if block.ambient:
+            out.append(replace(block, into="output" if single else "add" if color
+                               else "declare"))
+            color = True
+            continue
+        if block.loop:
+            out.append(replace(block, declares_color=not color, lights=_body(block.lights)))
+            color = True
+            continue
+        done = []
+        for light in block.lights:
+            if light.samples:
+                done.append(replace(light, declares_color=not color))
+            else:
+                done.append(replace(light, declares_L=not declared_L, declares_H=not declared_H,
+                                    into="output" if single else "add" if color
+                                    else "declare"))
+                declared_L |= light.to_light is not None
+                declared_H |= bool(light.terms) and light.half
+            color = True
+        out.append(replace(block, lights=tuple(done)))
+    return tuple(out), not single
+
+
+def _body(lights: tuple[Light, ...]) -> tuple[Light, ...]:
+    """A loop body's evaluations: each adds to ``color``; ``L`` and ``H`` are declared
+    at their first assignment in the body."""
+    out = []
+    declared_L = declared_H = False
+    for light in lights:
+        out.append(replace(light, declares_L=not declared_L, declares_H=not declared_H))
+        if not light.samples:
+            declared_L |= light.to_light is not None
+            declared_H |= bool(light.terms) and light.half
+    return tuple(out)
+
+
+#: the longest line main and shade() are written in before :func:`wrap` breaks it
+WIDTH = 100
+_BREAKS = re.compile(r", | \* | \+ ")
+_RANK = {" + ": 0, " * ": 1, ", ": 2}
+
+
+def wrap(line: str, width: int = WIDTH) -> str:
+    """``line`` (one statement or signature, with its indent) broken into lines of at most
+    ``width`` characters where it can be: before a ``+``, before a ``*`` or after a comma,
+    at the shallowest parenthesis depth that fits (the lowest precedence first), never
+    inside an array index nor leaving a stub; a continuation is indented 8 more than the
+    line, and 4 more per parenthesis it is inside (indents stay steps of 4). A line with a
+    ``//`` comment is left whole. Layout only: the tokens stay."""
+    if len(line) <= width or "//" in line:
+        return line
+    indent = len(line) - len(line.lstrip())
+    depth, index = 0, 0
+    where = []  # per character: parenthesis depth, inside an array index
+    for ch in line:
+        where.append((depth, index > 0))
+        depth += (ch == "(") - (ch == ")")
+        index += (ch == "[") - (ch == "]")
+    rows, start, lead = [], 0, 0  # the row being laid out starts at line[start], at column lead
+    while lead + len(line) - start > width:
+        cuts = []
+        for m in _BREAKS.finditer(line, start):
+            end = m.start() + (m.group() == ", ")
+            level, inside = where[m.start()]
+            # neither row a stub: 8 characters on the row, 16 left after it
+            if (not inside and start + 8 < m.start() < len(line) - 16
+                    and lead + end - start <= width):
+                cuts.append((level, _RANK[m.group()], -m.start(), m))
+        if not cuts:
+            break
+        level, _, _, m = min(cuts)
+        end = m.start() + (m.group() == ", ")
+        rows.append(" " * lead + line[start:end] if rows else line[:end])
+        start = m.end() if m.group() == ", " else m.start() + 1
+        lead = indent + 8 + 4 * min(level, 4)
+    rows.append(" " * lead + line[start:] if rows else line)
+    return "\n".join(rows)
 
 
 def _indexed(e: Expr, index: int) -> Expr:
