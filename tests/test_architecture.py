@@ -345,11 +345,7 @@ def test_the_user_module_recipe_as_a_built_in_is_an_import_cycle(tmp_path):
 #: the files the 400-line rule reads: the package's Python, its JavaScript, its templates
 LINE_RULED = ("*.py", "*.js", "*.j2")
 #: files over the limit, each with the reason it is allowed to be, for now (issue 22)
-OVER_THE_LIMIT = {
-    "shadergen/web/shadergen.js": "957 lines in eight banner sections: issue 22 asks for it "
-    "split into ES modules at its sections; until then the rule names it here, not by a "
-    "skip",
-}
+OVER_THE_LIMIT: dict[str, str] = {}
 
 
 def _line_ruled_files() -> list[Path]:

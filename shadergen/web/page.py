@@ -12,7 +12,7 @@
   and material values, each mesh's binary layout;
 * ``pairs/NAME.vert|.frag|.json`` (as ``shadergen generate`` writes them),
   ``meshes/meshN.bin`` (float32 streams then uint32 indices, little-endian),
-  ``textures/textureN.png``, and ``shadergen.js`` itself.
+  ``textures/textureN.png``, and ``shadergen.js``, the runtime as one module.
 """
 
 from __future__ import annotations

@@ -1,0 +1,83 @@
+// scenes.js: a Scene from the data `shadergen web` writes: its meshes, textures and
+// materials made once, then each frame drawn from the camera with the lights moved
+// into camera space once.
+
+import { multiply4, lookAt, perspective } from "./matrices.js";
+import { Mesh, Material } from "./mesh_material.js";
+import { LightFrame } from "./lights.js";
+import { loadImage, Texture } from "./textures.js";
+
+function base64Bytes(text) {
+  const bin = atob(text);
+  const out = new Uint8Array(bin.length);
+  for (let i = 0; i < bin.length; i++) out[i] = bin.charCodeAt(i);
+  return out.buffer;
+}
+
+/** A scene (course 4.2's Scene.onDrawFrame) from the data `shadergen web` writes:
+ *  {scene: {camera, lights, objects, meshes, textures, background}, pairs, meshes, textures}. */
+export class Scene {
+  constructor(gl, scene, objects, options = {}) {
+    this.gl = gl;
+    this.name = scene.name;
+    this.camera = { ...scene.camera };
+    this.background = scene.background;
+    this.lights = scene.lights;
+    this.objects = objects;
+    this.options = options;
+  }
+
+  static async create(gl, data, options = {}) {
+    const scene = data.scene;
+    const images = await Promise.all(data.textures.map(loadImage));
+    const meshes = {};
+    for (const [id, layout] of Object.entries(scene.meshes)) {
+      meshes[id] = Mesh.fromBinary(layout.name, layout, base64Bytes(data.meshes[id]));
+    }
+    const textures = new Map();
+    const objects = scene.objects.map((obj) => {
+      const pair = data.pairs[obj.pair];
+      const values = { ...obj.material };
+      for (const [i, spec] of (pair.manifest.textures || []).entries()) {
+        const field = pair.manifest.uniforms.find((u) => u.feed.how === "texture" && u.feed.texture === i).feed.field;
+        const image = values[field];
+        const key = `${image}\u0000${JSON.stringify(spec)}`;
+        if (!textures.has(key)) textures.set(key, new Texture(gl, images[image], spec, options));
+        values[field] = textures.get(key);
+      }
+      return { name: obj.name, mesh: meshes[obj.mesh], matM: Float64Array.from(obj.matM),
+               material: new Material(gl, pair, values, options) };
+    });
+    const out = new Scene(gl, scene, objects, options);
+    out.textures = [...textures.values()];
+    out.meshes = Object.values(meshes);
+    return out;
+  }
+
+  viewMatrix() { return lookAt(this.camera.position, this.camera.look_at, this.camera.up); }
+  projectionMatrix(aspect) {
+    const c = this.camera;
+    return perspective(c.fov, aspect, c.near, c.far);
+  }
+
+  /** One frame into the bound framebuffer: clear, lights into camera space once, objects. */
+  draw(aspect) {
+    const gl = this.gl, bg = this.background;
+    gl.disable(gl.DITHER);
+    gl.clearColor(bg[0], bg[1], bg[2], 1);
+    gl.clearDepth(1);
+    gl.clear(gl.COLOR_BUFFER_BIT | gl.DEPTH_BUFFER_BIT);
+    gl.enable(gl.DEPTH_TEST);
+    const matV = this.viewMatrix(), matP = this.projectionMatrix(aspect);
+    const frame = new LightFrame(this.lights, matV, this.options);
+    for (const obj of this.objects) {
+      obj.material.setLights(frame);
+      obj.mesh.draw(obj.material, matP, multiply4(matV, obj.matM));
+    }
+  }
+
+  release() {
+    for (const m of this.meshes) m.release();
+    for (const t of this.textures) t.release();
+  }
+}
