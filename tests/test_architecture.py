@@ -344,7 +344,8 @@ def test_the_user_module_recipe_as_a_built_in_is_an_import_cycle(tmp_path):
 
 #: the files the 400-line rule reads: the package's Python, its JavaScript, its templates
 LINE_RULED = ("*.py", "*.js", "*.j2")
-#: files over the limit, each with the reason it is allowed to be, for now (issue 22)
+#: files over the limit, each with the reason it is allowed to be (none since 00feed2 split
+#: shadergen.js, 957 lines, into ES modules at its sections)
 OVER_THE_LIMIT: dict[str, str] = {}
 
 
@@ -359,8 +360,7 @@ def test_no_package_file_over_the_limit():
     assert {p.suffix for p in files} >= {".py", ".js", ".j2"}  # the rule reads all three
     long = {str(p.relative_to(ROOT)): n for p in files
             if (n := len(p.read_text(encoding="utf-8").splitlines())) > MAX_LINES}
-    # an exception covers its file only while it is over the limit: once shadergen.js is
-    # split into its ES modules, its line here goes
+    # an exception covers its file only while it is over the limit
     assert {k: v for k, v in long.items() if k not in OVER_THE_LIMIT} == {}
 
 
