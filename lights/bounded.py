@@ -125,8 +125,8 @@ class SpotWindowed(Spot):
 
     @classmethod
     def snippet_stems(cls, options: tuple[tuple[str, str], ...]) -> list[str]:
-        """spot.glsl (L, the cone and colour / d^2), then the window over it."""
-        return ["spot", "spot_windowed"]
+        """The spot's files (positional.glsl, spot.glsl), then the window over them."""
+        return ["positional", "spot", "spot_windowed"]
 
     @classmethod
     def reference(cls, P: np.ndarray, values: Mapping[str, Value],

@@ -43,7 +43,7 @@ class Spot(LightModule):
     name = "spot"
     title = "Spot"
     summary = "positional light in a cone: smoothstep(cos angle_max, cos angle_min, dot(-L, dir))"
-    to_light = Call("spotL", "P", "position")
+    to_light = Call("positionalL", "P", "position")
     radiance = Call("spotRadiance", "P", "L", "position", "direction", "cone_scale",
                     "cone_offset", "color")
     bounded_kind = "spot_windowed"
@@ -68,6 +68,11 @@ class Spot(LightModule):
                 ("angle_min", "angle_max"), cone_offset,
                 (f"-cos(radians(angle_max)) / {_WIDTH}",)),
     )
+
+    @classmethod
+    def snippet_stems(cls, options: tuple[tuple[str, str], ...]) -> list[str]:
+        """positional.glsl (L and colour / d^2), then the cone over it (spot.glsl)."""
+        return ["positional", "spot"]
 
     @classmethod
     def check_params(cls, values: Mapping[str, Value]) -> None:

@@ -64,7 +64,7 @@ def test_both_forms_in_one_pair_share_their_snippet_once():
     pair = compose(material("lambert", "blinn_phong"),
                    [light("positional"), light("positional", range=3.0),
                     light("spot", range=2.0)], "glsl330")
-    for definition in ("vec3 positionalL(", "vec3 spotL(", "float rangeWindow("):
+    for definition in ("vec3 positionalL(", "vec3 spotRadiance(", "float rangeWindow("):
         assert pair.fragment.count(definition) == 1, definition
     assert pair.name == ("lambert+blinn_phong__positional1+positional_windowed1+"
                          "spot_windowed1__glsl330")
