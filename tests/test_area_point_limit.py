@@ -25,6 +25,7 @@ from shadergen.accuracy.probe import ProbeCache
 from shadergen.accuracy.reference import reference
 from shadergen.accuracy.tolerance import tolerance
 from shadergen.registry import DEFAULT_REGISTRY
+from tiers import full
 
 #: target, precision and the emitter's size: the smallest the precision can hold as a size
 PRECISIONS = {"highp": ("glsl330", HIGHP, 1e-6), "mediump": ("es300", MEDIUMP, 1e-3)}
@@ -102,7 +103,8 @@ def _over(cache, kind: str, prec: str = "mediump") -> tuple[float, float]:
     return worst, sharp
 
 
-@pytest.mark.parametrize("prec", PRECISIONS)
+# mediump (es300) in the full tier: its unrolled quadratures take llvmpipe 5-50 s a kind to compile
+@pytest.mark.parametrize("prec", ["highp", full("mediump")])
 @pytest.mark.parametrize("kind", KINDS)
 def test_small_area_light_is_the_point_light(gl, kind, prec):
     worst, sharp = _over(ProbeCache(gl), kind, prec)

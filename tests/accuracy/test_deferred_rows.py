@@ -8,6 +8,8 @@ import dataclasses
 import json
 from pathlib import Path
 
+import pytest
+
 from shadergen.cli import main
 from shadergen.runtime import deferred_rows
 
@@ -49,6 +51,7 @@ def test_an_image_past_its_bound_fails_the_command(monkeypatch, capsys, gl):
     assert "outside their bound" in capsys.readouterr().err
 
 
+@pytest.mark.full  # compiles every area kind's forward and deferred programs (20-40 s)
 def test_an_area_light_scene_is_compared_against_forward_only(tmp_path, gl):
     """An extended light is an approximation: the harness has no rounding bound for it, so
     its rows give the error against forward and no bound (not an error)."""

@@ -17,6 +17,9 @@ from shadergen.materials import cook_torrance
 from shadergen.materials._reference import lobe_planes
 from shadergen.registry import DEFAULT_REGISTRY
 
+# full tier: the float64 references' self-convergence at doubled resolution (minutes in all)
+pytestmark = pytest.mark.full
+
 #: the issue's promise: doubling the nodes changes the colour by less than this,
 #: relative (area.reference_change's measure, |ref| floored at 1e-3)
 CONVERGED = 1e-6

@@ -13,6 +13,10 @@ from shadergen.accuracy.cases import all_pairs
 from shadergen.accuracy.inputs import Group, f32
 from shadergen.accuracy.probe import ProbeCache
 
+# full tier: each case compiles a probe program per BRDF pair on two targets (20-60 s a
+# case on llvmpipe)
+pytestmark = pytest.mark.full
+
 C = (0.0, 0.0, -4.0)
 FAR = (0.0, 0.0, -1e30)
 SQUARE = {"axis_u": (1.0, 0.0, 0.0), "axis_v": (0.0, 1.0, 0.0)}

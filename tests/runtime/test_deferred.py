@@ -25,6 +25,7 @@ from shadergen.errors import UserError
 from shadergen.runtime.assemble import build_scene
 from shadergen.runtime.deferred_check import compare
 from shadergen.runtime.render import render_linear
+from tiers import full
 
 ROOT = Path(__file__).resolve().parents[2]
 EXAMPLES = sorted(p.name for p in (ROOT / "examples").glob("*.toml"))
@@ -54,8 +55,14 @@ def _check(c, name: str) -> None:
     assert np.all(d_r <= c.deferred_tolerance[allowed]), (name, c.worst())
 
 
+def _has_area_light(name: str) -> bool:
+    return any(getattr(item.module, "area_shape", "") for item in _description(name).lights.lights)
+
+
+# the scenes with an area light in the full tier: their programs take llvmpipe 10-40 s to
+# compile; the others (one of each point kind, the showcase) stay in the fast tier
 @pytest.mark.parametrize("gbuffer", ["precise", "compact"])
-@pytest.mark.parametrize("name", SCENES)
+@pytest.mark.parametrize("name", [full(n) if _has_area_light(n) else n for n in SCENES])
 def test_deferred_matches_forward_within_the_formats_bound(gl, name, gbuffer):
     scene = build_scene(gl, _description(name))
     try:
