@@ -166,6 +166,7 @@ def test_debug_shows_the_traceback():
     assert done.returncode != 0 and "Traceback" in done.stderr
 
 
+@pytest.mark.full  # the whole variant matrix on every target: about 45,000 pairs (7 min)
 def test_validate_all_passes_and_counts(capsys):
     # in this process (the real process's start is covered by the other commands here):
     # its forked workers find in the registry's cache whatever pairs this process composed

@@ -12,8 +12,11 @@ it without a change here.
 from __future__ import annotations
 
 import dataclasses
+import json
 from collections.abc import Iterator
+from importlib import resources
 
+import fastjsonschema
 import pytest
 
 from shadergen.compose import PairSpec, ShaderPair, compose_spec
@@ -21,7 +24,7 @@ from shadergen.glslang import validate_sources
 from shadergen.material import MaterialStructure
 from shadergen.matrix import TermChoice, term_choices
 from shadergen.registry import DEFAULT_REGISTRY, Registry
-from shadergen.targets import TARGETS, get_target
+from shadergen.targets import DEFAULT_TARGET, TARGETS, get_target
 
 
 def _default(table: dict, name: str) -> TermChoice:
@@ -97,3 +100,30 @@ def test_a_broken_pair_is_reported(pairs):
 
 def _with_fragment(pair: ShaderPair, fragment: str) -> ShaderPair:
     return dataclasses.replace(pair, fragment=fragment)
+
+
+def test_every_declaration_of_the_set_is_active(gl, pairs):
+    """Leave-out, checked by the driver on the default target's share of the set (the whole
+    matrix on every target: tests/test_leave_out_gl.py, full tier): every uniform and
+    attribute a pair declares is active once linked, and the manifest lists them all."""
+    checked, problems = 0, []
+    for pair in (p for p in pairs if p.spec.target == DEFAULT_TARGET):
+        program = gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+        try:
+            active = set(program)
+        finally:
+            program.release()
+        declared = {v.name for v in pair.uniforms} | {v.name for v in pair.attributes}
+        if declared != active:
+            problems.append(f"{pair.name}: {sorted(declared ^ active)}")
+        checked += 1
+    assert not problems, "\n".join(problems[:20])
+    assert checked == len(pairs) // sum(1 + get_target(t).es for t in TARGETS)
+
+
+def test_every_manifest_of_the_set_follows_the_schema(pairs):
+    schema = json.loads(resources.files("shadergen").joinpath("manifest.schema.json")
+                        .read_text(encoding="utf-8"))
+    validate = fastjsonschema.compile(schema)
+    for pair in pairs:
+        validate(json.loads(pair.manifest_json()))
