@@ -112,6 +112,7 @@ def test_form_factor_is_the_cap_integral(radius):
         assert np.max(np.abs(integral - point)) > 1e-3
 
 
+@pytest.mark.full  # the float64 reference at doubled resolution, per BRDF pair (minutes)
 @pytest.mark.parametrize("mat", all_pairs(), ids=lambda m: "+".join(
     t.module.name for t in (m.diffuse, m.specular) if t))
 def test_reference_converges(mat):

@@ -12,6 +12,7 @@ from shadergen.errors import UserError
 from shadergen.matrix import light_subsets, specs, term_choices
 from shadergen.registry import DEFAULT_REGISTRY
 from shadergen.targets import TARGETS
+from tiers import targets
 
 
 def expected_lit(with_variants: bool = True, counts: tuple[int, ...] = (1, 3)) -> int:
@@ -27,6 +28,9 @@ def expected_lit(with_variants: bool = True, counts: tuple[int, ...] = (1, 3)) -
     return len(diffuse) * len(specular) * toon * len(sets) - toon * len(dark)
 
 
+# the whole matrix, linked in GL: full tier (the fast tier links every module's set:
+# tests/test_every_module.py)
+@pytest.mark.full
 @pytest.mark.parametrize("target", sorted(TARGETS))
 def test_every_declaration_is_active(gl, composed_matrix, target):
     checked = 0
@@ -47,7 +51,7 @@ def test_every_declaration_is_active(gl, composed_matrix, target):
     assert checked == expected_lit()
 
 
-@pytest.mark.parametrize("target", sorted(TARGETS))
+@pytest.mark.parametrize("target", targets())
 @pytest.mark.parametrize("kd_source", ["texture", "vertex"])
 def test_kd_sources_are_active_too(gl, target, kd_source):
     import shadergen as s
@@ -66,6 +70,7 @@ def test_kd_sources_are_active_too(gl, target, kd_source):
             assert (wanted <= declared) == lit, pair.name
 
 
+@pytest.mark.full
 def test_mediump_pairs_declare_only_what_is_active(gl, composed_matrix):
     """The ES targets' mediump pairs (fp16 guard values, *_mediump.glsl parts): same check."""
     checked, problems = 0, []
@@ -82,6 +87,7 @@ def test_mediump_pairs_declare_only_what_is_active(gl, composed_matrix):
     assert checked == len(es) * expected_lit(counts=(1,))
 
 
+@pytest.mark.full
 def test_light_loop_pairs_declare_only_what_is_active(gl, composed_matrix):
     """The loop form indexes the same uniform arrays with its counter: every element
     stays active (GL counts an array active when any index may be read)."""

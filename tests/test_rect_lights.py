@@ -160,6 +160,7 @@ def _converges(mat, radii) -> float:
     return float(np.max(np.abs(a - b) / np.maximum(np.abs(b), 1e-3)))
 
 
+@pytest.mark.full  # the float64 reference at doubled resolution, per BRDF pair (minutes)
 @pytest.mark.parametrize("mat", all_pairs(), ids=_names)
 def test_reference_converges(mat):
     """Doubling the rule's nodes changes the colour by < 1e-6 relative, every BRDF at its

@@ -173,6 +173,7 @@ def test_reference_counts_the_capsules_rays():
         assert abs(got - thicker) > 5.0 * se
 
 
+@pytest.mark.full  # the float64 reference at doubled resolution, per BRDF pair (minutes)
 @pytest.mark.parametrize("mat", all_pairs(), ids=lambda m: "+".join(
     t.module.name for t in (m.diffuse, m.specular) if t))
 def test_reference_converges(mat):
