@@ -1,5 +1,5 @@
-"""Five scenes, and a sixth, heavy one: one sphere, one material, one
-light set each.
+"""Five scenes, a sixth, heavy one, and a seventh the benchmark first missed: one
+sphere, one material, one light set each.
 
 Everything is in scene space; the camera looks at a unit sphere at the origin
 from +z. ``fill`` framing covers every pixel of the frame with the sphere (so a
@@ -107,6 +107,14 @@ SCENES: tuple[Scene, ...] = (
                       diffuse_params={"sigma2": 0.3},
                       specular_params={"roughness": 0.4, "f0": 0.04}),
           _lights(*_ring(8))),
+    # a light BRDF with view terms under several lights of a kind: generated / hand-written
+    # rose to 1.07 here while scenes 1 to 6 stayed within 1.03 (issue 22)
+    Scene(7, "oren_nayar_4_directional", "Oren-Nayar, 4 directional",
+          sg.material("oren_nayar", kd=(0.8, 0.5, 0.3), diffuse_params={"sigma2": 0.5}),
+          _lights(sg.light("directional", direction=(1.0, 1.0, 1.0), color=(0.9, 0.8, 0.7)),
+                  sg.light("directional", direction=(-1.0, 0.5, 1.0), color=(0.3, 0.4, 0.6)),
+                  sg.light("directional", direction=(0.0, -1.0, 0.5), color=(0.5, 0.3, 0.2)),
+                  sg.light("directional", direction=(0.6, -0.4, 0.7), color=(0.4, 0.5, 0.4)))),
 )
 
 
