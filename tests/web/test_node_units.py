@@ -14,10 +14,11 @@ from pathlib import Path
 
 import pytest
 
-from shadergen.expressions import evaluate
+from shadergen.errors import UserError
+from shadergen.expressions import MAX_DEPTH, MAX_LENGTH, evaluate
 from shadergen.web import HERE, runtime_source
 
-from .test_web_runtime import EXPRESSIONS
+from .test_web_runtime import EXPRESSIONS, REFUSED
 
 NODE_TESTS = Path(__file__).resolve().parent / "node"
 
@@ -55,3 +56,65 @@ def test_the_evaluator_in_node_matches_python():
     assert done.returncode == 0, done.stderr
     for (text, values), value in zip(EXPRESSIONS, json.loads(done.stdout), strict=True):
         assert value == pytest.approx(evaluate(text, values), rel=1e-15, abs=1e-300), text
+
+
+#: where JavaScript's arithmetic gives inf, NaN or a signed zero, and Python's would raise
+#: or pick another: the Python evaluator gives what the browser does
+IEEE = [("1 / a", {"a": 0.0}), ("-1 / a", {"a": 0.0}), ("1 / -a", {"a": 0.0}),
+        ("a / a", {"a": 0.0}), ("sqrt(-a)", {"a": 1.0}), ("cos(a * 1e400)", {"a": 1.0}),
+        ("max(a * 1e400 - a * 1e400, 1)", {"a": 1.0}), ("max(1, a * 1e400 - a * 1e400)", {"a": 1.0}),
+        ("min(a, 0)", {"a": -0.0}), ("min(0, a)", {"a": -0.0}), ("max(a, 0)", {"a": -0.0}),
+        ("max(0, a)", {"a": -0.0}), ("sqrt(-a)", {"a": 0.0}), ("1e400 * a", {"a": -1.0}),
+        ("a * 1e308 * 10", {"a": 1.0})]
+
+#: past the limits: refused alike, in one line (Python's ast raised RecursionError)
+LIMITS = ["+".join(["a"] * 6000), "a" + " + a" * (MAX_LENGTH // 4 + 1), "(" * (MAX_DEPTH + 1)
+          + "a" + ")" * (MAX_DEPTH + 1), "-" * (MAX_DEPTH + 1) + "a",
+          "max(" * (MAX_DEPTH + 1) + "a" + ", a)" * (MAX_DEPTH + 1),
+          "(" * MAX_DEPTH + "a" + ")" * MAX_DEPTH, "-" * MAX_DEPTH + "a",
+          " + ".join(["a"] * 200)]
+
+
+def _node_results(cases):
+    """[value as text, or the error's message] for each (text, values) in Node."""
+    script = ("import { evaluateExpression } from %s;\n"
+              "const cases = JSON.parse(process.argv[1]);\n"
+              "console.log(JSON.stringify(cases.map(([t, v]) => { try {\n"
+              "  const x = evaluateExpression(t, v); return Object.is(x, -0) ? '-0' : String(x);\n"
+              "} catch (e) { return { error: e.message }; } })));\n"
+              % json.dumps((HERE / "expressions.js").as_uri()))
+    done = subprocess.run([_node(), "--input-type=module", "-e", script, json.dumps(cases)],
+                          capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    return json.loads(done.stdout)
+
+
+def _python_result(text, values):
+    try:
+        x = evaluate(text, values)
+    except UserError as exc:
+        return {"error": str(exc)}
+    if x == 0 and str(x).startswith("-"):
+        return "-0"
+    return {"inf": "Infinity", "-inf": "-Infinity", "nan": "NaN"}.get(str(x), x)
+
+
+def test_the_evaluators_agree_on_infinities_nans_and_zeros():
+    for (text, values), got in zip(IEEE, _node_results(IEEE), strict=True):
+        want = _python_result(text, values)
+        if isinstance(want, float):
+            assert float(got) == want, text
+        else:
+            assert got == want, (text, values, got, want)
+
+
+def test_the_evaluators_refuse_alike_in_one_line():
+    """The same parser: what one refuses the other refuses, with the same message."""
+    cases = [[t, {"a": 1.0}] for t in [*REFUSED, *LIMITS]]
+    for (text, values), got in zip(cases, _node_results(cases), strict=True):
+        want = _python_result(text, values)
+        assert got == (want if isinstance(want, dict) else str(float(want)).removesuffix(".0")), text
+        if isinstance(want, dict):
+            assert "\n" not in want["error"] and len(want["error"]) < 300, text
+    refused = [t for t, g in zip([*REFUSED, *LIMITS], _node_results(cases)) if isinstance(g, dict)]
+    assert len(refused) == len(REFUSED) + 5  # the last three are within the limits

@@ -45,3 +45,14 @@ test("derivedValue: each component, compiled once, finite", () => {
   assert.deepEqual(derivedValue(feed, { lo: 0, hi: 4 }), [4, 0.25]);
   assert.throws(() => derivedValue(feed, { lo: 2, hi: 2 }), /derived cone: 1 \/ \(hi - lo\) is not finite/);
 });
+
+test("a formula is at most 1000 characters and 32 levels deep, refused in one line", () => {
+  const long = Array(6000).fill("a").join("+");
+  assert.throws(() => compileExpression(long, ["a"]), /^Error: expression "a\+a\+.*\.\.\." is 11999 characters long: a formula has at most 1000$/);
+  for (const deep of ["(".repeat(33) + "a" + ")".repeat(33), "-".repeat(33) + "a", "sqrt(".repeat(33) + "a" + ")".repeat(33)]) {
+    assert.throws(() => compileExpression(deep, ["a"]), /nests deeper than 32 levels$/, deep);
+  }
+  assert.equal(evaluateExpression("(".repeat(32) + "a" + ")".repeat(32), { a: 2 }), 2);
+  assert.equal(evaluateExpression("-".repeat(32) + "a", { a: 2 }), 2);
+  assert.equal(evaluateExpression(Array(400).fill("a").join("+"), { a: 1 }), 400);
+});
