@@ -26,14 +26,6 @@ def cone_scale_offset(angle_min_deg: float, angle_max_deg: float) -> tuple[float
     return (scale, -cos_max * scale)
 
 
-def cone_scale(angle_min_deg: float, angle_max_deg: float) -> float:
-    return cone_scale_offset(angle_min_deg, angle_max_deg)[0]
-
-
-def cone_offset(angle_min_deg: float, angle_max_deg: float) -> float:
-    return cone_scale_offset(angle_min_deg, angle_max_deg)[1]
-
-
 _WIDTH = "max(1 / 1024, cos(radians(angle_min)) - cos(radians(angle_max)))"
 
 
@@ -62,11 +54,10 @@ class Spot(LightModule):
     # vec3 rows, so a spot takes 3 uniform vectors, not 4 (WebGL1 holds 4 spots, not 3)
     derived = (
         Derived("cone_scale", "float", "the cone's smoothstep as t = dot(-L, direction) * "
-                "scale + offset: its scale", ("angle_min", "angle_max"), cone_scale,
+                "scale + offset: its scale", ("angle_min", "angle_max"),
                 (f"1 / {_WIDTH}",)),
         Derived("cone_offset", "float", "the offset of the cone's smoothstep",
-                ("angle_min", "angle_max"), cone_offset,
-                (f"-cos(radians(angle_max)) / {_WIDTH}",)),
+                ("angle_min", "angle_max"), (f"-cos(radians(angle_max)) / {_WIDTH}",)),
     )
 
     @classmethod

@@ -208,6 +208,10 @@ def _check_light(module: type[LightModule], label: str) -> list[tuple[str, objec
             if name not in module.params_by_name():
                 raise UserError(f"module {label}: derived {d.name} reads unknown param "
                                 f"'{name}'")
+            if module.params_by_name()[name].glsl_type != "float":
+                raise UserError(f"module {label}: derived {d.name} reads param '{name}', a "
+                                f"{module.params_by_name()[name].glsl_type}: its formula "
+                                "reads float parameters only")
         _check_text(label, f"derived {d.name} meaning", d.meaning)
         width = COMPONENTS.get(d.glsl_type, 0)
         if not isinstance(d.components, tuple) or len(d.components) != width:

@@ -4,11 +4,13 @@ from __future__ import annotations
 
 import math
 import numbers as numbers_
-from collections.abc import Callable, Mapping
+import warnings
+from collections.abc import Mapping
 from dataclasses import dataclass
 from typing import Union
 
 from .errors import UserError, message_of, show, unknown_name
+from .expressions import evaluate
 
 Value = Union[float, tuple[float, ...]]
 
@@ -119,40 +121,61 @@ def resolve(owner: str, params: tuple[Param, ...], given: Mapping[str, object]) 
     return {p.name: p.check(owner, given.get(p.name, p.default)) for p in params}
 
 
-@dataclass(frozen=True)
+@dataclass(frozen=True, init=False)
 class Derived:
-    """A uniform computed on the CPU from parameters (a spot's cone from its angles).
+    """A uniform computed on the CPU from parameters (a spot's cone from its angles),
+    defined by its formula alone: ``components`` is one closed expression per component
+    over the ``inputs`` (float parameters), in the manifest's grammar (docs/manifest.md:
+    numbers, names, + - * /, cos, sin, radians, max, min, sqrt). The Python runtime
+    evaluates it with :mod:`shadergen.expressions`, the browser with the same parser in
+    ``expressions.js``: one formula, one value.
 
-    ``compute`` takes the ``inputs`` values in order; ``components`` says the same as
-    one closed expression per component over those names (the manifest's grammar,
-    docs/manifest.md: numbers, names, + - * /, cos, sin, radians, max, min, sqrt), so
-    that another engine computes it without reading Python."""
+    ``Derived(name, type, meaning, inputs, components)``. The earlier form
+    ``Derived(name, type, meaning, inputs, compute, components)`` is still accepted, with a
+    DeprecationWarning: its ``compute`` is no longer called, the formula gives the value
+    (the one the browser always used)."""
 
     name: str
     glsl_type: str
     meaning: str
     inputs: tuple[str, ...]
-    compute: Callable[..., Value]
     components: tuple[str, ...]
 
+    def __init__(self, name: str, glsl_type: str, meaning: str, inputs: tuple[str, ...],
+                 *formula: object, components: object = None, compute: object = None) -> None:
+        if len(formula) == 2 and callable(formula[0]):  # the earlier (compute, components)
+            compute, formula = formula[0], formula[1:]
+        if components is None and len(formula) == 1:
+            components = formula[0]
+        elif formula or components is None:
+            raise TypeError(f"Derived({name!r}, ...): give the formula, one expression per "
+                            "component: Derived(name, type, meaning, inputs, components)")
+        if compute is not None:
+            warnings.warn(f"Derived({name!r}): compute is no longer called; the value is its "
+                          "formula's: Derived(name, type, meaning, inputs, components)",
+                          DeprecationWarning, stacklevel=2)
+        if isinstance(components, str):
+            components = (components,)
+        for key, value in (("name", name), ("glsl_type", glsl_type), ("meaning", meaning),
+                           ("inputs", inputs), ("components", components)):
+            object.__setattr__(self, key, value)
+
     def value(self, owner: str, *args: Value) -> Value:
-        """``compute(*args)``, checked: a user's compute that raises, or gives a value
-        that is not glsl_type's count of finite float32 numbers, is a UserError naming
-        ``owner`` and this value (a ZeroDivisionError or a numpy error before)."""
-        try:
-            out = self.compute(*args)
-        except Exception as exc:  # noqa: BLE001 - the user's code: any failure is theirs
-            raise UserError(f"{owner}: derived {self.name}: its compute raised "
-                            f"{type(exc).__name__}: {message_of(exc)}") from None
-        width = COMPONENTS.get(self.glsl_type, 0)
-        plain = out.tolist() if hasattr(out, "tolist") else out  # numpy values
-        flat = tuple(plain) if isinstance(plain, (tuple, list)) else (plain,)
-        if len(flat) != width or not all(
-                isinstance(x, numbers_.Real) and not isinstance(x, bool) for x in flat):
-            raise UserError(f"{owner}: derived {self.name} ({self.glsl_type}) computed "
-                            f"{show(out)}: not {width} number(s)")
-        if not all(math.isfinite(x) and abs(x) <= FLOAT32_MAX for x in flat):
-            raise UserError(f"{owner}: derived {self.name} computed {show(out)}: not "
-                            "finite in float32 (check the parameters it reads: "
-                            f"{', '.join(self.inputs)})")
-        return out
+        """The formula's value at ``args`` (the ``inputs`` values in order), checked: a
+        formula that fails or gives a value that is not finite in float32 is a UserError,
+        one line naming ``owner``, this value and the inputs' values."""
+        values = dict(zip(self.inputs, args))
+        given = ", ".join(f"{k} = {show(v)}" for k, v in values.items())
+        out = []
+        for text in self.components:
+            try:
+                x = evaluate(text, values)
+            except UserError as exc:
+                raise UserError(f"{owner}: derived {self.name}: {message_of(exc)} "
+                                f"(at {given})") from None
+            if not (math.isfinite(x) and abs(x) <= FLOAT32_MAX):
+                raise UserError(f"{owner}: derived {self.name} = {text} gives {show(x)}: not "
+                                f"finite in float32 (check the parameters it reads: {given})")
+            out.append(x)
+        return out[0] if len(out) == 1 else tuple(out)
+

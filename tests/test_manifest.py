@@ -67,11 +67,16 @@ def test_values_defaults_and_variants_are_data(validate):
         assert cone["input_values"]["angle_min"] == [10.0, 20.0]
 
 
-def test_every_derived_uniform_says_what_its_code_computes():
-    """Each Derived's expressions equal its Python function (so the docs cannot drift)."""
+def test_every_derived_uniform_is_its_formula():
+    """A derived uniform is its formula alone (params.Derived): its value is the formula
+    evaluated, finite at random inputs in range, and the spot's cone is the float64
+    reference's smoothstep scale and offset (lights/spot.py), so the formula cannot drift."""
     import numpy as np
 
+    from shadergen.lights.spot import cone_scale_offset
+
     rng = np.random.default_rng(7)
+    checked = 0
     for module in s.DEFAULT_REGISTRY.modules():
         params = module.params_by_name()
         for d in module.derived:
@@ -80,12 +85,18 @@ def test_every_derived_uniform_says_what_its_code_computes():
                 for name in d.inputs:
                     p = params[name]
                     values[name] = float(rng.uniform(max(p.low, 1e-3), min(p.high, 1e3)))
-                if module.name == "spot" and values["angle_min"] > values["angle_max"]:
+                if "angle_min" in values and values["angle_min"] > values["angle_max"]:
                     values["angle_min"], values["angle_max"] = values["angle_max"], values["angle_min"]
-                want = d.compute(*(values[n] for n in d.inputs))
-                want = list(want) if isinstance(want, tuple) else [want]
-                got = [evaluate(c, values) for c in d.components]
-                assert got == pytest.approx(want, rel=1e-12, abs=1e-15), (module.name, values)
+                got = d.value(module.name, *(values[n] for n in d.inputs))
+                got = list(got) if isinstance(got, tuple) else [got]
+                assert got == [evaluate(c, values) for c in d.components]
+                assert all(np.isfinite(got)), (module.name, d.name, values)
+                if d.name in ("cone_scale", "cone_offset"):
+                    want = cone_scale_offset(values["angle_min"], values["angle_max"])
+                    assert got == pytest.approx([want[d.name == "cone_offset"]], rel=1e-12,
+                                                abs=1e-15), (module.name, values)
+                checked += 1
+    assert checked >= 200  # spot and spot_windowed, two values each
 
 
 def test_textures_say_unit_colour_space_origin_and_filtering(validate):

@@ -1,7 +1,7 @@
 """User module declarations that registered and then failed later (a TypeError in
 generate, a numpy error in render, an IndexError in list): each is refused at
 registration with one line naming the module and the attribute. And a Derived value
-whose compute raises or gives a bad value is one line naming the light, not a
+whose formula fails or gives a bad value is one line naming the light, not a
 ZeroDivisionError from inside the composer."""
 
 from __future__ import annotations
@@ -111,27 +111,77 @@ def test_the_helpers_make_a_module_that_registers(tmp_path):
     s.Registry().register(_light(tmp_path))
 
 
-def _raises(a):
-    return 1 / 0
-
-
-COMPUTES = {
-    "raises": (_raises, "derived d: its compute raised ZeroDivisionError: division by zero"),
-    "a string": (lambda a: "x", "derived d (float) computed 'x': not 1 number(s)"),
-    "two numbers for a float": (lambda a: (1.0, 2.0), "computed [1, 2]: not 1 number(s)"),
-    "nan": (lambda a: float("nan"), "derived d computed nan: not finite in float32"),
-    "1e39": (lambda a: 1e39, "not finite in float32"),
-    "the wrong arguments": (lambda: 1.0, "its compute raised TypeError"),
+FORMULAS = {
+    "a division by zero": ("1 / (a - a)", "derived d = 1 / (a - a) gives inf: not finite in "
+                                          "float32 (check the parameters it reads: a = 1)"),
+    "0 / 0": ("(a - a) / (a - a)", "gives nan: not finite in float32"),
+    "sqrt of a negative": ("sqrt(-a)", "derived d = sqrt(-a) gives nan: not finite"),
+    "1e39": ("a * 1e39", "gives 1e+39: not finite in float32"),
+    "an overflow to inf": ("a * 1e300 * 1e300", "gives inf: not finite in float32"),
+    "cos of inf": ("cos(a * 1e400)", "gives nan: not finite in float32"),
 }
 
 
-@pytest.mark.parametrize("what", COMPUTES)
+@pytest.mark.parametrize("what", FORMULAS)
 def test_a_derived_value_that_fails_names_the_light(tmp_path, what):
-    compute, expect = COMPUTES[what]
-    module = _light(tmp_path, derived=(Derived("d", "float", "m", ("a",), compute, ("a",)),))
+    """A derived uniform is its formula alone: one that gives inf or NaN (as JavaScript's
+    arithmetic does, where Python's raised ZeroDivisionError or ValueError) or a value
+    past float32 is one line naming the light, the value and the inputs."""
+    formula, expect = FORMULAS[what]
+    module = _light(tmp_path, derived=(Derived("d", "float", "m", ("a",), (formula,)),))
     registry = s.Registry()
     registry.register(module, check_glsl=False)
     with pytest.raises(UserError) as info:
         s.LightSet((s.light("h", registry=registry),), registry).uniform_values()
     message = str(info.value)
     assert message.startswith("h: derived d") and expect in message, message
+    assert "\n" not in message
+
+
+def _derived(formula, inputs=("a",), glsl_type="float"):
+    return {"derived": (Derived("d", glsl_type, "m", inputs, formula),)}
+
+
+BAD_FORMULAS = {
+    "6,000 terms": (_derived(("+".join(["a"] * 6000),)),
+                    'expression "a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+a+..." '
+                    "is 11999 characters long: a formula has at most 1000"),
+    "nested 40 deep": (_derived(("(" * 40 + "a" + ")" * 40,)), "nests deeper than 32 levels"),
+    "signs 40 deep": (_derived(("-" * 40 + "a",)), "nests deeper than 32 levels"),
+    "a name that is no input": (_derived(("a + b",)), "'b' is not an input (a)"),
+    "a function outside the grammar": (_derived(("tan(a)",)),
+                                       "'tan' is not one of cos, sin, sqrt, radians, max, min"),
+    "max of one argument": (_derived(("max(a)",)), "max takes 2 or more arguments"),
+    "a power": (_derived(("a ** 2",)), "unexpected '*'"),
+    "a hex literal": (_derived(("0x10",)), "expected the end, found 'x10'"),
+    "two formulas for a float": (_derived(("a", "a")), "derived d (float) must give 1 "
+                                                        "component expressions"),
+    "a vec3 input": (_derived(("pos",), inputs=("pos",)), "derived d reads param 'pos', a "
+                                                          "vec3: its formula reads float"),
+}
+
+
+@pytest.mark.parametrize("what", BAD_FORMULAS)
+def test_a_bad_formula_is_refused_at_registration(tmp_path, what):
+    """Python's ast parser raised RecursionError on 6,000 terms (issue 23); the grammar is
+    the browser's, so what the browser refuses (tan, **, 0x10) is refused here too."""
+    attrs, expect = BAD_FORMULAS[what]
+    with pytest.raises(UserError) as info:
+        s.Registry().register(_light(tmp_path, **attrs), check_glsl=False)
+    message = str(info.value)
+    assert message.startswith("module H: derived d") and expect in message, message
+    assert "\n" not in message and len(message) < 300
+
+
+def test_a_derived_declared_with_a_python_compute_still_registers(tmp_path):
+    """The earlier form Derived(name, type, meaning, inputs, compute, components) is
+    accepted with a DeprecationWarning; the formula gives the value, not the compute (the
+    browser always used the formula)."""
+    with pytest.warns(DeprecationWarning, match=r"Derived\('d'\): compute is no longer called"):
+        d = Derived("d", "float", "m", ("a",), lambda a: 1 / 0, ("a * 2",))
+    registry = s.Registry()
+    registry.register(_light(tmp_path, derived=(d,)), check_glsl=False)
+    values = s.LightSet((s.light("h", registry=registry, a=3.0),), registry).uniform_values()
+    assert values["uHD"] == [6.0]
+    with pytest.raises(TypeError, match=r"Derived\('d', \.\.\.\): give the formula"):
+        Derived("d", "float", "m", ("a",))
