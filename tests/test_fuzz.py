@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import math
 
+import pytest
 from hypothesis import given
 from hypothesis import strategies as st
 
@@ -38,9 +39,11 @@ def materials(draw):
                       specular_options=options.get("specular"))
 
 
-light_counts = st.dictionaries(st.sampled_from(list(R.lights)), st.integers(1, 9), min_size=1)
+light_counts = st.dictionaries(st.sampled_from(list(R.light_forms())), st.integers(1, 9),
+                               min_size=1)
 
 
+@pytest.mark.full  # 200 random pairs through glslang (40 s); every module's set: test_every_module
 @given(mat=materials(), counts=light_counts, target=st.sampled_from(list(TARGETS)),
        precision=st.sampled_from(PRECISIONS))
 def test_random_structures_compose_and_glslang_accepts_them(mat, counts, target, precision):
@@ -66,7 +69,7 @@ junk = st.one_of(st.text(max_size=12), st.integers(-10**9, 10**9), st.floats(all
                                                           max_size=2))
 
 
-@given(kind=st.sampled_from(list(R.lights)), key=st.sampled_from(
+@given(kind=st.sampled_from(list(R.light_forms())), key=st.sampled_from(
     ["color", "position", "direction", "angle_min", "angle_max", "bogus"]), value=junk)
 def test_random_light_values_give_a_user_error_or_a_valid_light(kind, key, value):
     try:

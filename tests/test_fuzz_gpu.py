@@ -16,6 +16,7 @@ from shadergen.accuracy.inputs import Group
 from shadergen.accuracy.probe import ProbeCache
 from shadergen.lights.rect import MIN_AXIS
 from shadergen.registry import DEFAULT_REGISTRY as R
+from tiers import full
 
 #: HDR values are allowed (colours have no upper bound); 1e4 is the issue's extreme
 COLOUR_MAX = 1.0e4
@@ -67,7 +68,7 @@ def lit_groups(draw):
                      toon_params={p.name: _value(draw, p) for p in R.quantizers["toon"].params}
                      if toon else None)
     lights = []
-    for kind in draw(st.lists(st.sampled_from(list(R.lights)), min_size=1, max_size=3)):
+    for kind in draw(st.lists(st.sampled_from(list(R.light_forms())), min_size=1, max_size=3)):
         module = R.light(kind)
         values = {p.name: _value(draw, p) for p in module.params}
         if "angle_min" in values:
@@ -89,8 +90,9 @@ def probes(gl):
     return ProbeCache(gl)
 
 
-@pytest.mark.parametrize("target,precision", [("glsl330", "highp"), ("es300", "mediump"),
-                                              ("es100", "highp")])
+# the ES cases in the full tier: each compiles a probe per drawn structure (25-120 s)
+@pytest.mark.parametrize("target,precision", [("glsl330", "highp"), full("es300", "mediump"),
+                                              full("es100", "highp")])
 def test_random_valid_values_give_finite_output(probes, target, precision):
     @settings(max_examples=100)
     @given(group=lit_groups())
