@@ -1,4 +1,5 @@
-"""Every module through glslang, on every target, in the fast tier.
+"""Every module through glslang on every target, linked and drawn in GL: the fast tier's
+check of each module.
 
 `validate --all` (tests/test_cli.py, full tier) walks the whole variant matrix: every
 structure x light subset x target, about 45,000 pairs. A change to one snippet needs far
@@ -17,7 +18,12 @@ from collections.abc import Iterator
 from importlib import resources
 
 import fastjsonschema
+import numpy as np
 import pytest
+
+import shadergen as s
+from shadergen.accuracy.inputs import Group
+from shadergen.accuracy.probe import ProbeCache
 
 from shadergen.compose import PairSpec, ShaderPair, compose_spec
 from shadergen.glslang import validate_sources
@@ -127,3 +133,30 @@ def test_every_manifest_of_the_set_follows_the_schema(pairs):
     validate = fastjsonschema.compile(schema)
     for pair in pairs:
         validate(json.loads(pair.manifest_json()))
+
+
+def test_every_light_kind_and_brdf_draws_light(gl):
+    """A GL draw per light kind (under Lambert + Blinn-Phong) and per BRDF model in each of
+    its variants (under a directional light), default values, on the default target:
+    every output finite and not negative, and some of it lit (a module whose radiance
+    came out 0 or NaN everywhere fails here)."""
+    r = DEFAULT_REGISTRY
+    rng = np.random.default_rng(7)
+    P = rng.uniform((-2.0, -2.0, -4.0), (2.0, 2.0, -1.0), size=(256, 3))
+    N = rng.normal(size=(256, 3))
+    N[:, 2] = np.abs(N[:, 2])  # towards the camera (at the origin, looking down -z)
+    N /= np.linalg.norm(N, axis=1, keepdims=True)
+    plain = s.material("lambert", "blinn_phong")
+    groups = [Group(P, N, plain, (s.light(kind),)) for kind in r.lights if kind != "ambient"]
+    groups += [Group(P, N, s.material(*terms), (s.light("directional"),))
+               for terms in _brdf_terms(r)]
+    cache = ProbeCache(gl)
+    for group, out in zip(groups, cache.evaluate(groups, DEFAULT_TARGET, "highp")):
+        name = cache.pair(group, DEFAULT_TARGET, "highp").name
+        assert np.all(np.isfinite(out)) and np.all(out >= 0.0), name
+        assert np.count_nonzero(out.max(axis=1) > 0.0) > 0, f"{name}: drew no light"
+
+
+def _brdf_terms(r: Registry) -> Iterator[tuple[str | None, str | None]]:
+    yield from ((d, None) for d in r.diffuse)
+    yield from (("lambert", sp) for sp in r.specular)
