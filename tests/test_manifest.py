@@ -21,6 +21,8 @@ def validate():
     return fastjsonschema.compile(schema)
 
 
+# the whole matrix: full tier (the fast tier checks every module's set: test_every_module)
+@pytest.mark.full
 @pytest.mark.parametrize("target", sorted(TARGETS))
 def test_every_manifest_of_the_matrix_follows_the_schema(composed_matrix, validate, target):
     kinds = ["highp", "loops"] + (["mediump"] if TARGETS[target].es else [])
