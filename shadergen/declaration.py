@@ -17,7 +17,7 @@ from .expressions import check_expression
 from .glsl import RESERVED
 from .modules import (FRAGMENT_ARGUMENTS, IDENTIFIER, BrdfModule, Call, Derived, LightModule,
                       Module, Need, QuantizerModule)
-from .params import COMPONENTS, FLOAT32_MAX, Param
+from .params import COMPONENTS, FLOAT32_MAX, PARAM_KINDS, Param
 
 GLSL_RESERVED = frozenset(
     "attribute const uniform varying layout centroid flat smooth noperspective break continue "
@@ -142,12 +142,13 @@ def _check_param(label: str, owner: str, p: Param) -> None:
                             "is not a number within float32 (inf is one)")
     if p.low > p.high:
         raise UserError(f"module {label}: param {p.name} has low {p.low} > high {p.high}")
-    if p.kind not in ("", "point", "direction", "vector", "colour"):
+    if not isinstance(p.kind, str) or p.kind not in PARAM_KINDS:
         raise UserError(f"module {label}: param {p.name} has kind {p.kind!r}; choose from: "
-                        "point, direction, vector, colour (or leave it empty)")
-    if p.kind in ("point", "direction", "vector", "colour") and p.glsl_type != "vec3":
+                        f"{', '.join(k for k in PARAM_KINDS if k)} (or leave it empty)")
+    if PARAM_KINDS[p.kind].glsl_type not in ("", p.glsl_type):
         # a float 'direction' went through the view matrix: a numpy matmul error
-        raise UserError(f"module {label}: param {p.name} of kind {p.kind} must be a vec3, "
+        raise UserError(f"module {label}: param {p.name} of kind {p.kind} must be a "
+                        f"{PARAM_KINDS[p.kind].glsl_type}, "
                         f"not a {p.glsl_type}")
     _check_text(label, f"param {p.name} meaning", p.meaning)
     _check_text(label, f"param {p.name} unit", p.unit)

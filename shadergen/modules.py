@@ -25,7 +25,7 @@ from typing import Any, ClassVar
 import numpy as np
 
 from .errors import UserError, unknown_name
-from .params import Derived, Param, Value, resolve
+from .params import PARAM_KINDS, Derived, Param, Value, resolve
 from .spaces import to_camera
 
 IDENTIFIER = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
@@ -76,7 +76,7 @@ class Uniform:
     space: str = ""  # "camera" for values the CPU moves into camera space each frame
     #: the parameter that feeds it ("" for a derived uniform), and how
     param: str = ""
-    kind: str = ""  # the parameter's kind: "point", "direction", "colour", "" or "derived"
+    kind: str = ""  # the parameter's kind (a name of params.PARAM_KINDS) or "derived"
 
 
 def camel(name: str) -> str:
@@ -111,9 +111,8 @@ class Module:
     @classmethod
     def uniforms(cls) -> tuple[Uniform, ...]:
         """One uniform per parameter that is one, then the derived ones."""
-        moved = ("point", "direction", "vector")
         out = [Uniform(camel(p.name), p.glsl_type, p.meaning,
-                       "camera" if p.kind in moved else "", p.name, p.kind)
+                       "camera" if PARAM_KINDS[p.kind].space == "scene" else "", p.name, p.kind)
                for p in cls.params if p.uniform]
         out += [Uniform(camel(d.name), d.glsl_type, d.meaning, "", "", "derived")
                 for d in cls.derived]

@@ -6,6 +6,8 @@ from typing import Any
 
 import numpy as np
 
+from .params import PARAM_KINDS
+
 
 def to_camera_point(view: np.ndarray | None, p: Any) -> tuple[float, float, float]:
     """matV · (p, 1): a scene-space point in camera space."""
@@ -16,13 +18,14 @@ def to_camera_point(view: np.ndarray | None, p: Any) -> tuple[float, float, floa
 
 
 def to_camera(kind: str, view: np.ndarray | None, value: Any) -> Any:
-    """A parameter's value in camera space by its kind: a point, a direction or a vector
-    moves with matV, anything else (a colour, a number) stays as it is."""
-    if kind == "point":
+    """A parameter's value in camera space by its kind's transform (PARAM_KINDS): a
+    point, a direction or a vector moves with matV, a colour or a number stays as it is."""
+    move = PARAM_KINDS[kind].transform
+    if move == "point":
         return to_camera_point(view, value)
-    if kind == "direction":
+    if move == "direction":
         return to_camera_direction(view, value)
-    if kind == "vector":
+    if move == "vector":
         return to_camera_vector(view, value)
     return value
 

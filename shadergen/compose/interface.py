@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..modules import Derived, Module, Need, camel
+from ..params import PARAM_KINDS
 from ..targets import get_target
 from .plan import Plan
 
@@ -160,10 +161,6 @@ def _fragment_uniforms(p: Plan) -> list[Variable]:
     return out
 
 
-_HOW = {"point": "point", "direction": "direction", "vector": "vector", "colour": "colour",
-        "": "value"}
-
-
 def _module_uniforms(mod: type[Module], base: dict[str, Any], owner: str,
                      count: int = 0) -> list[Variable]:
     derived = {camel(d.name): d for d in mod.derived}
@@ -176,7 +173,7 @@ def _module_uniforms(mod: type[Module], base: dict[str, Any], owner: str,
                         units=_units(mod, d), components=list(d.components))
             name = d.name
         else:
-            feed.update(field=u.param, how=_HOW[u.kind])
+            feed.update(field=u.param, how=PARAM_KINDS[u.kind].how)
             name = u.param
         out.append(Variable(f"u{mod.prefix()}{u.name}", u.glsl_type, u.meaning, u.space,
                             array=count, stage="fragment", param=(owner, name), feed=feed))

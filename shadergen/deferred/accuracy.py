@@ -39,6 +39,7 @@ from ..accuracy.inputs import Group
 from ..accuracy.reference import colour, terms
 from ..accuracy.tolerance import tolerance as forward_tolerance
 from ..lightset import Light
+from ..params import PARAM_KINDS
 
 HALF_U = 2.0 ** -10  # one unit in the last place of a half float (10 fraction bits)
 HALF_MAX = 65504.0
@@ -74,10 +75,11 @@ def camera_lights(lights: Sequence[Light], view: np.ndarray) -> tuple[Light, ...
         changes: dict[str, object] = {}
         for q in item.module.params:
             value = item.params[q.name]
-            if q.kind == "point":
+            move = PARAM_KINDS[q.kind].transform  # a direction is left unnormalised here
+            if move == "point":
                 changes[q.name] = tuple(float(x) for x in
                                         view[:3, :3] @ np.asarray(value) + view[:3, 3])
-            elif q.kind in ("direction", "vector"):
+            elif move in ("direction", "vector"):
                 changes[q.name] = tuple(float(x) for x in view[:3, :3] @ np.asarray(value))
         out.append(item.with_params(**changes) if changes else item)
     return tuple(out)

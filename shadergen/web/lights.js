@@ -4,6 +4,7 @@
 import { shown, finiteNumbers, need, sabotageSet } from "./checks.js";
 import { identity4, transformPoint, transformDirection, transformVector } from "./matrices.js";
 import { derivedValue } from "./expressions.js";
+import { PARAM_TRANSFORMS } from "./kinds.js";
 import { flat, uniformValue } from "./programs.js";
 
 /** One frame's light values in camera space, computed once per (kind, field). */
@@ -47,16 +48,17 @@ export class LightFrame {
     if (lights.length !== count) throw new Error(`${u.name}: the pair has ${count} ${f.kind} light(s), the scene ${lights.length}`);
     out = flat(lights.map((l, i) => {
       if (f.how === "derived") return derivedValue(f, l.params);
+      const move = Object.hasOwn(PARAM_TRANSFORMS, f.how) ? PARAM_TRANSFORMS[f.how] : undefined;
+      if (move === undefined) throw new Error(`${u.name}: a light feed with how = ${f.how} is not one this runtime knows`);
       const what = `${u.name}: ${f.kind}.${f.field}${count > 1 ? ` (${f.kind} light ${i})` : ""}`;
       const v = uniformValue(need(l.params[f.field], what), u.type, what);
-      if (f.how === "point") return transformPoint(this.matV, v);
-      if (f.how === "direction") {
+      if (move === "point") return transformPoint(this.matV, v);
+      if (move === "direction") {
         if (!(Math.hypot(...v) > 0)) throw new Error(`${what} is ${shown(v)}: a direction of length 0 points nowhere`);
         return transformDirection(this.matV, v);
       }
-      if (f.how === "vector") return transformVector(this.matV, v);
-      if (f.how === "colour" || f.how === "value") return v;
-      throw new Error(`${u.name}: a light feed with how = ${f.how} is not one this runtime knows`);
+      if (move === "vector") return transformVector(this.matV, v);
+      return v;
     }), u, count);
     this._cache.set(key, out);
     return out;

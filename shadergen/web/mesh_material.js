@@ -8,6 +8,7 @@
 import { shown, isArrayLike, finiteNumbers, need, sabotageSet } from "./checks.js";
 import { mat3Of, normalMatrix } from "./matrices.js";
 import { derivedValue } from "./expressions.js";
+import { PARAM_TRANSFORMS } from "./kinds.js";
 import { program, upload, flat, uniformValue } from "./programs.js";
 import { LightFrame } from "./lights.js";
 import { Texture } from "./textures.js";
@@ -166,14 +167,15 @@ export class Material {
   }
 
   _materialValue(v, feed, name, type) {
-    if (feed.how === "colour" && !feed.term) {
+    const plain = Object.hasOwn(PARAM_TRANSFORMS, feed.how) && PARAM_TRANSFORMS[feed.how] === "";
+    if (plain && !feed.term) {
       return uniformValue(need(v[feed.field], `${name}: material.${feed.field}`), type, `${name}: material.${feed.field}`);
     }
     const term = need(v[feed.term], `${name}: the material's ${feed.term} term`);
     if (term.model !== feed.model) throw new Error(`${name}: the material's ${feed.term} is ${term.model}, the pair's is ${feed.model}`);
     const params = need(term.params, `${name}: the material's ${feed.term}.params`);
     if (feed.how === "derived") return derivedValue(feed, params);
-    if (feed.how === "value" || feed.how === "colour") {
+    if (plain) {
       return uniformValue(need(params[feed.field], `${name}: ${feed.model}.${feed.field}`), type, `${name}: ${feed.model}.${feed.field}`);
     }
     throw new Error(`${name}: a material feed with how = ${feed.how} is not one this runtime knows`);
