@@ -203,28 +203,40 @@ class _Parser:
 def compile_expression(text: object, inputs: Sequence[str]) -> Callable[[Mapping[str, object]], float]:
     """``text`` as a function of {name: number}; a UserError naming it where it is not
     the grammar, names no input, or passes :data:`MAX_LENGTH` / :data:`MAX_DEPTH`."""
-    root = _Parser(text, inputs).parse()
     shown = _quote(str(text))
+    Fn = Callable[[Mapping[str, object]], float]
 
-    def walk(node: Node, values: Mapping[str, object]) -> float:
+    def closure(node: Node) -> Fn:  # as expressions.js builds them: one per node
         tag = node[0]
         if tag == "num":
-            return node[1]
+            x = float(node[1])
+            return lambda v: x
         if tag == "name":
-            x = values.get(node[1]) if isinstance(values, Mapping) else None
-            if isinstance(x, bool) or not isinstance(x, (int, float)):
-                raise UserError(f"expression {shown}: input '{node[1]}' has no number")
-            return float(x)
-        if tag == "neg":
-            return -walk(node[1], values)
-        if tag == "chain":
-            out = walk(node[1], values)
-            for op, operand in node[2]:
-                out = _OPS[op](out, walk(operand, values))
-            return out
-        return float(FUNCTIONS[node[1]][1](*(walk(a, values) for a in node[2])))
+            name = node[1]
 
-    return lambda values: walk(root, values)
+            def read(v: Mapping[str, object]) -> float:
+                x = v.get(name) if isinstance(v, Mapping) else None
+                if isinstance(x, bool) or not isinstance(x, (int, float)):
+                    raise UserError(f"expression {shown}: input '{name}' has no number")
+                return float(x)
+            return read
+        if tag == "neg":
+            f = closure(node[1])
+            return lambda v: -f(v)
+        if tag == "chain":
+            first = closure(node[1])
+            rest = [(_OPS[op], closure(operand)) for op, operand in node[2]]
+
+            def chain(v: Mapping[str, object]) -> float:
+                out = first(v)
+                for op, f in rest:
+                    out = op(out, f(v))
+                return out
+            return chain
+        fn, args = FUNCTIONS[node[1]][1], [closure(a) for a in node[2]]
+        return lambda v: float(fn(*[a(v) for a in args]))
+
+    return closure(_Parser(text, inputs).parse())
 
 
 def check_expression(text: object, names: Sequence[str], where: str) -> None:

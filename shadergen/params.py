@@ -212,17 +212,20 @@ class Derived:
         formula that fails or gives a value that is not finite in float32 is a UserError,
         one line naming ``owner``, this value and the inputs' values."""
         values = dict(zip(self.inputs, args))
-        given = ", ".join(f"{k} = {show(v)}" for k, v in values.items())
+
+        def given() -> str:
+            return ", ".join(f"{k} = {show(v)}" for k, v in values.items())
+
         out = []
         for text in self.components:
             try:
                 x = evaluate(text, values)
             except UserError as exc:
                 raise UserError(f"{owner}: derived {self.name}: {message_of(exc)} "
-                                f"(at {given})") from None
+                                f"(at {given()})") from None
             if not (math.isfinite(x) and abs(x) <= FLOAT32_MAX):
                 raise UserError(f"{owner}: derived {self.name} = {text} gives {show(x)}: not "
-                                f"finite in float32 (check the parameters it reads: {given})")
+                                f"finite in float32 (check the parameters it reads: {given()})")
             out.append(x)
         return out[0] if len(out) == 1 else tuple(out)
 
