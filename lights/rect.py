@@ -1,14 +1,16 @@
 """Rectangle lights: a one-sided rectangle of centre ``position`` and perpendicular
 half-axes ``axis_u``, ``axis_v`` emitting colour / area (area = 4 |u x v|) towards the
-side u x v points to, in four approximations, each its own light kind:
+side u x v points to: one light kind, ``rect``, with an ``approximation`` option of
+four choices (each but the default a form of the kind, named by its spelling):
 
-* ``rect``: diffuse from the exact irradiance of the rectangle clipped by the horizon
-  (Lambert's edge sum, the cosine case of linearly transformed cosines, Heitz et al.
-  2016), specular from the representative point (Karis 2013) with the lobe widened by
-  the rectangle's solid angle;
-* ``rect_karis``: the representative point for both terms (the diffuse one along N);
-* ``rect_quad4``, ``rect_quad16``: the BRDF summed over 2 x 2 or 4 x 4 cell centres,
-  each weighted by its solid angle (slow, convergent).
+* ``horizon`` (the default, ``rect``): diffuse from the exact irradiance of the
+  rectangle clipped by the horizon (Lambert's edge sum, the cosine case of linearly
+  transformed cosines, Heitz et al. 2016), specular from the representative point
+  (Karis 2013) with the lobe widened by the rectangle's solid angle;
+* ``karis`` (``rect_karis``): the representative point for both terms (the diffuse one
+  along N);
+* ``quad4``, ``quad16`` (``rect_quad4``, ``rect_quad16``): the BRDF summed over 2 x 2 or
+  4 x 4 cell centres, each weighted by its solid angle (slow, convergent).
 
 Far away and face on the rectangle brings colour / d^2, as a point light at its centre
 (seen at an angle t from its normal, colour cos(t) / d^2: a Lambertian emitter). A
@@ -57,20 +59,30 @@ def _show(v: object) -> str:
     return "[" + ", ".join(f"{float(x):g}" for x in v) + "]"  # type: ignore[attr-defined]
 
 
+#: per approximation, the files after rect.glsl; the first is the default
+METHOD_STEMS: dict[str, tuple[str, ...]] = {
+    "horizon": ("rect_extent", "rect_horizon"),
+    "karis": ("rect_extent", "rect_nearest", "rect_karis"),
+    **{f"quad{n}": ("rect_quad", f"rect_quad{n}") for n in (4, 16)},
+}
+
+
 class RectLight(LightModule):
-    """What every rectangle kind shares: parameters, checks, the reference."""
+    """What every rectangle light shares: parameters, the option, checks, the reference."""
 
     stem = "rect"
-    #: the emitter's shape: the accuracy rows compare the kinds of one shape
+    #: the emitter's shape: the accuracy rows compare the lights of one shape
     area_shape = "rect"
     params = PARAMS
-    #: the files after rect.glsl
-    method_stems: tuple[str, ...] = ()
+    options = {"approximation": tuple(METHOD_STEMS)}
     specular_stems = ("rect_extent", "rect_nearest", "rect_specular")
 
     @classmethod
     def snippet_stems(cls, options: tuple[tuple[str, str], ...]) -> list[str]:
-        return ["rect", *cls.method_stems]
+        """rect.glsl, then the files of the approximation (``options``, else this
+        light's own)."""
+        chosen = dict(options or cls.chosen_options())
+        return ["rect", *METHOD_STEMS[chosen["approximation"]]]
 
     @classmethod
     def check_params(cls, values: Mapping[str, Value]) -> None:
@@ -119,9 +131,10 @@ class RectLight(LightModule):
 class Rect(RectLight):
     name = "rect"
     title = "Rectangle (horizon-clipped, representative point)"
-    summary = ("rectangle light: diffuse from the horizon-clipped edge sum (exact for "
-               "Lambert), specular from the representative point with its lobe widened")
-    method_stems = ("rect_extent", "rect_horizon")
+    summary = ("rectangle light; approximation horizon: diffuse from the horizon-clipped "
+               "edge sum (exact for Lambert), specular from the representative point with its "
+               "lobe widened; karis: representative points for both; quadN: the BRDF summed "
+               "over N cell centres")
     to_light = Call("rectHorizonL", "P", "N", "position", "axis_u", "axis_v")
     radiance = Call("rectHorizonRadiance", "P", "N", "position", "axis_u", "axis_v", "color")
     specular_to_light = Call("rectSpecularL", "P", "N", "V", "position", "axis_u", "axis_v")
@@ -131,10 +144,11 @@ class Rect(RectLight):
 
 class RectKaris(RectLight):
     name = "rect_karis"
+    kind = "rect"
+    form_options = (("approximation", "karis"),)
     title = "Rectangle (representative points)"
     summary = ("rectangle light: diffuse from the point nearest the ray along N, specular "
                "from the point nearest the reflected ray (Karis 2013)")
-    method_stems = ("rect_extent", "rect_nearest", "rect_karis")
     to_light = Call("rectKarisL", "P", "N", "position", "axis_u", "axis_v")
     radiance = Call("rectKarisRadiance", "P", "position", "axis_u", "axis_v", "color")
     specular_to_light = Rect.specular_to_light
@@ -146,17 +160,19 @@ def _quadrature(n: int) -> type[RectLight]:
     body = {
         "name": f"rect_quad{n}", "title": f"Rectangle ({n} samples)",
         "summary": f"rectangle light: the BRDF summed over {side} x {side} cell centres",
-        "method_stems": ("rect_quad", f"rect_quad{n}"), "specular_stems": (), "samples": n,
+        "kind": "rect", "form_options": (("approximation", f"quad{n}"),),
+        "specular_stems": (), "samples": n,
         "to_light": Call(f"rectQuad{n}L", "P", "k", "position", "axis_u", "axis_v"),
         "radiance": Call(f"rectQuad{n}Radiance", "P", "L", "k", "position", "axis_u",
                          "axis_v", "color"),
         "__module__": __name__,
         "__doc__": f"The rectangle light by quadrature over {n} points.",
     }
-    return type(f"RectQuad{n}", (RectLight,), body)
+    return type(f"RectQuad{n}", (RectLight,), body)  # a form of the rect kind
 
 
 RectQuad4 = _quadrature(4)
 RectQuad16 = _quadrature(16)
 
+#: the kind, then its forms (the other approximations)
 RECT_LIGHTS = (Rect, RectKaris, RectQuad4, RectQuad16)

@@ -1,14 +1,17 @@
-"""Sphere lights: a sphere of radius r emitting colour / (pi r^2) from its surface, in
-five approximations, each its own light kind (the approximation is structure: it
-changes the GLSL, so the key).
+"""Sphere lights: a sphere of radius r emitting colour / (pi r^2) from its surface: one
+light kind, ``sphere``, with an ``approximation`` option (structure: it changes the
+GLSL, so the key) of five choices:
 
-* ``sphere``: diffuse from the cap's form factor clipped by the horizon (Lagarde and
-  de Rousiers 2014), specular from the representative point (Karis 2013);
-* ``sphere_karis``: diffuse from the centre, as a point light (Karis 2013; exact
-  while the whole sphere is above the horizon), the same specular;
-* ``sphere_quad4``, ``sphere_quad16``, ``sphere_quad64``: the BRDF summed over 4, 16
+* ``horizon`` (the default, ``sphere``): diffuse from the cap's form factor clipped by
+  the horizon (Lagarde and de Rousiers 2014), specular from the representative point
+  (Karis 2013);
+* ``karis`` (spelled ``sphere_karis``): diffuse from the centre, as a point light
+  (Karis 2013; exact while the whole sphere is above the horizon), the same specular;
+* ``quad4``, ``quad16``, ``quad64`` (``sphere_quad4``, ...): the BRDF summed over 4, 16
   or 64 directions spread over the sphere's cap (slow, convergent).
 
+Each choice but the default is a form of the kind (modules.LightModule.kind), named by
+its spelling, which is what a pair's uniforms, key and accuracy row say.
 The float64 reference integrates every BRDF over the cap (lights/_area.py).
 """
 
@@ -36,19 +39,31 @@ PARAMS = (
 )
 
 
+#: per approximation, the files after sphere.glsl (sphere_specular.glsl follows where a
+#: term takes it); the first is the default
+METHOD_STEMS: dict[str, tuple[str, ...]] = {
+    "horizon": ("sphere_sine", "sphere_horizon"),
+    "karis": ("sphere_karis",),
+    **{f"quad{n}": ("sphere_sine", "sphere_quad", f"sphere_quad{n}") for n in (4, 16, 64)},
+}
+
+
 class SphereLight(LightModule):
-    """What every sphere kind shares: parameters, the reference, the snippet files."""
+    """What every sphere light shares: parameters, the option, the reference, the
+    snippet files."""
 
     stem = "sphere"
-    #: the emitter's shape: the accuracy rows compare the kinds of one shape
+    #: the emitter's shape: the accuracy rows compare the lights of one shape
     area_shape = "sphere"
     params = PARAMS
-    #: the files after sphere.glsl (sphere_specular.glsl follows where a term takes it)
-    method_stems: tuple[str, ...] = ()
+    options = {"approximation": tuple(METHOD_STEMS)}
 
     @classmethod
     def snippet_stems(cls, options: tuple[tuple[str, str], ...]) -> list[str]:
-        return ["sphere", *cls.method_stems]
+        """sphere.glsl, then the files of the approximation (``options``, else this
+        light's own)."""
+        chosen = dict(options or cls.chosen_options())
+        return ["sphere", *METHOD_STEMS[chosen["approximation"]]]
 
     @classmethod
     def area_emitter(cls, centre: tuple[float, float, float], size: float) -> dict[str, Value]:
@@ -75,9 +90,10 @@ class SphereLight(LightModule):
 class Sphere(SphereLight):
     name = "sphere"
     title = "Sphere (horizon-clipped, representative point)"
-    summary = ("sphere light: diffuse from the horizon-clipped form factor, specular from "
-               "the representative point with (alpha / alpha')^2")
-    method_stems = ("sphere_sine", "sphere_horizon")
+    summary = ("sphere light; approximation horizon: diffuse from the horizon-clipped form "
+               "factor, specular from the representative point with (alpha / alpha')^2; "
+               "karis: diffuse from the centre; quadN: the BRDF summed over N directions "
+               "spread over its cap")
     to_light = Call("sphereHorizonL", "P", "N", "position", "radius")
     radiance = Call("sphereRadiance", "P", "position", "radius", "color")
     specular_to_light = Call("sphereSpecularL", "P", "N", "V", "position", "radius")
@@ -87,10 +103,11 @@ class Sphere(SphereLight):
 
 class SphereKaris(SphereLight):
     name = "sphere_karis"
+    kind = "sphere"
+    form_options = (("approximation", "karis"),)
     title = "Sphere (centre, representative point)"
     summary = ("sphere light: diffuse from its centre, specular from the representative "
                "point with (alpha / alpha')^2 (Karis 2013)")
-    method_stems = ("sphere_karis",)
     to_light = Call("sphereL", "P", "position")
     radiance = Call("sphereRadiance", "P", "position", "radius", "color")
     specular_to_light = Sphere.specular_to_light
@@ -101,16 +118,17 @@ def _quadrature(n: int) -> type[SphereLight]:
     body = {
         "name": f"sphere_quad{n}", "title": f"Sphere ({n} samples)",
         "summary": f"sphere light: the BRDF summed over {n} directions spread over its cap",
-        "method_stems": ("sphere_sine", "sphere_quad", f"sphere_quad{n}"), "samples": n,
+        "kind": "sphere", "form_options": (("approximation", f"quad{n}"),), "samples": n,
         "to_light": Call(f"sphereQuad{n}L", "P", "k", "position", "radius"),
         "radiance": Call(f"sphereQuad{n}Radiance", "P", "position", "radius", "color"),
         "__module__": __name__, "__doc__": f"The sphere light by quadrature over {n} directions.",
     }
-    return type(f"SphereQuad{n}", (SphereLight,), body)
+    return type(f"SphereQuad{n}", (SphereLight,), body)  # a form of the sphere kind
 
 
 SphereQuad4 = _quadrature(4)
 SphereQuad16 = _quadrature(16)
 SphereQuad64 = _quadrature(64)
 
+#: the kind, then its forms (the other approximations)
 SPHERE_LIGHTS = (Sphere, SphereKaris, SphereQuad4, SphereQuad16, SphereQuad64)

@@ -3,18 +3,20 @@
 is the capsule's mean projected area, so far away, averaged over its orientations, the
 tube brings what a point light of its colour brings (colour / d^2); a small tube seen at
 angle theta to its axis brings colour (pi r^2 + 2 r l sin theta) / (pi r^2 + pi r l / 2)
-/ d^2, and at a = b it is the sphere light of radius r. Four approximations, each its own
-light kind:
+/ d^2, and at a = b it is the sphere light of radius r. One light kind, ``tube``, with an
+``approximation`` option of four choices (each but the default a form of the kind,
+named by its spelling):
 
-* ``tube``: diffuse from the irradiance of half a sphere light at each end (the sphere's
-  horizon-clipped form factor) and of the cylinder as a line of width 2r, clipped to the
-  horizon first (closed form); specular from the representative point (Karis 2013: the
+* ``horizon`` (the default, ``tube``): diffuse from the irradiance of half a sphere light
+  at each end (the sphere's horizon-clipped form factor) and of the cylinder as a line of
+  width 2r, clipped to the horizon first (closed form); specular from the representative point (Karis 2013: the
   point of the segment nearest the reflected ray, then the sphere step with r) with
   (alpha / alpha')^2 for the radius and alpha / alpha' for the length (a line widens the
   lobe along one direction only);
-* ``tube_karis``: diffuse from the segment's point nearest the fragment, the same specular;
-* ``tube_quad4``, ``tube_quad16``: the BRDF summed over 4 or 16 directions spread over the
-  solid angle the capsule subtends above the horizon (rows of equal width across its
+* ``karis`` (``tube_karis``): diffuse from the segment's point nearest the fragment, the
+  same specular;
+* ``quad4``, ``quad16`` (``tube_quad4``, ``tube_quad16``): the BRDF summed over 4 or 16
+  directions spread over the solid angle the capsule subtends above the horizon (rows of equal width across its
   meridians, one direction per row on a rank-1 lattice, each weighted by its row's solid
   angle: a Riemann sum of the integral, slow, convergent; lights/tube_quad.glsl).
 
@@ -49,18 +51,30 @@ PARAMS = (
 _AXIS = np.array([1.0, 0.4, 0.2]) / np.linalg.norm([1.0, 0.4, 0.2])
 
 
+#: per approximation, the files after tube.glsl (tube_specular.glsl follows where a term
+#: takes it); the first is the default
+METHOD_STEMS: dict[str, tuple[str, ...]] = {
+    "horizon": ("tube_angle", "tube_nearest", "tube_ends", "tube_horizon"),
+    "karis": ("tube_angle", "tube_nearest"),
+    **{f"quad{n}": ("tube_quad", f"tube_quad{n}") for n in (4, 16)},
+}
+
+
 class TubeLight(LightModule):
-    """What every tube kind shares: parameters, the reference, the snippet files."""
+    """What every tube light shares: parameters, the option, the reference, the
+    snippet files."""
 
     stem = "tube"
     area_shape = "tube"
     params = PARAMS
-    #: the files after tube.glsl (tube_specular.glsl follows where a term takes it)
-    method_stems: tuple[str, ...] = ()
+    options = {"approximation": tuple(METHOD_STEMS)}
 
     @classmethod
     def snippet_stems(cls, options: tuple[tuple[str, str], ...]) -> list[str]:
-        return ["tube", *cls.method_stems]
+        """tube.glsl, then the files of the approximation (``options``, else this
+        light's own)."""
+        chosen = dict(options or cls.chosen_options())
+        return ["tube", *METHOD_STEMS[chosen["approximation"]]]
 
     @classmethod
     def area_emitter(cls, centre: tuple[float, float, float], size: float) -> dict[str, Value]:
@@ -92,9 +106,10 @@ _SPECULAR_RADIANCE = Call("tubeSpecularRadiance", "P", "lobe", "a", "b", "radius
 class Tube(TubeLight):
     name = "tube"
     title = "Tube (horizon-clipped line, representative point)"
-    summary = ("tube light: diffuse from its ends' form factors and the horizon-clipped "
-               "line, specular from the representative point")
-    method_stems = ("tube_angle", "tube_nearest", "tube_ends", "tube_horizon")
+    summary = ("tube light; approximation horizon: diffuse from its ends' form factors and "
+               "the horizon-clipped line, specular from the representative point; karis: "
+               "diffuse from the segment's nearest point; quadN: the BRDF summed over N "
+               "directions spread over its solid angle")
     to_light = Call("tubeHorizonL", "P", "N", "a", "b", "radius")
     radiance = Call("tubeRadiance", "P", "a", "b", "radius", "color")
     specular_to_light = _SPECULAR_L
@@ -103,10 +118,11 @@ class Tube(TubeLight):
 
 class TubeKaris(TubeLight):
     name = "tube_karis"
+    kind = "tube"
+    form_options = (("approximation", "karis"),)
     title = "Tube (nearest point, representative point)"
     summary = ("tube light: diffuse from the segment's nearest point, specular from the "
                "representative point (Karis 2013)")
-    method_stems = ("tube_angle", "tube_nearest")
     to_light = Call("tubeNearestL", "P", "a", "b")
     radiance = Call("tubeRadiance", "P", "a", "b", "radius", "color")
     specular_to_light = _SPECULAR_L
@@ -117,16 +133,17 @@ def _quadrature(n: int) -> type[TubeLight]:
     body = {
         "name": f"tube_quad{n}", "title": f"Tube ({n} samples)",
         "summary": f"tube light: the BRDF summed over {n} directions spread over its solid angle",
-        "method_stems": ("tube_quad", f"tube_quad{n}"), "samples": n,
+        "kind": "tube", "form_options": (("approximation", f"quad{n}"),), "samples": n,
         "to_light": Call(f"tubeQuad{n}L", "P", "N", "k", "a", "b", "radius"),
         "radiance": Call(f"tubeQuad{n}Radiance", "P", "N", "k", "a", "b", "radius", "color"),
         "__module__": __name__,
         "__doc__": f"The tube light by quadrature over {n} directions.",
     }
-    return type(f"TubeQuad{n}", (TubeLight,), body)
+    return type(f"TubeQuad{n}", (TubeLight,), body)  # a form of the tube kind
 
 
 TubeQuad4 = _quadrature(4)
 TubeQuad16 = _quadrature(16)
 
+#: the kind, then its forms (the other approximations)
 TUBE_LIGHTS = (Tube, TubeKaris, TubeQuad4, TubeQuad16)

@@ -16,7 +16,7 @@ from .errors import UserError, show
 from .expressions import check_expression
 from .glsl import RESERVED
 from .modules import (FRAGMENT_ARGUMENTS, IDENTIFIER, BrdfModule, Call, Derived, LightModule,
-                      Module, Need, QuantizerModule)
+                      Module, Need, QuantizerModule, spelling)
 from .params import COMPONENTS, FLOAT32_MAX, PARAM_KINDS, Param
 
 GLSL_RESERVED = frozenset(
@@ -201,6 +201,7 @@ def _check_light(module: type[LightModule], label: str) -> list[tuple[str, objec
     if (module.specular_to_light is None) != (module.specular_radiance is None):
         raise UserError(f"module {label}: declare specular_to_light and specular_radiance "
                         "together (a specular incidence is a direction and its radiance)")
+    _check_form(module, label)
     if isinstance(module.samples, bool) or not isinstance(module.samples, int) or \
             not 0 <= module.samples <= 256:  # True reached the GLSL as a literal
         raise UserError(f"module {label}: samples = {module.samples!r} must be 0 to 256")
@@ -221,6 +222,35 @@ def _check_light(module: type[LightModule], label: str) -> list[tuple[str, objec
         for text in d.components:
             check_expression(text, d.inputs, f"module {label}: derived {d.name}")
     return out
+
+
+def _check_form(module: type[LightModule], label: str) -> None:
+    """A light form (modules.LightModule.kind): options of its kind's axes, not all the
+    defaults (that is the kind itself), and named by its spelling, so that the name
+    and the options say the same light."""
+    if not isinstance(module.kind, str):
+        raise UserError(f"module {label}: kind = {module.kind!r} must be a light kind's name")
+    given = module.form_options
+    if not isinstance(given, tuple) or not all(
+            isinstance(x, tuple) and len(x) == 2 and all(isinstance(y, str) for y in x)
+            for x in given):
+        raise UserError(f"module {label}: form_options = {given!r} must be a tuple of "
+                        "(axis, option) pairs")
+    if not module.kind:
+        if given:
+            raise UserError(f"module {label}: form_options without kind: name the kind "
+                            "these options are a form of")
+        return
+    chosen = module.chosen_options()
+    defaults = module.resolve_options(None)
+    if chosen == defaults:
+        raise UserError(f"module {label}: form_options {dict(given)} are the defaults of "
+                        f"{module.kind}: that light is the kind itself")
+    spelled = spelling(module.kind, chosen, defaults)
+    if module.name != spelled:
+        raise UserError(f"module {label}: a form of {module.kind} with "
+                        f"{', '.join(f'{a}={o}' for a, o in chosen)} is named {spelled!r}, "
+                        f"not {module.name!r}")
 
 
 def _check_brdf(module: type[BrdfModule], label: str) -> list[tuple[str, object]]:

@@ -28,7 +28,15 @@ class Light:
 
     @property
     def kind(self) -> str:
+        """The light's spelling: its kind and the options that are not the kind's
+        defaults (``sphere_karis``), what a pair's counts are keyed by."""
         return self.module.name
+
+    @property
+    def options(self) -> tuple[tuple[str, str], ...]:
+        """Its options, every axis (``(("approximation", "karis"),)``); () for a kind
+        that has none."""
+        return self.module.chosen_options()
 
     def uniform_values(self, view: np.ndarray | None = None) -> dict[str, Any]:
         """Values by uniform suffix, moved into camera space by ``view`` (matV)."""
@@ -43,10 +51,20 @@ class Light:
 def light(kind: str, *, registry: Registry = DEFAULT_REGISTRY, **params: object) -> Light:
     """A checked light: ``light("spot", angle_min=15, angle_max=25)``. A ``range``
     given to a kind that has a bounded form (positional, spot) makes a light of that
-    form: ``light("positional", range=4)`` is a ``positional_windowed`` light."""
+    form: ``light("positional", range=4)`` is a ``positional_windowed`` light. A kind's
+    option is given as a parameter: ``light("sphere", approximation="karis")`` is
+    ``light("sphere_karis")`` (the registry resolves both)."""
     api_checks.check_name_argument(kind, "light(kind)", allow_none=False)
     api_checks.check_registry_argument(registry)
     module = registry.light(kind)
+    options = {axis: params.pop(axis) for axis in list(params) if axis in module.options
+               and axis not in module.params_by_name()}
+    if options:
+        for axis, option in options.items():
+            if not isinstance(option, str):
+                raise UserError(f"light({kind!r}, {axis}=...) = {show(option)} must be one "
+                                f"of: {', '.join(module.options[axis])}")
+        module = registry.light(kind, options)
     bounded = module.bounded_kind
     if bounded and bounded in registry.lights and registry.light(bounded).range_param in params \
             and registry.light(bounded).range_param not in module.params_by_name():
@@ -57,7 +75,7 @@ def light(kind: str, *, registry: Registry = DEFAULT_REGISTRY, **params: object)
 def no_lights(registry: Registry = DEFAULT_REGISTRY) -> UserError:
     """The error for a command given no light, naming every kind it could have."""
     return UserError("no lights: give --light KIND[=COUNT] or a scene file (KIND: "
-                     f"{', '.join(registry.lights)})")
+                     f"{', '.join(registry.light_forms())})")
 
 
 def _checked(module: type[LightModule], params: Mapping[str, object]) -> Light:

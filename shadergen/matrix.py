@@ -45,20 +45,30 @@ def term_choices(table: dict, with_variants: bool = True) -> list[TermChoice]:
     return choices
 
 
-def light_subsets(registry: Registry, counts: Sequence[int] = (1, 3)
-                  ) -> list[tuple[tuple[str, int], ...]]:
+def light_choices(registry: Registry, with_variants: bool = True) -> list[str]:
+    """The lights the matrix walks, by spelling: every kind, and with ``with_variants``
+    every form of its options too (the area lights' approximations), as
+    :func:`term_choices` walks a BRDF's variants (the default option otherwise)."""
+    return list(registry.light_forms() if with_variants else registry.lights)
+
+
+def light_subsets(registry: Registry, counts: Sequence[int] = (1, 3),
+                  with_variants: bool = True) -> list[tuple[tuple[str, int], ...]]:
     """Every subset of the light kinds, each kind ``n`` times for each ``n`` of
     ``counts``. A bounded kind (positional_windowed) differs from its unbounded kind
     only in its radiance call: it is not a kind of its own here, but each subset
     that has a kind with a bounded form comes again, at the last count only, with
-    every such kind bounded."""
+    every such kind bounded. A kind's options (:func:`light_choices`) are walked as
+    the extended lights' own entries."""
     bounded = {m.bounded_kind: m.name for m in registry.lights.values()
                if m.bounded_kind in registry.lights}
     # an extended light (sphere: samples or a specular incidence) comes alone, and with
-    # one light of every other kind: its code is apart from theirs (docs/design.md)
-    extended = [k for k, m in registry.lights.items()
+    # one light of every other kind: its code is apart from theirs (docs/design.md); each
+    # of its options does (the area lights' approximations)
+    chosen = registry.light_forms() if with_variants else registry.lights
+    extended = [k for k, m in chosen.items()
                 if m.samples or m.specular_to_light is not None]
-    kinds = [k for k in registry.lights if k not in bounded and k not in extended]
+    kinds = [k for k in chosen if k not in bounded and k not in extended]
     out = [((k, n),) for k in extended for n in counts]
     out += [tuple(sorted([(k, 1)] + [(o, 1) for o in kinds],
                          key=lambda kv: registry.light_order(kv[0]))) for k in extended]
@@ -76,13 +86,18 @@ def light_subsets(registry: Registry, counts: Sequence[int] = (1, 3)
 
 def specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] | None = None,
           with_variants: bool = True, counts: Sequence[int] = (1, 3),
-          precision: str = "highp") -> Iterator[PairSpec]:
+          precision: str = "highp", light_variants: bool | None = None
+          ) -> Iterator[PairSpec]:
+    """Every structure x light subset x target. ``with_variants``: every BRDF variant
+    and every light option (the default ones otherwise); ``light_variants`` sets the
+    lights' apart (None: as ``with_variants``)."""
+    lights_walked = with_variants if light_variants is None else light_variants
     quantizers: list[str | None] = [None, *registry.quantizers]
     for diffuse in term_choices(registry.diffuse, with_variants):
         for specular in term_choices(registry.specular, with_variants):
             for quantizer in quantizers:
                 structure = MaterialStructure(diffuse, specular, quantizer, "uniform")
-                for lights in light_subsets(registry, counts):
+                for lights in light_subsets(registry, counts, lights_walked):
                     for target in targets or list(TARGETS):
                         yield PairSpec(structure, lights, target, precision)
 
@@ -91,9 +106,12 @@ def loop_specs(registry: Registry = DEFAULT_REGISTRY,
                targets: Sequence[str] | None = None) -> Iterator[PairSpec]:
     """The light-loop form (``compose(..., light_loops=True)``) of the pairs with 3 lights
     of each kind, every model in its default variants, every target: the loop changes
-    only main()'s light blocks, whatever the BRDF's formula variant. Structures with no
-    BRDF are left out: they have no light loop (compose gives their unrolled pair)."""
-    for spec in specs(registry, targets, with_variants=False, counts=(3,)):
+    only main()'s light blocks, whatever the BRDF's formula variant. A light's options
+    are walked (each area approximation loops its own code: the quadratures' samples
+    inside the loop over lights). Structures with no BRDF are left out: they have no
+    light loop (compose gives their unrolled pair)."""
+    for spec in specs(registry, targets, with_variants=False, counts=(3,),
+                      light_variants=True):
         if spec.material.diffuse is not None or spec.material.specular is not None:
             yield PairSpec(spec.material, spec.lights, spec.target, spec.precision, True)
 

@@ -84,6 +84,16 @@ def camel(name: str) -> str:
     return "".join(part[:1].upper() + part[1:] for part in name.split("_"))
 
 
+def spelling(kind: str, options: tuple[tuple[str, str], ...],
+             defaults: tuple[tuple[str, str], ...]) -> str:
+    """The one name of a light of ``kind`` with ``options``: the kind, then each option
+    that is not its axis's default (``sphere`` + approximation karis: ``sphere_karis``),
+    as a pair's name writes a BRDF's variants. It names the light's uniforms, its
+    counts in a pair's key and its accuracy row."""
+    default = dict(defaults)
+    return "_".join([kind, *(o for axis, o in options if default.get(axis) != o)])
+
+
 class Module:
     """Common declaration of lights and BRDFs."""
 
@@ -233,6 +243,25 @@ class LightModule(Module):
     #: ``<stem>_specular``); a file the pair already has is read once
     specular_stems: ClassVar[tuple[str, ...]] = ()
     samples: ClassVar[int] = 0
+    #: light options (the area lights' ``approximation``), as a BRDF's ``options``: a
+    #: kind declares ``options`` and is its own default; each other choice is a *form*,
+    #: a subclass that sets ``kind`` (the kind's name) and ``form_options`` (its
+    #: choices) and is named by :func:`spelling` (``sphere_karis``: the sphere light with
+    #: approximation karis). The registry keeps forms beside their kind
+    #: (Registry.light resolves a spelling or a kind and options to one)
+    kind: ClassVar[str] = ""
+    form_options: ClassVar[tuple[tuple[str, str], ...]] = ()
+
+    @classmethod
+    def kind_name(cls) -> str:
+        """The kind this light is (``sphere`` for ``sphere_karis``)."""
+        return cls.kind or cls.name
+
+    @classmethod
+    def chosen_options(cls) -> tuple[tuple[str, str], ...]:
+        """This light's options, every axis of the kind's ``options``: the defaults for
+        the kind itself, ``form_options`` over them for a form."""
+        return cls.resolve_options(dict(cls.form_options))
 
     @classmethod
     def specular_paths(cls) -> list[Path]:

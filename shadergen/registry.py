@@ -17,9 +17,10 @@ glslang nor the composer.
 from __future__ import annotations
 
 import hashlib
+import itertools
 import os
 from collections import OrderedDict
-from collections.abc import Callable
+from collections.abc import Callable, Mapping
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any, Protocol
@@ -28,7 +29,7 @@ from .declaration import check_declaration
 from .errors import UserError, unknown_name
 from .lights import BUILTIN_LIGHTS
 from .materials import BUILTIN_DIFFUSE, BUILTIN_QUANTIZERS, BUILTIN_SPECULAR
-from .modules import BrdfModule, LightModule, Module, QuantizerModule
+from .modules import BrdfModule, LightModule, Module, QuantizerModule, spelling
 
 _CACHE_SIZE = 512
 
@@ -63,6 +64,9 @@ class Registry:
     diffuse: dict[str, type[BrdfModule]] = field(default_factory=dict)
     specular: dict[str, type[BrdfModule]] = field(default_factory=dict)
     quantizers: dict[str, type[QuantizerModule]] = field(default_factory=dict)
+    #: the light forms (a kind with other options: ``sphere_karis``) by their spelling;
+    #: ``lights`` holds the kinds (modules.LightModule.kind)
+    forms: dict[str, type[LightModule]] = field(default_factory=dict)
     #: composed pairs by key (an LRU)
     pairs: OrderedDict[str, CachedPair] = field(default_factory=OrderedDict, repr=False)
     _identities: dict[type[Module], _Identity] = field(default_factory=dict, repr=False)
@@ -85,13 +89,51 @@ class Registry:
 
     def _table(self, module: type[Module]) -> dict[str, Any]:
         if issubclass(module, LightModule):
-            return self.lights
+            return self.forms if module.kind else self.lights
         if issubclass(module, BrdfModule):
             return self.diffuse if module.role == "diffuse" else self.specular
         return self.quantizers
 
-    def light(self, name: str) -> type[LightModule]:
-        return _pick(self.lights, "light", name)
+    def light(self, name: str, options: Mapping[str, str] | None = None) -> type[LightModule]:
+        """The light of a kind (``sphere``) or of a form's spelling (``sphere_karis``),
+        with ``options`` chosen over the ones the name says (``light("sphere",
+        {"approximation": "karis"})`` is ``light("sphere_karis")``). The one place a
+        name becomes a light: every entry point (scene files, the CLI's counts, the
+        Python API) looks lights up here."""
+        if not isinstance(name, str):
+            raise UserError(f"light must be a name, got {name!r}")
+        module = self.lights.get(name) or self.forms.get(name)
+        if module is None:
+            raise unknown_name("light", name, self.light_forms())
+        if not options:
+            return module
+        kind = self.lights.get(module.kind_name())
+        if kind is None:
+            raise UserError(f"light {name!r} is a form of {module.kind_name()!r}, which this "
+                            "registry does not hold")
+        chosen = kind.resolve_options({**dict(module.chosen_options()), **options})
+        spelled = spelling(kind.name, chosen, kind.chosen_options())
+        found = kind if spelled == kind.name else self.forms.get(spelled)
+        if found is None or found.kind_name() != kind.name:
+            raise UserError(f"the {kind.name} light has no form "
+                            f"{', '.join(f'{a}={o}' for a, o in chosen)} in this registry")
+        return found
+
+    def light_forms(self) -> dict[str, type[LightModule]]:
+        """Every light by its spelling: each kind, then its forms, in registry order
+        (the order of a pair's light groups)."""
+        out: dict[str, type[LightModule]] = {}
+        for name, module in self.lights.items():
+            out[name] = module
+            rank = {combo: i for i, combo in
+                    enumerate(itertools.product(*module.options.values()))}
+            forms = sorted((f for f in self.forms.values() if f.kind == name),
+                           key=lambda f: rank.get(tuple(o for _, o in f.chosen_options()),
+                                                  len(rank)))
+            out.update((f.name, f) for f in forms)
+        # a form whose kind was replaced by one without it still has its place
+        out.update((n, f) for n, f in self.forms.items() if n not in out)
+        return out
 
     def brdf(self, role: str, name: str) -> type[BrdfModule]:
         return _pick(self.diffuse if role == "diffuse" else self.specular, role, name)
@@ -100,16 +142,18 @@ class Registry:
         return _pick(self.quantizers, "quantizer", name)
 
     def light_order(self, name: str) -> int:
-        return list(self.lights).index(name)
+        """Where a light (a kind or a form's spelling) sorts in a pair: by kind in
+        registry order, a kind's forms after it in the order of its options."""
+        return list(self.light_forms()).index(self.light(name).name)
 
     def modules(self) -> list[type[Module]]:
-        return [*self.lights.values(), *self.diffuse.values(), *self.specular.values(),
-                *self.quantizers.values()]
+        return [*self.light_forms().values(), *self.diffuse.values(),
+                *self.specular.values(), *self.quantizers.values()]
 
     def copy(self) -> Registry:
         """A new registry holding the same modules (and its own, empty cache)."""
         return Registry(dict(self.lights), dict(self.diffuse), dict(self.specular),
-                        dict(self.quantizers))
+                        dict(self.quantizers), dict(self.forms))
 
     # -- identity -----------------------------------------------------------------
 

@@ -31,7 +31,7 @@ def snippet_sets(module: type[Module], precision: str) -> list[list[Path]]:
     if issubclass(module, QuantizerModule):
         return [module.part_paths("diffuse", precision), module.part_paths("specular", precision)]
     sets = [module.snippet_paths(module.resolve_options(None), precision)]
-    for axis, choices in module.options.items():
+    for axis, choices in ({} if issubclass(module, LightModule) else module.options).items():
         for choice in choices[1:]:
             sets.append(module.snippet_paths(module.resolve_options({axis: choice}), precision))
     if issubclass(module, LightModule):  # an extended light's specular incidence, after its own

@@ -196,4 +196,4 @@ def test_no_lights_names_every_light_kind(tmp_path, pipeline):
     assert done.returncode == 2
     line, = done.stderr.strip().splitlines()
     kinds = line.split("(KIND: ", 1)[1].rstrip(")").split(", ")
-    assert kinds == list(DEFAULT_REGISTRY.lights)
+    assert kinds == list(DEFAULT_REGISTRY.light_forms())

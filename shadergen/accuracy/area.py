@@ -56,7 +56,10 @@ class AreaRow:
 
 
 def area_kinds(registry: Registry = DEFAULT_REGISTRY) -> list[str]:
-    return [k for k, m in registry.lights.items() if extended(m) and getattr(m, "area_shape", "")]
+    """The rows' lights: every area light in each of its approximations, by spelling
+    (``sphere``, ``sphere_karis``, ...): a row's label is the light's spelling."""
+    return [k for k, m in registry.light_forms().items()
+            if extended(m) and getattr(m, "area_shape", "")]
 
 
 def brdf_materials(registry: Registry = DEFAULT_REGISTRY) -> list[tuple[str, Material]]:

@@ -131,7 +131,7 @@ def _snippet_sets(precision: str):  # type: ignore[no-untyped-def]
     from shadergen.registry import DEFAULT_REGISTRY
     from shadergen.snippet_check import snippet_sets
 
-    tables = (DEFAULT_REGISTRY.lights, DEFAULT_REGISTRY.diffuse, DEFAULT_REGISTRY.specular,
+    tables = (DEFAULT_REGISTRY.light_forms(), DEFAULT_REGISTRY.diffuse, DEFAULT_REGISTRY.specular,
               DEFAULT_REGISTRY.quantizers)
     for table in tables:
         for module in table.values():
