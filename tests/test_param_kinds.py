@@ -5,7 +5,9 @@ current here; the declaration check, the composer's feeds and the Python runtime
 from __future__ import annotations
 
 import json
+import re
 from importlib import resources
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -15,6 +17,7 @@ from shadergen.params import PARAM_KINDS, Param, feed_hows, kinds_js, schema_tex
 from shadergen.spaces import to_camera
 from shadergen.web import HERE
 
+ROOT = Path(__file__).resolve().parents[1]
 REGENERATE = 'python -c "import shadergen.params as p; p.write_generated()"'
 
 
@@ -106,3 +109,36 @@ def test_the_declaration_check_reads_the_table(tmp_path, kind):
                                           "vector, colour"):
         s.Registry().register(light(Param("x", "vec3", (0.5,) * 3, 0.0, 1.0, "x",
                                           kind="normal")), check_glsl=False)
+
+
+#: the kinds' names that, listed together, would be a second copy of the table
+_NAMES = "|".join(k for k in PARAM_KINDS if k)
+_LISTED = re.compile(rf'"(?:{_NAMES})"\s*,\s*"(?:{_NAMES})"')
+_COMPARED = re.compile(rf'\bhow\s*===?\s*"(?:{"|".join(k.how for k in PARAM_KINDS.values())})"')
+
+
+def _copies(paths, root=ROOT):
+    return [f"{p.relative_to(root)}:{n}: {line.strip()}" for p in paths
+            for n, line in enumerate(p.read_text(encoding="utf-8").splitlines(), 1)
+            if _LISTED.search(line) or _COMPARED.search(line)]
+
+
+def test_no_other_file_lists_the_kinds():
+    """The table is the only list of the kinds: no Python module lists two of their names
+    together (as ``("point", "direction", "vector")`` did in five places), and no runtime
+    module compares a feed's ``how`` with a kind's (lights.js and mesh_material.js read
+    PARAM_TRANSFORMS)."""
+    package = ROOT / "shadergen"
+    py = [p for d in (package, ROOT / "lights", ROOT / "materials") for p in d.rglob("*.py")
+          if p.name != "params.py" or p.parent != package]
+    js = [p for p in (package / "web").glob("*.js") if p.name != "kinds.js"]
+    assert len(py) > 50 and len(js) > 8
+    assert _copies(py + js) == []
+
+
+def test_the_copy_check_finds_a_copy(tmp_path):
+    planted = tmp_path / "planted.py"
+    planted.write_text('moved = ("point", "direction", "vector")\n', encoding="utf-8")
+    js = tmp_path / "planted.js"
+    js.write_text('if (f.how === "vector") return v;\n', encoding="utf-8")
+    assert len(_copies([planted, js], tmp_path)) == 2

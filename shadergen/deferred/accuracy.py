@@ -75,11 +75,11 @@ def camera_lights(lights: Sequence[Light], view: np.ndarray) -> tuple[Light, ...
         changes: dict[str, object] = {}
         for q in item.module.params:
             value = item.params[q.name]
-            move = PARAM_KINDS[q.kind].transform  # a direction is left unnormalised here
+            move = PARAM_KINDS[q.kind].transform
             if move == "point":
                 changes[q.name] = tuple(float(x) for x in
                                         view[:3, :3] @ np.asarray(value) + view[:3, 3])
-            elif move in ("direction", "vector"):
+            elif move:  # a direction or a vector (a direction is left unnormalised here)
                 changes[q.name] = tuple(float(x) for x in view[:3, :3] @ np.asarray(value))
         out.append(item.with_params(**changes) if changes else item)
     return tuple(out)
