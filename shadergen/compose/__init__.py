@@ -9,6 +9,7 @@ pure function of its spec, so each registry caches pairs by key.
 from __future__ import annotations
 
 from collections.abc import Mapping
+from typing import Any
 
 from ..api_checks import (check_bool_argument, check_precision_argument, check_registry_argument,
                           check_target_argument)
@@ -181,7 +182,16 @@ def _compose(p: Plan, registry: Registry) -> ShaderPair:
                       defaults(p, io), options,
                       {role: mod.departures for role, mod in (("diffuse", p.diffuse),
                                                               ("specular", p.specular)) if mod},
-                      limits.limits(io, t))
+                      limits.limits(io, t), _light_kinds(p))
+
+
+def _light_kinds(p: Plan) -> dict[str, dict[str, Any]]:
+    """The manifest's ``light_kinds``: each light of the pair by its spelling, with its
+    kind and its options (the area lights' approximation), as a term's model and
+    options."""
+    return {mod.name: {"kind": mod.kind_name(), "options": dict(mod.chosen_options()),
+                       "default_options": dict(mod.resolve_options(None))}
+            for mod, _ in p.lights}
 
 
 def describe_counts(counts: Mapping[str, int]) -> str:

@@ -52,6 +52,9 @@ class ShaderPair:
     departures: Mapping[str, tuple[str, ...]] = field(default_factory=dict, compare=False)
     #: the manifest's ``limits`` (docs/manifest.md)
     limits: Mapping[str, Any] = field(default_factory=dict, compare=False)
+    #: the manifest's ``light_kinds``: per light of ``spec.lights`` (by its spelling,
+    #: ``sphere_karis``), its kind and options (``sphere``, approximation karis)
+    light_kinds: Mapping[str, Mapping[str, Any]] = field(default_factory=dict, compare=False)
 
     @property
     def key(self) -> str:
@@ -104,6 +107,7 @@ class ShaderPair:
                 "kd_source": m.kd_source,
             },
             "lights": {kind: count for kind, count in self.spec.lights},
+            "light_kinds": {name: dict(entry) for name, entry in self.light_kinds.items()},
             "light_loops": self.spec.light_loops,
             "conventions": CONVENTIONS,
             "attributes": [_entry(v) for v in self.attributes],
