@@ -9,16 +9,17 @@ named by its spelling):
 
 * ``horizon`` (the default, ``tube``): diffuse from the irradiance of half a sphere light
   at each end (the sphere's horizon-clipped form factor) and of the cylinder as a line of
-  width 2r, clipped to the horizon first (closed form); specular from the representative point (Karis 2013: the
-  point of the segment nearest the reflected ray, then the sphere step with r) with
-  (alpha / alpha')^2 for the radius and alpha / alpha' for the length (a line widens the
-  lobe along one direction only);
+  width 2r, clipped to the horizon first (closed form); specular from the representative
+  point (Karis 2013: the point of the segment nearest the reflected ray, then the sphere
+  step with r) with (alpha / alpha')^2 for the radius and alpha / alpha' for the length
+  (a line widens the lobe along one direction only);
 * ``karis`` (``tube_karis``): diffuse from the segment's point nearest the fragment, the
   same specular;
 * ``quad4``, ``quad16`` (``tube_quad4``, ``tube_quad16``): the BRDF summed over 4 or 16
-  directions spread over the solid angle the capsule subtends above the horizon (rows of equal width across its
-  meridians, one direction per row on a rank-1 lattice, each weighted by its row's solid
-  angle: a Riemann sum of the integral, slow, convergent; lights/tube_quad.glsl).
+  directions spread over the solid angle the capsule subtends above the horizon (rows of
+  equal width across its meridians, one direction per row on a rank-1 lattice, each
+  weighted by its row's solid angle: a Riemann sum of the integral, slow, convergent;
+  lights/tube_quad.glsl).
 
 The float64 reference integrates every BRDF over the capsule's directions (lights/_tube.py).
 """
