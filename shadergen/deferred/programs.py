@@ -25,7 +25,8 @@ from ..registry import Registry
 from ..targets import get_target
 from ..templating import read_snippet, render
 from ..compose.forms import form_of
-from ..compose.fragment import Expr, Fragment, Snippet, call, fragment, origin, ref
+from ..compose.code import Expr, Fragment, Snippet, call, ref
+from ..compose.fragment import fragment, origin
 from ..compose.interface import Interface, Variable, interface
 from ..compose.plan import Plan, plan
 from ..compose.spec import PairSpec, pair_name, spec_of
