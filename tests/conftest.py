@@ -72,9 +72,9 @@ def _default_registry_restored():
     scene's modules = [...], run in-process) leaves it as it found it."""
     from shadergen.registry import DEFAULT_REGISTRY as r
 
-    tables = [dict(t) for t in (r.lights, r.diffuse, r.specular, r.quantizers)]
+    tables = [dict(t) for t in (r.lights, r.forms, r.diffuse, r.specular, r.quantizers)]
     yield
-    for table, saved in zip((r.lights, r.diffuse, r.specular, r.quantizers), tables):
+    for table, saved in zip((r.lights, r.forms, r.diffuse, r.specular, r.quantizers), tables):
         if table != saved:
             table.clear()
             table.update(saved)

@@ -173,6 +173,7 @@ def test_horizon_clipped_lambert_is_the_integral(gl):
     assert np.max(_errors_vs_scale(gl, "sphere_karis", lam)) > 1e-2
 
 
+@pytest.mark.full  # the quadratures against the reference on the GPU (1-2 min)
 def test_quadrature_converges(gl):
     """More samples, smaller error: the mean error falls from 4 to 16 to 64 samples."""
     for mat in (material("lambert", None, kd=(1.0,) * 3),
@@ -261,6 +262,7 @@ def _stiff_groups(kind: str) -> list[Group]:
     return out
 
 
+@pytest.mark.full  # every sphere form's stiff cases on the GPU (15-20 s a case)
 @pytest.mark.parametrize("kind", KINDS)
 @pytest.mark.parametrize("target, prec", [("glsl330", "highp"), ("es300", "mediump"),
                                           ("es100", "mediump")])
@@ -289,6 +291,7 @@ def test_area_kinds_are_listed():
     assert sphere == set(KINDS)
 
 
+@pytest.mark.full  # every area form x BRDF measured (1-2 min)
 def test_every_area_kind_and_brdf_has_an_accuracy_row(gl):
     """`shadergen accuracy --cases area` has a row per area kind x BRDF (at 8 samples and
     no timing here: the rows, their finite errors, not the table's numbers)."""

@@ -30,7 +30,8 @@ from tiers import full
 #: target, precision and the emitter's size: the smallest the precision can hold as a size
 PRECISIONS = {"highp": ("glsl330", HIGHP, 1e-6), "mediump": ("es300", MEDIUMP, 1e-3)}
 POSITION = np.array([0.2, 0.5, -3.0])
-KINDS = [name for name, m in DEFAULT_REGISTRY.lights.items() if getattr(m, "area_shape", "")]
+KINDS = [name for name, m in DEFAULT_REGISTRY.light_forms().items()
+         if getattr(m, "area_shape", "")]
 #: the positional light's derived tolerance is wide on mediump (7 to 12 % of a diffuse
 #: result, more than its value for a glossy one), so there the diffuse BRDFs are also held
 #: to the positional light's own GPU result, within Precision.vector (32u: a unit vector L

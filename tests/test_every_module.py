@@ -4,8 +4,8 @@ check of each module.
 `validate --all` (tests/test_cli.py, full tier) walks the whole variant matrix: every
 structure x light subset x target, about 45,000 pairs. A change to one snippet needs far
 fewer to be caught: each diffuse and specular model in each of its formula variants, each
-toon quantizer, each light kind alone and in its loop form, on each target and, on the ES
-targets, in mediump too. This is that set: every module is in at least one composed pair
+toon quantizer, each light kind in each of its forms (an area light's approximations)
+alone and in its loop form, on each target and, on the ES targets, in mediump too. This is that set: every module is in at least one composed pair
 that glslang compiles, and the pairs are derived from the registry, so a new module is in
 it without a change here.
 """
@@ -62,7 +62,7 @@ def specs(r: Registry = DEFAULT_REGISTRY) -> Iterator[PairSpec]:
         for precision in ("highp", "mediump") if get_target(target).es else ("highp",):
             for structure in _structures(r):
                 yield PairSpec(structure, (("directional", 1),), target, precision)
-            for kind in r.lights:
+            for kind in r.light_forms():
                 yield PairSpec(plain, ((kind, 1),), target, precision)
                 yield PairSpec(plain, ((kind, 3),), target, precision, True)
 
@@ -85,12 +85,12 @@ def test_every_module_compiles_on_every_target(pairs):
     # every module is in the set: each light kind, each model in each variant, each
     # quantizer (counted from the registry, so a new module is in the count too)
     r = DEFAULT_REGISTRY
-    assert {kind for p in pairs for kind, _ in p.spec.lights} == set(r.lights)
+    assert {kind for p in pairs for kind, _ in p.spec.lights} == set(r.light_forms())
     structures = {p.spec.material for p in pairs}
     assert {s.diffuse for s in structures} - {None} == set(term_choices(r.diffuse)) - {None}
     assert {s.specular for s in structures} - {None} == set(term_choices(r.specular)) - {None}
     assert {s.quantizer for s in structures} - {None} == set(r.quantizers)
-    per_target = len(list(_structures(r))) + 2 * len(r.lights)
+    per_target = len(list(_structures(r))) + 2 * len(r.light_forms())
     assert len(pairs) == per_target * sum(1 + get_target(t).es for t in TARGETS)
 
 
@@ -147,7 +147,8 @@ def test_every_light_kind_and_brdf_draws_light(gl):
     N[:, 2] = np.abs(N[:, 2])  # towards the camera (at the origin, looking down -z)
     N /= np.linalg.norm(N, axis=1, keepdims=True)
     plain = s.material("lambert", "blinn_phong")
-    groups = [Group(P, N, plain, (s.light(kind),)) for kind in r.lights if kind != "ambient"]
+    groups = [Group(P, N, plain, (s.light(kind),)) for kind in r.light_forms()
+              if kind != "ambient"]
     groups += [Group(P, N, s.material(*terms), (s.light("directional"),))
                for terms in _brdf_terms(r)]
     cache = ProbeCache(gl)

@@ -239,6 +239,7 @@ def test_horizon_clipped_lambert_is_the_integral(gl):
     assert np.max(_scaled_errors(gl, "rect_karis", lam)) > 1e-2
 
 
+@pytest.mark.full  # the quadratures against the reference on the GPU (40 s)
 def test_quadrature_converges(gl):
     """More samples, smaller error: the mean error falls from 4 to 16 points."""
     for mat in (material("lambert", None, kd=(1.0,) * 3),
@@ -256,6 +257,7 @@ def _group(mat, kind, P, N, position, u, v, color=1.0) -> Group:
                         axis_v=tuple(f32(v)), color=(color,) * 3),))
 
 
+@pytest.mark.full  # every BRDF pair, float64 and GPU (12 s)
 def test_tiny_rectangle_is_the_point_light():
     """Half-axes of 1e-6: in float64 the rectangle is a point light of colour cos(t)
     at its centre (t: the angle from its normal, a Lambertian emitter), within 1e-6
@@ -385,6 +387,7 @@ def _stiff_groups(kind: str) -> list[Group]:
     return out
 
 
+@pytest.mark.full  # every rectangle form's stiff cases on the GPU (up to 50 s a case)
 @pytest.mark.parametrize("kind", KINDS)
 @pytest.mark.parametrize("target, prec", [("glsl330", "highp"), ("es300", "mediump"),
                                           ("es100", "mediump")])

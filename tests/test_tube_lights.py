@@ -154,6 +154,7 @@ def _ray_count(P: np.ndarray, N: np.ndarray, A: np.ndarray, B: np.ndarray, r: fl
     return float(np.mean(f)), float(np.std(f) / np.sqrt(rays))
 
 
+@pytest.mark.full  # the float64 capsule reference at two resolutions (30 s)
 def test_reference_counts_the_capsules_rays():
     """The reference's Lambert integral / Le equals an independent count of the rays that
     meet the capsule, within 5 standard errors (a 1501-point grid along a segment of
@@ -324,6 +325,7 @@ def _errors_vs_scale(gl, kind: str, mat, n: int = 384, prec: str = "highp"):
     return np.concatenate(out)
 
 
+@pytest.mark.full  # float64 and GPU over the accuracy samples (45 s)
 def test_horizon_clipped_diffuse_beats_the_nearest_point(gl):
     """Lambert: the horizon-clipped line and ends (tube) are closer to the integral than
     the nearest point (tube_karis), in mean and max over the accuracy samples; and the
@@ -352,6 +354,7 @@ def _quad_errors(gl, mat, groups_by_kind, prec: str = "highp") -> list[np.ndarra
     return out
 
 
+@pytest.mark.full  # each quadrature over the accuracy samples (5-20 s a BRDF)
 @pytest.mark.parametrize("brdf", ["lambert", "oren_nayar", "blinn_phong", "cook_torrance"])
 def test_quadrature_converges_over_the_accuracy_samples(gl, brdf):
     """The quadrature samples directions over the capsule's solid angle (rows across its
@@ -440,6 +443,7 @@ def _stiff_groups(kind: str) -> list[Group]:
     return out
 
 
+@pytest.mark.full  # every tube form's stiff cases on the GPU (up to 60 s a case)
 @pytest.mark.parametrize("kind", KINDS)
 @pytest.mark.parametrize("target, prec", [("glsl330", "highp"), ("es300", "mediump"),
                                           ("es100", "mediump")])

@@ -9,6 +9,7 @@ import pytest
 from shadergen.cli import main
 
 
+@pytest.mark.full  # the whole stiff table from the command line (20 s)
 def test_stiff_table_and_json(tmp_path, capsys, gl):
     out = tmp_path / "stiff.json"
     assert main(["accuracy", "--cases", "stiff", "--case", "normal-zero", "--case",
@@ -21,6 +22,7 @@ def test_stiff_table_and_json(tmp_path, capsys, gl):
     assert len(data["stiff"]) == 2 * 7  # every target and precision
 
 
+@pytest.mark.full  # the whole variant table, written four ways (20 s)
 def test_variant_table_csv_json_and_plot(tmp_path, capsys, gl):
     paths = {k: tmp_path / f"a.{k}" for k in ("json", "csv", "png")}
     assert main(["accuracy", "--samples", "64", "--frames", "2", "--size", "32",

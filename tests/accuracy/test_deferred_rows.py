@@ -17,6 +17,7 @@ ROOT = Path(__file__).resolve().parents[2]
 SCENE = ROOT / "examples" / "spots.toml"
 
 
+@pytest.mark.full  # every example deferred against forward (25 s)
 def test_a_row_per_scene_and_gbuffer_within_its_bound(tmp_path, capsys, gl):
     out = tmp_path / "deferred.json"
     assert main(["accuracy", "--cases", "deferred", "--frames", "1", "--size", "64",

@@ -7,12 +7,15 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 import shadergen as sg
 from shadergen.compose import forms
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.full  # the light-forms bench at smoke size (20 s)
 def test_forms_bench_smoke():
     n = 1
     mat = sg.material("lambert", "blinn_phong")

@@ -8,12 +8,15 @@ import subprocess
 import sys
 from pathlib import Path
 
+import pytest
+
 from bench.run import CONTENDERS, LOOPS
 from bench.scenes import SCENES
 
 ROOT = Path(__file__).resolve().parents[2]
 
 
+@pytest.mark.full  # a whole bench run at smoke size (35-50 s)
 def test_smoke_run_prints_the_tables_and_writes_json(tmp_path):
     out = tmp_path / "bench.json"
     shadergen = Path(sys.executable).with_name("shadergen")

@@ -140,6 +140,7 @@ def _spots(text: str) -> int:
     return int(found.group(1))
 
 
+@pytest.mark.full  # eight generate processes at once (15 s)
 def test_eight_concurrent_runs_leave_one_consistent_pair(tmp_path):
     """Eight processes write `same` with 1 to 8 spots: whichever wins, its .vert, .frag
     and .json describe the same pair (the folder lock makes the three renames one unit)."""

@@ -27,7 +27,6 @@ from shadergen.lightset import LightSet
 from shadergen.runtime.binding import write_uniforms
 from shadergen.runtime.transforms import gl_bytes, normal_matrix
 from shadergen.targets import get_target
-from tiers import full
 
 
 def _draw(ctx, group, gbuffer: str) -> np.ndarray | None:
@@ -133,8 +132,8 @@ def _bad_cases(gl, gbuffer: str, cases) -> tuple[int, list[str]]:
     return drawn, bad
 
 
-# the compact G-buffer in the full tier (15-30 s each on llvmpipe)
-@pytest.mark.parametrize("gbuffer", ["precise", full("compact")])
+@pytest.mark.full  # the whole catalogue through both G-buffers (15-30 s each on llvmpipe)
+@pytest.mark.parametrize("gbuffer", ["precise", "compact"])
 def test_the_stiff_catalogue_stays_finite_deferred(gl, gbuffer):
     drawn, bad = _bad_cases(gl, gbuffer, CASES)
     assert drawn > 0
