@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 import tempfile
 import tomllib
 from collections.abc import Sequence
@@ -245,6 +246,20 @@ def check_output_file(path: str | os.PathLike[str] | None, flag: str,
     if p.exists() and not os.access(p, os.W_OK):
         raise UserError(f"{flag} {shown}: the file exists and cannot be written")
     return p
+
+
+def print_path(path: str | os.PathLike[str]) -> None:
+    """A written file's path on standard output, in whatever encoding that has: what
+    it cannot spell (a non-ASCII folder under PYTHONIOENCODING=ascii, a name's bytes
+    that are not UTF-8) as a backslash escape, so that a run that wrote every file
+    ends with status 0, not with an encoding error after the work."""
+    text = os.fspath(path)
+    encoding = getattr(sys.stdout, "encoding", None) or "utf-8"
+    try:
+        text = text.encode(encoding, "backslashreplace").decode(encoding)
+    except LookupError:  # an encoding name Python does not know: plain ASCII then
+        text = text.encode("ascii", "backslashreplace").decode("ascii")
+    print(text)
 
 
 def gbuffer_of(args: Any) -> str:

@@ -13,7 +13,7 @@ from ..files import check_file_name, check_path_text, write_all
 from ..lightset import LightSet, light, no_lights
 from ..material import Material
 from ..registry import DEFAULT_REGISTRY
-from ._common import (add_light_form_flags, add_target_flags, gbuffer_of, key_values,
+from ._common import (print_path, add_light_form_flags, add_target_flags, gbuffer_of, key_values,
                       light_form_of)
 
 
@@ -193,5 +193,5 @@ def run(args: argparse.Namespace) -> int:
     else:
         files = _forward_files(args, choose(args))
     for path in write_all(args.output, files):
-        print(path)
+        print_path(path)
     return 0

@@ -8,7 +8,7 @@ from pathlib import Path
 from .. import scene_file
 from ..errors import UserError, show_path
 from ..files import write_all
-from ._common import (add_light_form_flags, check_framebuffer, check_output_file, gbuffer_of,
+from ._common import (print_path, add_light_form_flags, check_framebuffer, check_output_file, gbuffer_of,
                       check_samples, check_size, light_form_of, whole_number, wxh)
 
 DEFAULT_SCENE_SIZE = (800, 600)
@@ -136,5 +136,5 @@ def run(args: argparse.Namespace) -> int:
 
         rgb8 = annotate(rgb8)
     for path in write_all(out.parent, {out.name: png_bytes(rgb8)}):
-        print(path)
+        print_path(path)
     return 0

@@ -14,7 +14,7 @@ from .. import scene_file
 from ..errors import UserError, show_path
 from ..files import TEMP_PREFIX, check_path_text, folder_lock
 from ..targets import PRECISIONS
-from ._common import add_light_form_flags, light_form_of
+from ._common import add_light_form_flags, light_form_of, print_path
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -57,16 +57,35 @@ def run(args: argparse.Namespace) -> int:
         description = scene_file.load(args.scene)
     if not description.objects:
         raise UserError(f"{show_path(args.scene)}: no [[objects]]: nothing to draw")
-    out = Path(args.output) if args.output else Path(f"{description.name}-web")
-    check_output_folder(out, "-o" if args.output else "the output (NAME-web from the scene)")
+    shown = Path(args.output) if args.output else Path(f"{description.name}-web")
+    flag = "-o" if args.output else "the output (NAME-web from the scene)"
+    check_output_folder(shown, flag)
+    out = resolved_folder(shown, flag)
     from ..runtime.loading import check_scene_files
 
     check_scene_files(description)
     files = build(description, args.target, args.precision,
                   light_form=light_form_of(args, description.light_form))
-    write_folder(out, files)
-    print(out / "index.html")
+    write_folder(out, files, shown)
+    print_path(shown / "index.html")
     return 0
+
+
+def resolved_folder(path: Path, flag: str) -> Path:
+    """The folder ``path`` names, resolved once (``e/../e``, ``../e`` from inside it, a
+    symbolic link to a folder: every rename then names the real folder, and a link stays
+    a link to the new page); refused when it is the working folder or holds it, which
+    renaming away would pull from under the shell that runs this."""
+    real = Path(os.path.realpath(path))
+    shown = show_path(path)
+    if real.parent == real:
+        raise UserError(f"{flag} {shown}: give a folder below the file system's root")
+    here = Path(os.path.realpath(os.getcwd()))
+    if real == here or real in here.parents:
+        raise UserError(f"{flag} {shown} is the working folder or holds it: the page "
+                        "replaces its folder whole; run from outside it, or give another "
+                        "folder")
+    return real
 
 
 #: what a page holds: its top-level files, and its folders with the suffixes of theirs
@@ -105,11 +124,13 @@ def foreign_entries(path: Path) -> list[str]:
     return foreign
 
 
-def check_output_folder(path: str | os.PathLike[str], flag: str) -> Path:
+def check_output_folder(path: str | os.PathLike[str], flag: str,
+                        written: str | os.PathLike[str] | None = None) -> Path:
     """A folder this command may write: new (in an existing, writable folder), empty, or
-    an earlier page of ours; never a file or a folder of other things."""
+    an earlier page of ours; never a file or a folder of other things. Messages name
+    ``written`` (what the user wrote) when given, else ``path``."""
     p = check_path_text(path, flag)
-    shown = show_path(path)
+    shown = show_path(path if written is None else written)
     if p.exists() and not p.is_dir():
         raise UserError(f"{flag} {shown} is a file: give a folder")
     if p.is_dir() and not is_page_folder(p):
@@ -142,17 +163,21 @@ def check_output_folder(path: str | os.PathLike[str], flag: str) -> Path:
     return p
 
 
-def write_folder(out: Path, files: Mapping[str, bytes]) -> None:
+def write_folder(out: Path, files: Mapping[str, bytes], shown: Path | None = None) -> None:
     """Write the folder whole or not at all: the files go into a temporary folder beside
     ``out``, which is then renamed to ``out`` (an earlier page there is renamed away
     first and removed after) under the parent folder's lock, with Ctrl-C held off
-    during the renames. On any failure the temporary folder is removed."""
+    during the renames. On any failure the temporary folder is removed, and an earlier
+    page is back in its place. ``out`` is resolved (:func:`resolved_folder`); ``shown``,
+    what the user wrote, is what messages name."""
     from ..files import _file_mode, _signals_held
 
-    parent = out.absolute().parent
+    out = Path(os.path.realpath(out))  # one name for every rename below
+    shown = out if shown is None else shown
+    parent = out.parent
     mode = _file_mode()
     with folder_lock(parent):
-        check_output_folder(out, "-o")  # again, under the lock
+        check_output_folder(out, "-o", shown)  # again, under the lock
         tmp = Path(tempfile.mkdtemp(prefix=TEMP_PREFIX, dir=parent))
         old: Path | None = None
         try:
@@ -173,7 +198,7 @@ def write_folder(out: Path, files: Mapping[str, bytes]) -> None:
                 with contextlib.suppress(OSError):
                     os.rename(old, out)
                 old = None
-            raise UserError(f"cannot write {show_path(out)}: {exc.strerror}") from None
+            raise UserError(f"cannot write {show_path(shown)}: {exc.strerror}") from None
         finally:
             with contextlib.suppress(OSError):
                 if tmp.exists():
