@@ -48,6 +48,22 @@ def name_problem(name: str) -> str | None:
     return None
 
 
+def fit_name(name: str, limit: int = MAX_NAME_BYTES - 8) -> str:
+    """``name`` as a base name of at most ``limit`` bytes (room for a suffix: ``.json``):
+    as it is when it fits, else its head and 12 hex digits of its SHA-256 (a pair's name
+    of 271 characters -> 192 bytes; distinct names stay distinct). For the names shadergen
+    makes from a structure, which nobody chose and may be long; a name the user chose
+    is checked as written (:func:`check_file_name`)."""
+    data = name.encode("utf-8", "surrogatepass")
+    if len(data) <= limit:
+        return name
+    import hashlib
+
+    digest = hashlib.sha256(data).hexdigest()[:12]
+    head = data[:limit - len(digest) - 1].decode("utf-8", "ignore").rstrip(" .-")
+    return f"{head}-{digest}"
+
+
 def check_file_name(name: object, what: str) -> str:
     """``name`` if it is a plain file name, else a UserError naming ``what``."""
     if not isinstance(name, str):

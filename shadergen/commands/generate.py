@@ -9,7 +9,7 @@ from .. import scene_file
 from ..api_checks import MAX_LIGHTS
 from ..compose import ShaderPair, compose
 from ..errors import UserError, show, show_path
-from ..files import check_file_name, check_path_text, write_all
+from ..files import check_file_name, check_path_text, fit_name, write_all
 from ..lightset import LightSet, light, no_lights
 from ..material import Material
 from ..registry import DEFAULT_REGISTRY
@@ -155,9 +155,9 @@ def _forward_files(args: argparse.Namespace, chosen: Chosen) -> dict[str, str]:
                         "leave --name out to use the structural names")
     files: dict[str, str] = {}
     for pair, mat in pairs.values():
-        # the structure's own name can pass the file-name rule's length: say so, and how
-        base = check_file_name(args.name, "--name") if args.name else check_file_name(
-            pair.name, "the pair's name (from its structure; give a shorter one with --name)")
+        # the structure's own name can pass the file-name rule's length: its head and a
+        # hash then (nobody wrote it; with two materials, --name is no way out)
+        base = check_file_name(args.name, "--name") if args.name else fit_name(pair.name)
         files[f"{base}.vert"] = pair.vertex
         files[f"{base}.frag"] = pair.fragment
         files[f"{base}.json"] = pair.manifest_json(mat, chosen.scene_lights)

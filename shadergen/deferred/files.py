@@ -10,7 +10,7 @@ import json
 from collections.abc import Sequence
 
 from . import compose_deferred
-from ..files import check_file_name
+from ..files import fit_name
 from ..lightset import LightSet
 from ..material import MaterialStructure
 
@@ -24,9 +24,9 @@ def deferred_files(structures: Sequence[MaterialStructure], lights: LightSet, ta
     programs = compose_deferred(structures, lights, target, gbuffer, light_form=light_form)
     files: dict[str, str] = {}
     for p in programs.programs:
-        # the structures' own names can pass the file-name rule's length: say so, and how
-        base = check_file_name(f"{name}-{p.name}", "--name") if name else check_file_name(
-            p.name, "the program's name (from its structures; give a shorter one with --name)")
+        # --name is a prefix here: the structures' names after it can pass the file-name
+        # rule's length, and nobody wrote those: their head and a hash then
+        base = fit_name(f"{name}-{p.name}" if name else p.name)
         files[f"{base}.vert"] = p.vertex
         files[f"{base}.frag"] = p.fragment
         files[f"{base}.json"] = json.dumps(programs.manifest(p), indent=2) + "\n"

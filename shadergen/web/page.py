@@ -34,6 +34,7 @@ from .. import __version__
 from ..compose import ShaderPair, compose
 from ..compose.forms import form_name
 from ..errors import ComposeError, UserError, show
+from ..files import fit_name
 from ..material import Material
 from ..scene_file import SceneDescription
 from ..targets import get_target
@@ -75,7 +76,8 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
                        light_form=form)
         name = by_key.get(pair.key)
         if name is None:
-            name = pair.name if pair.name not in pairs else f"{pair.name}-{pair.key}"
+            # a file name (pairs/NAME.vert): a long structural name gets a hash (files.py)
+            name = fit_name(pair.name if pair.name not in pairs else f"{pair.name}-{pair.key}")
             by_key[pair.key], pairs[name] = name, pair
         manifest = pair.manifest
         if manifest.get("manifest_version") != MANIFEST_VERSION:
