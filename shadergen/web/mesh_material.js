@@ -7,9 +7,8 @@
 
 import { shown, isArrayLike, finiteNumbers, need, sabotageSet } from "./checks.js";
 import { mat3Of, normalMatrix } from "./matrices.js";
-import { derivedValue } from "./expressions.js";
-import { PARAM_TRANSFORMS } from "./kinds.js";
-import { program, upload, flat, uniformValue } from "./programs.js";
+import { program, upload, flat } from "./programs.js";
+import { materialValue } from "./values.js";
 import { LightFrame } from "./lights.js";
 import { Texture } from "./textures.js";
 
@@ -132,8 +131,9 @@ export class Mesh {
 }
 
 /** The course's Material: one pair's program and one object's values (docs/manifest.md:
- *  `material` feeds read `values.ka|kd|ks`, `values[term].params[field]` for a BRDF or
- *  quantizer parameter, `values[field]` (a Texture) for a texture). */
+ *  `material` feeds read `values.ka|kd|ks`, a BRDF or quantizer parameter flat as
+ *  `values[field]` or nested as `values[term].params[field]` (values.js), and
+ *  `values[field]` (a Texture) for a texture). */
 export class Material {
   constructor(gl, pair, values, options = {}) {
     this.gl = gl;
@@ -159,26 +159,11 @@ export class Material {
     for (const u of entry.uniforms) {
       if (u.feed.how === "texture") textureValue(values, u);
       else if (u.feed.source === "material") {
-        fixed.set(u.name, flat([this._materialValue(values, u.feed, u.name, u.type)], u, 1));
+        fixed.set(u.name, flat([materialValue(this.manifest, values, u)], u, 1));
       }
     }
     this._values = values;
     this._fixed = fixed;
-  }
-
-  _materialValue(v, feed, name, type) {
-    const plain = Object.hasOwn(PARAM_TRANSFORMS, feed.how) && PARAM_TRANSFORMS[feed.how] === "";
-    if (plain && !feed.term) {
-      return uniformValue(need(v[feed.field], `${name}: material.${feed.field}`), type, `${name}: material.${feed.field}`);
-    }
-    const term = need(v[feed.term], `${name}: the material's ${feed.term} term`);
-    if (term.model !== feed.model) throw new Error(`${name}: the material's ${feed.term} is ${term.model}, the pair's is ${feed.model}`);
-    const params = need(term.params, `${name}: the material's ${feed.term}.params`);
-    if (feed.how === "derived") return derivedValue(feed, params);
-    if (plain) {
-      return uniformValue(need(params[feed.field], `${name}: ${feed.model}.${feed.field}`), type, `${name}: ${feed.model}.${feed.field}`);
-    }
-    throw new Error(`${name}: a material feed with how = ${feed.how} is not one this runtime knows`);
   }
 
   /** This frame's lights (a LightFrame from the scene, already in camera space). */

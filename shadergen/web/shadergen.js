@@ -28,6 +28,7 @@ export {
 } from "./matrices.js";
 export { compileExpression, evaluateExpression, derivedValue } from "./expressions.js";
 export { Mesh, Material } from "./mesh_material.js";
+export { materialShape, materialValue } from "./values.js";
 export { LightFrame } from "./lights.js";
 export {
   LINEAR8_TOLERANCE, srgbToLinear, linearToSrgb, loadImage, textureMode, Texture
