@@ -64,6 +64,7 @@ def compose(
     ``allow_over_limits`` (for a device known to offer more). Light counts no target
     can hold are refused before anything is composed."""
     name = parse_form(light_form)
+    allow_over_limits = check_bool_argument(allow_over_limits, "allow_over_limits")  # "no" is true
     if light_loops is not None:
         name = "loops" if check_bool_argument(light_loops, "light_loops") else "unrolled"
     material, lights, target, precision, registry = _checked_arguments(
@@ -93,6 +94,7 @@ def _checked_arguments(material: object, lights: object, target: object, precisi
 
 def compose_spec(spec: PairSpec, registry: Registry = DEFAULT_REGISTRY,
                  allow_over_limits: bool = False) -> ShaderPair:
+    allow_over_limits = check_bool_argument(allow_over_limits, "allow_over_limits")
     pair = registry.cached(spec.key)
     if pair is None:
         # before composing: light counts no target holds spend no memory
