@@ -169,9 +169,6 @@ def _check_deferred_flags(args: argparse.Namespace) -> None:
     if args.precision != "highp":
         raise UserError(f"--precision {args.precision}: the deferred pipeline is highp "
                         "(its G-buffer formats set the precision)")
-    if args.allow_over_limits:
-        raise UserError("--allow-over-limits: the deferred pipeline draws one light per "
-                        "volume pass, so no lighting program is over a limit to allow")
 
 
 def run(args: argparse.Namespace) -> int:
@@ -188,7 +185,8 @@ def run(args: argparse.Namespace) -> int:
         chosen = choose(args)
         files, summary = deferred_files([m.structure for m in chosen.materials],
                                         chosen.light_set(), chosen.target, args.gbuffer,
-                                        chosen.light_form, args.name)
+                                        chosen.light_form, args.name,
+                                        args.allow_over_limits)
         print(summary)
     else:
         files = _forward_files(args, choose(args))

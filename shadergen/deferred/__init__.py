@@ -16,7 +16,11 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from .. import __version__
+from ..api_checks import check_bool_argument
 from ..compose.forms import parse_form
+from ..compose.interface import Interface
+from ..compose.light_budget import check_light_counts
+from ..compose.limits import check_limits
 from ..compose.pair import _entry
 from ..errors import unknown_name
 from ..lightset import Light, LightCounts, LightSet
@@ -110,21 +114,28 @@ def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
                      target: str = "glsl330", gbuffer: str = "precise",
                      registry: Registry = DEFAULT_REGISTRY,
                      light_loops: bool = False, volumes: str = "scissor",
-                     light_form: str | None = None) -> DeferredSet:
+                     light_form: str | None = None,
+                     allow_over_limits: bool = False) -> DeferredSet:
     """The G-buffer layout and programs for ``structures`` (distinct, in the order
     their material ids take) under ``lights``. ``light_form`` (compose's; default
     ``auto``, or ``loops`` with ``light_loops``) writes the full-screen pass's lights;
-    a volume program has one light."""
+    a volume program has one light. Every program is held to the target's limits as a
+    forward pair is (compose/limits.py: the full-screen pass's light uniforms are all
+    in one program), unless ``allow_over_limits``."""
     form = parse_form(light_form) if light_form is not None else \
         "loops" if light_loops else "auto"
+    allow_over_limits = check_bool_argument(allow_over_limits, "allow_over_limits")
     check_format(gbuffer)
     check_target(target)
     unique = tuple(dict.fromkeys(structures))
     counts: LightCounts = lights.counts
+    screen_set, bounded = split_lights(lights)
+    if screen_set is not None:  # before anything is composed, as forward's pre-check
+        lit = any(m.diffuse is not None or m.specular is not None for m in unique)
+        check_light_counts(screen_set.counts, registry, target, allow_over_limits, lit)
     layout = layout_for(list(unique), counts, target, gbuffer, registry)
     geometry = tuple(geometry_program(m, i, counts, target, layout, registry)
                      for i, m in enumerate(unique))
-    screen_set, bounded = split_lights(lights)
     screen = tuple(lighting_program(m, i, screen_set.counts, target, layout, registry,
                                     form, "screen") if screen_set else None
                    for i, m in enumerate(unique))
@@ -138,5 +149,12 @@ def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
                             for i, m in enumerate(unique)) for kind in kinds}
 
     # the scissor programs also draw a sphere that reaches the camera's near plane
-    return DeferredSet(layout, unique, geometry, screen, per_kind(False),
-                       per_kind(True) if volumes == "sphere" else {})
+    out = DeferredSet(layout, unique, geometry, screen, per_kind(False),
+                      per_kind(True) if volumes == "sphere" else {})
+    if not allow_over_limits:
+        for program in out.programs:
+            check_limits(Interface(program.attributes, program.varyings,
+                                   tuple(u for u in program.uniforms if u.stage == "vertex"),
+                                   tuple(u for u in program.uniforms if u.stage != "vertex")),
+                         target, f"the deferred program {program.name}")
+    return out

@@ -16,12 +16,13 @@ from ..material import MaterialStructure
 
 
 def deferred_files(structures: Sequence[MaterialStructure], lights: LightSet, target: str,
-                   gbuffer: str, light_form: str, name: str | None = None
-                   ) -> tuple[dict[str, str], str]:
+                   gbuffer: str, light_form: str, name: str | None = None,
+                   allow_over_limits: bool = False) -> tuple[dict[str, str], str]:
     """File name -> text for every program of the deferred frame of ``structures`` under
     ``lights`` (a bounded kind, ``positional_windowed`` or ``spot_windowed``, is drawn over
     its volume), and the layout's summary. ``name`` prefixes every program's name."""
-    programs = compose_deferred(structures, lights, target, gbuffer, light_form=light_form)
+    programs = compose_deferred(structures, lights, target, gbuffer, light_form=light_form,
+                                allow_over_limits=allow_over_limits)
     files: dict[str, str] = {}
     for p in programs.programs:
         # --name is a prefix here: the structures' names after it can pass the file-name
