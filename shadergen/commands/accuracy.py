@@ -240,7 +240,11 @@ def run(args: argparse.Namespace) -> int:
         rep = report.measure(ctx, size=size, frames=frames, n=n, seed=seed, progress=progress,
                              registry=registry)
         print(report.table(rep))
+        from ..accuracy.variants import no_reference, no_reference_lines
+        for line in no_reference_lines(registry):  # a module with nothing to compare with
+            print(line)
         payload["variants"] = rep.as_json()
+        payload["no_reference"] = [name for _, name in no_reference(registry)]
         failed += sum(not r.ok for r in rep.rows)
         if args.csv:
             report.write_csv(rep, Path(args.csv))
