@@ -25,10 +25,13 @@ BrdfVariant = tuple[str | None, dict[str, str] | None]
 
 
 def brdf_variants(registry: Registry, role: str) -> list[BrdfVariant]:
-    """Every module of ``role`` in the registry, in every combination of its options."""
+    """Every module of ``role`` in the registry, in every combination of its options; a
+    module that declares no float64 ``reference`` is left out (nothing to compare with)."""
     table = registry.diffuse if role == "diffuse" else registry.specular
     out: list[BrdfVariant] = []
     for name, module in table.items():
+        if not callable(getattr(module, "reference", None)):  # hooks.declares (hooks imports us)
+            continue
         axes = list(module.options.items())
         for combo in itertools.product(*[choices for _, choices in axes]):
             out.append((name, dict(zip([a for a, _ in axes], combo)) or None))

@@ -8,7 +8,8 @@ package knows the harness (docs/design.md, "Layers"):
 * a light: ``reference(P, values, view=None) -> (L, radiance)`` (an ambient light: its
   radiance alone) and ``light_error_budget(params, P, radiance, p)``;
 * a BRDF: ``reference(N, L, V, *, options, precision, **params) -> D or S`` and
-  ``error_budget(options, N, L, V, params, value, p)``;
+  ``error_budget(options, N, L, V, params, value, p)``; a BRDF that needs the tangent
+  (``Need.TANGENT``) gets the unit tangent as ``T=`` too, in both;
 * a quantizer: ``reference(D, S, **params) -> (D, S)`` and
   ``error_budget(params, D, S, err_d, err_s)``;
 * any of them: ``stiff_cases() -> tuple[Case, ...]`` (none by default).
@@ -58,16 +59,19 @@ class BrdfHooks(Protocol):
     @classmethod
     def reference(cls, N: np.ndarray, L: np.ndarray, V: np.ndarray, *,
                   options: Mapping[str, str] | None = None, precision: str = "highp",
-                  **params: Any) -> np.ndarray:
+                  T: np.ndarray | None = None, **params: Any) -> np.ndarray:
         """float64 D or S (n,) at unit rows N, L, V (n, 3): the exact formula of the
-        ``options`` chosen, ``params`` scalars or (n,); where it has no value, its limit."""
+        ``options`` chosen, ``params`` scalars or (n,); where it has no value, its limit.
+        ``T``: the unit tangent (n, 3), perpendicular to N, given only to a module that
+        needs it (``Need.TANGENT``)."""
 
     @classmethod
     def error_budget(cls, options: Mapping[str, str], N: np.ndarray, L: np.ndarray,
                      V: np.ndarray, params: Mapping[str, Any], value: np.ndarray,
-                     p: Precision) -> np.ndarray:
+                     p: Precision, *, T: np.ndarray | None = None) -> np.ndarray:
         """Absolute error (n,) the term's own arithmetic (divisions, pow, trig,
-        cancellation) adds to ``value``, its reference at exact inputs."""
+        cancellation) adds to ``value``, its reference at exact inputs (``T`` as in
+        :meth:`reference`)."""
 
 
 class QuantizerHooks(Protocol):
@@ -93,7 +97,8 @@ class CaseHooks(Protocol):
 
 _SIGNATURES = {
     ("light", "reference"): "reference(cls, P, values, view=None) -> (L, radiance)",
-    ("brdf", "reference"): "reference(cls, N, L, V, *, options, precision, **params)",
+    ("brdf", "reference"): "reference(cls, N, L, V, *, options, precision, **params) (and "
+    "T=, the tangent, for a module that needs Need.TANGENT)",
     ("quantizer", "reference"): "reference(cls, D, S, **params) -> (D, S)",
     ("light", "light_error_budget"): "light_error_budget(cls, params, P, radiance, p) -> the "
     "absolute error (n, 3) its own arithmetic adds (budget.py's rules)",
@@ -113,6 +118,11 @@ def _role(module: type) -> str:
 def _declared(module: type, hook: str) -> Callable[..., Any] | None:
     fn = getattr(module, hook, None)
     return fn if callable(fn) else None
+
+
+def declares(module: type, hook: str) -> bool:
+    """Whether ``module`` declares ``hook`` (its own or inherited)."""
+    return _declared(module, hook) is not None
 
 
 def reference(module: type) -> Callable[..., Any]:

@@ -1,6 +1,8 @@
 """Every variant the accuracy table reports: each BRDF of a registry in each formula
 variant, each light kind the samples can place, each quantizer, in highp (glsl330)
-and mediump (es300)."""
+and mediump (es300). A module that declares no float64 ``reference`` has nothing to
+be measured against: it is left out of the table and listed by :func:`no_reference`
+(docs/design.md: such a module is simply absent)."""
 
 from __future__ import annotations
 
@@ -12,6 +14,7 @@ import numpy as np
 from shadergen.material import Material, material
 from shadergen.registry import DEFAULT_REGISTRY, Registry
 
+from . import hooks
 from .budget import precision as precision_of
 from .inputs import Group
 from .reference import reference
@@ -68,10 +71,33 @@ def _option_sets(module: type) -> list[tuple[tuple[str, str], ...]]:
             for combo in itertools.product(*[opts for _, opts in axes])]
 
 
-def _base_diffuse(registry: Registry) -> str:
+def measurable(module: type) -> bool:
+    """Whether ``module`` declares a float64 ``reference`` (its own or inherited)."""
+    return hooks.declares(module, "reference")
+
+
+def no_reference(registry: Registry = DEFAULT_REGISTRY) -> list[tuple[str, str]]:
+    """(role, name) of every module of ``registry`` that declares no ``reference``: the
+    table leaves them out and measures the rest."""
+    tables = (("light", registry.lights), ("diffuse", registry.diffuse),
+              ("specular", registry.specular), ("toon", registry.quantizers))
+    return [(role, name) for role, table in tables for name, module in table.items()
+            if not measurable(module)]
+
+
+def no_reference_lines(registry: Registry = DEFAULT_REGISTRY) -> list[str]:
+    """One line per module :func:`no_reference` lists, for under the table."""
+    return [f"  {name} ({role}): no reference, not measured (declare a float64 "
+            f"`reference` classmethod to be in the table)"
+            for role, name in no_reference(registry)]
+
+
+def _base_diffuse(registry: Registry) -> str | None:
     """The diffuse term the light and quantizer rows shade with: Lambert where the
-    registry has it, else its first diffuse BRDF."""
-    return "lambert" if "lambert" in registry.diffuse else next(iter(registry.diffuse), "lambert")
+    registry has it, else its first diffuse BRDF with a reference (None: no such BRDF,
+    and no light or quantizer rows)."""
+    usable = [name for name, module in registry.diffuse.items() if measurable(module)]
+    return "lambert" if "lambert" in usable else next(iter(usable), None)
 
 
 def variants(registry: Registry = DEFAULT_REGISTRY) -> list[Variant]:
@@ -80,6 +106,8 @@ def variants(registry: Registry = DEFAULT_REGISTRY) -> list[Variant]:
     for target, prec in PRECISIONS:
         for role, table in (("diffuse", registry.diffuse), ("specular", registry.specular)):
             for name, module in table.items():
+                if not measurable(module):
+                    continue  # listed by no_reference()
                 for options in _option_sets(module):
                     chosen = dict(options) or None
                     diffuse = role == "diffuse"
@@ -90,13 +118,18 @@ def variants(registry: Registry = DEFAULT_REGISTRY) -> list[Variant]:
                                    registry=registry)
                     label = " ".join([name, *[f"{a}={o}" for a, o in options]])
                     out.append(Variant(name, label, mat, "directional", target, prec, options))
-        for kind in registry.lights:
-            if kind not in LIGHT_KINDS:
-                continue  # no sample geometry for it (samples.py)
+        if base is None:
+            continue
+        for kind, module in registry.lights.items():
+            if kind not in LIGHT_KINDS or not measurable(module):
+                continue  # no sample geometry for it (samples.py), or no reference
             mat = material(base, kd=(1.0, 1.0, 1.0), ka=(1.0, 1.0, 1.0), registry=registry)
             out.append(Variant("light", f"{kind} light ({base})", mat, kind, target, prec))
-        for name in registry.quantizers:
-            specular = "blinn_phong" if "blinn_phong" in registry.specular else None
+        for name, module in registry.quantizers.items():
+            if not measurable(module):
+                continue
+            specular = "blinn_phong" if "blinn_phong" in registry.specular and \
+                measurable(registry.specular["blinn_phong"]) else None
             toon = material(base, specular, toon=name, kd=(1.0, 1.0, 1.0),
                             ks=(1.0, 1.0, 1.0), registry=registry)
             label = " + ".join(t for t in (base, specular) if t)

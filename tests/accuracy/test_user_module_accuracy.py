@@ -185,3 +185,35 @@ def test_the_command_line_table_lists_a_module_file(tmp_path, capsys, gl, monkey
                                "64", "--frames", "0", "--no-progress"]) == 0
     text = capsys.readouterr().out
     assert "* wrap " in text and "spot light (wrap)" in text and "lambert" not in text
+
+
+def test_a_module_without_a_reference_is_listed_and_the_rest_measured(tmp_path, capsys, gl,
+                                                                       monkeypatch):
+    """docs/design.md: a module with no float64 reference is absent from the table; the
+    command listed nothing and refused the whole run ('has no float64 `reference`')."""
+    import shadergen.cli
+    import shadergen.commands.accuracy
+    import shadergen.user_modules
+    from shadergen.accuracy.case_parts import pairs
+    from shadergen.accuracy.variants import no_reference
+    from shadergen.user_modules import load_file
+
+    bare = "\n".join(line for line in textwrap.dedent(WRAP_PY).splitlines()
+                     if "error_budget" not in line)
+    bare = bare.split("    @classmethod")[0]  # the declaration alone: no hooks
+    (tmp_path / "wrap.py").write_text(bare)
+    (tmp_path / "wrap.glsl").write_text(WRAP_GLSL)
+    reg = Registry()
+    for module in (*DEFAULT_REGISTRY.lights.values(), DEFAULT_REGISTRY.diffuse["lambert"]):
+        reg.register(module, check_glsl=False)
+    load_file(tmp_path / "wrap.py", reg)
+    assert no_reference(reg) == [("diffuse", "wrap")]
+    assert "wrap" not in {v.model for v in variants(reg)}
+    assert all("wrap" not in pair for pair in pairs(reg))  # the shared stiff cases too
+    monkeypatch.setattr(shadergen.user_modules, "load_file", lambda path: load_file(path, reg))
+    monkeypatch.setattr(shadergen.commands.accuracy, "DEFAULT_REGISTRY", reg)
+    assert shadergen.cli.main(["accuracy", "--module", str(tmp_path / "wrap.py"), "--samples",
+                               "64", "--frames", "0", "--no-progress"]) == 0
+    out = capsys.readouterr().out
+    assert "* lambert " in out and "spot light (lambert)" in out  # the rest, measured
+    assert "  wrap (diffuse): no reference, not measured" in out
