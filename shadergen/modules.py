@@ -18,7 +18,7 @@ import inspect
 import re
 from collections.abc import Mapping
 from dataclasses import dataclass
-from enum import Enum
+from enum import Enum, EnumMeta
 from pathlib import Path
 from typing import Any, ClassVar
 
@@ -31,8 +31,21 @@ from .spaces import to_camera
 IDENTIFIER = re.compile(r"^[A-Za-z][A-Za-z0-9_]*$")
 
 
-class Need(str, Enum):
-    """A quantity a module reads at the fragment (the leave-out table of docs/design.md)."""
+class _NeedType(EnumMeta):
+    """``Need.X`` for a name that is no member: an error naming the members (a bare
+    ``AttributeError: X`` said nothing of what to write)."""
+
+    def __getattr__(cls, name: str) -> Any:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        members = ", ".join(f"Need.{n}" for n in cls.__members__)
+        raise AttributeError(f"Need has no member {name!r}; the members are {members}")
+
+
+class Need(str, Enum, metaclass=_NeedType):
+    """A quantity a module reads at the fragment (the leave-out table of docs/design.md).
+    ``Need.T`` and ``Need.P`` are the short names of ``Need.TANGENT`` and
+    ``Need.POSITION``: the names the GLSL arguments and a light's ``Call`` use."""
 
     N = "N"  # camera-space unit normal
     L = "L"  # unit vector towards the light
@@ -41,6 +54,8 @@ class Need(str, Enum):
     POSITION = "P"  # camera-space fragment position
     TEXCOORD = "uv"  # texture coordinates
     TANGENT = "T"  # camera-space unit tangent
+    T = "T"  # alias: the same member as TANGENT
+    P = "P"  # alias: the same member as POSITION
 
 
 #: the order in which vectors are passed to a BRDF function

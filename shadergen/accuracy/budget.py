@@ -35,7 +35,7 @@ from typing import Any
 
 import numpy as np
 
-from shadergen.modules import BrdfModule, LightModule
+from shadergen.modules import BrdfModule, LightModule, Need
 # the precision rules are a utility the declarations' own budgets read too
 from shadergen.precision import HIGHP, MEDIUMP, Precision, precision, subtraction_condition
 
@@ -44,12 +44,14 @@ from . import contract, hooks
 
 def own_error(module: type[BrdfModule], options: Mapping[str, str], N: np.ndarray,
               L: np.ndarray, V: np.ndarray, params: Mapping[str, Any], value: np.ndarray,
-              p: Precision) -> np.ndarray:
+              p: Precision, T: np.ndarray | None = None) -> np.ndarray:
     """Absolute error a model's own arithmetic adds to ``value`` (its D or S at exact
     inputs), beyond what its inputs' errors cause: the module's ``error_budget``
-    (a clear UserError for a module that declares none)."""
+    (a clear UserError for a module that declares none). A module that needs the
+    tangent is also given ``T=``, as its ``reference`` is."""
+    extra = {"T": T} if T is not None and Need.TANGENT in module.needs else {}
     given = contract.call(module, "error_budget", hooks.error_budget(module), options, N, L, V,
-                          params, value, p)
+                          params, value, p, **extra)
     return contract.values(module, "error_budget", given, len(N), nonnegative=True)
 
 

@@ -5,7 +5,8 @@ the fragment shader's output is read back as the float32 it computed (no 8-bit
 rounding, no blending, no interpolation: a point's varyings are its vertex's).
 A small probe vertex shader (templates/probe_vertex.glsl.j2, in the pair's own
 dialect so that ES sources link) computes vPosition and vNormal from per-sample
-attributes with the composed vertex shader's own expressions.
+attributes with the composed vertex shader's own expressions, and vTangent where
+a BRDF needs the tangent (each sample's tangent is perpendicular to its normal).
 """
 
 from __future__ import annotations
@@ -28,17 +29,23 @@ ROW = 256
 #: what a pixel holds when no sample was drawn there
 UNDRAWN = -1.0e30
 #: varyings the probe can feed
-FED = ("vPosition", "vNormal")
+FED = ("vPosition", "vNormal", "vTangent")
+#: what brings in each varyings it cannot: a material's kd_source or a module's need
+UNFED = {"vTexcoord": "texture coordinates (kd_source = 'texture' or a module that needs "
+         "Need.TEXCOORD)", "vColor": "vertex colours (kd_source = 'vertex')"}
 
 
 def probe_vertex_source(pair: ShaderPair) -> str:
     varyings = pair.varyings
     missing = [v.name for v in varyings if v.name not in FED]
     if missing:
-        raise UserError(f"the accuracy probe cannot feed {', '.join(missing)}: probe "
-                        "materials with kd_source = 'uniform'")
+        why = "; ".join(f"{name}: {UNFED.get(name, 'a stream it has no samples of')}"
+                        for name in missing)
+        raise UserError(f"the accuracy probe cannot feed {', '.join(missing)} ({why}): it "
+                        "samples positions, normals and tangents only")
     t = pair.target
-    names = "unitVector" if any(v.name == "vNormal" for v in varyings) else ""
+    unit = {"vNormal", "vTangent"}
+    names = "unitVector" if any(v.name in unit for v in varyings) else ""
     return render("probe_vertex.glsl.j2", {"version_line": t.version_line, "es": t.es,
                                            "legacy": t.legacy, "varyings": varyings,
                                            "library": library_for([names], "highp"),
@@ -87,11 +94,12 @@ class Probe:
         pixels = np.stack([index % ROW, index // ROW], axis=1).astype(np.float32)
         positions = np.concatenate([g.positions for g in groups]).astype(np.float32)
         normals = np.concatenate([g.normals for g in groups]).astype(np.float32)
+        tangents = np.concatenate([g.tangents for g in groups  # type: ignore[misc]
+                                   ]).astype(np.float32)
         ctx, prog = self.ctx, self.program
-        data = np.hstack([positions, normals, pixels]).astype(np.float32)
+        data = np.hstack([positions, normals, tangents, pixels]).astype(np.float32)
         buf = ctx.buffer(data.tobytes())
-        layout = [(name, fmt) for name, fmt in (("aPosition", "3f"), ("aNormal", "3f"),
-                                                ("aPixel", "2f"))]
+        layout = [("aPosition", "3f"), ("aNormal", "3f"), ("aTangent", "3f"), ("aPixel", "2f")]
         used = [(name, fmt) for name, fmt in layout if name in prog]
         fmt = " ".join(f if name in prog else f"{f[0]}x4" for name, f in layout)
         vao = ctx.vertex_array(prog, [(buf, fmt, *[name for name, _ in used])])

@@ -15,6 +15,7 @@ import numpy as np
 
 from shadergen.material import Material, Term
 from shadergen.materials._reference import unit_or_zero
+from shadergen.modules import Need
 
 from . import contract, hooks
 from .budget import MEDIUMP, Precision
@@ -38,6 +39,8 @@ class Terms:
     P: np.ndarray
     N: np.ndarray
     V: np.ndarray
+    #: the unit tangent (n, 3), perpendicular to N (a BRDF that needs it gets it)
+    T: np.ndarray
     ambient: np.ndarray  # (n, 3): Ka x the ambient colours
     lights: list[LightTerms]
 
@@ -48,11 +51,17 @@ def reference_of(module: type) -> Callable[..., Any]:
     return hooks.reference(module)
 
 
+def tangent(module: type, T: np.ndarray) -> dict[str, np.ndarray]:
+    """``{"T": T}`` for a module that needs the tangent (its hooks take ``T=``), else
+    nothing: a module without the need is called as it always was."""
+    return {"T": T} if Need.TANGENT in getattr(module, "needs", ()) else {}
+
+
 def term_value(term: Term, N: np.ndarray, L: np.ndarray, V: np.ndarray,
-               precision: str) -> np.ndarray:
+               precision: str, T: np.ndarray) -> np.ndarray:
     ref = reference_of(term.module)
     value = contract.call(term.module, "reference", ref, N, L, V, options=dict(term.options),
-                          precision=precision, **term.params)
+                          precision=precision, **tangent(term.module, T), **term.params)
     return contract.values(term.module, "reference", value, len(N))
 
 
@@ -68,9 +77,9 @@ def _incident(module: type, given: Any, n: int) -> tuple[np.ndarray, np.ndarray]
 
 def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
           dN: np.ndarray | None = None, dV: np.ndarray | None = None,
-          dL: np.ndarray | None = None) -> Terms:
+          dL: np.ndarray | None = None, dT: np.ndarray | None = None) -> Terms:
     """The reference's parts for ``group``; ``d*`` perturb the camera-space position,
-    the unit normal, view and light vectors (what the tolerance explores)."""
+    the unit normal, view, light and tangent vectors (what the tolerance explores)."""
     P = group.camera_positions()
     if dP is not None:
         P = P + dP
@@ -80,6 +89,9 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
     V = -unit_or_zero(P)
     if dV is not None:
         V = V + dV
+    T = unit_or_zero(group.camera_tangents())
+    if dT is not None:
+        T = T + dT
     m = group.material
     n = len(P)
     ka = np.asarray(m.colours["ka"], dtype=np.float64)
@@ -94,21 +106,21 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
         if extended(light.module):
             nodes = contract.call(light.module, "reference", ref, P, light.params, N=N,
                                   planes=kinks(m, N, V))
-            D, S, L, radiance = _integrated(group, nodes, N, V, precision)
+            D, S, L, radiance = _integrated(group, nodes, N, V, T, precision)
         else:
             L, radiance = _incident(light.module, contract.call(
                 light.module, "reference", ref, P, light.params), n)
             if dL is not None:
                 L = L + dL
-            D = term_value(m.diffuse, N, L, V, precision) if m.diffuse else None
-            S = term_value(m.specular, N, L, V, precision) if m.specular else None
+            D = term_value(m.diffuse, N, L, V, precision, T) if m.diffuse else None
+            S = term_value(m.specular, N, L, V, precision, T) if m.specular else None
         if precision == "mediump":
             # fp16 saturates: the guards stop radiance, D and S at 65504 (MAX_VALUE)
             radiance = np.minimum(radiance, MEDIUMP.max)
             D = None if D is None else np.minimum(D, MEDIUMP.max)
             S = None if S is None else np.minimum(S, MEDIUMP.max)
         lights.append(LightTerms(radiance, L, D, S))
-    return Terms(P, N, V, ambient, lights)
+    return Terms(P, N, V, T, ambient, lights)
 
 
 def extended(module: type) -> bool:
@@ -128,7 +140,7 @@ def kinks(m: Material, N: np.ndarray, V: np.ndarray) -> list[tuple[np.ndarray, n
 
 
 def _integrated(group: Group, nodes: tuple[np.ndarray, np.ndarray, np.ndarray], N: np.ndarray,
-                V: np.ndarray, precision: str
+                V: np.ndarray, T: np.ndarray, precision: str
                 ) -> tuple[np.ndarray | None, np.ndarray | None, np.ndarray, np.ndarray]:
     """D and S integrated over an extended light's nodes (directions (n, k, 3), weights
     (n, k), colour (n, 3)), with the light's colour as the radiance; L: the nodes' mean."""
@@ -136,14 +148,15 @@ def _integrated(group: Group, nodes: tuple[np.ndarray, np.ndarray, np.ndarray], 
     n, k = w.shape
     m = group.material
     flat = Lk.reshape(-1, 3)
-    Nk, Vk = np.repeat(N, k, axis=0), np.repeat(V, k, axis=0)
+    Nk, Vk, Tk = np.repeat(N, k, axis=0), np.repeat(V, k, axis=0), np.repeat(T, k, axis=0)
 
     def integral(term: Term | None) -> np.ndarray | None:
         if term is None:
             return None
         params = {name: (np.repeat(v, k) if np.ndim(v) else v) for name, v in term.params.items()}
         ref = reference_of(term.module)
-        value = ref(Nk, flat, Vk, options=dict(term.options), precision=precision, **params)
+        value = ref(Nk, flat, Vk, options=dict(term.options), precision=precision,
+                    **tangent(term.module, Tk), **params)
         return np.einsum("nk,nk->n", w, np.asarray(value).reshape(n, k))
 
     return integral(m.diffuse), integral(m.specular), unit_or_zero(Lk.mean(axis=1)), radiance

@@ -4,7 +4,7 @@ tol = (what the inputs' rounding can do to the exact result)
     + (what each model's own arithmetic adds) + (the final sums and products).
 
 The first part is measured on the float64 reference itself: the exact
-normal, view and light vectors and the position are moved by their error
+normal, view, light and tangent vectors and the position are moved by their error
 budget along each axis, both ways, and the largest change of the colour,
 times sqrt(3) (the largest axis step of a gradient is at least |gradient| / sqrt(3)),
 bounds what a rounding of that size can do. Where an input sits on a
@@ -18,6 +18,8 @@ import math
 from typing import TYPE_CHECKING
 
 import numpy as np
+
+from shadergen.modules import Need
 
 from . import budget, hooks
 from .budget import Precision
@@ -54,6 +56,10 @@ def _radii(group: Group, base: Terms, p: Precision) -> dict[str, np.ndarray]:
             r = r + u * budget.subtraction_condition(light.params, base.P, name)
         r_l = np.maximum(r_l, r)
     radii = {"N": p.vector * _lengths(base.N), "V": p.vector * _lengths(base.V), "L": r_l}
+    m = group.material
+    if any(t is not None and Need.TANGENT in t.module.needs for t in (m.diffuse, m.specular)):
+        # T = safeNormalize(vTangent), a unit vector as N is
+        radii["T"] = p.vector * _lengths(base.T)
     if any(_points(light) for light in group.lights):
         # P moves L and the radiance of point lights; V's own radius covers the rest
         radii["P"] = r_p
@@ -75,7 +81,8 @@ def tolerance(group: Group, p: Precision) -> tuple[np.ndarray, np.ndarray]:
         # every step at once: the group tiled, one perturbation per tile
         k = len(steps)
         tiled = Group(np.tile(group.positions, (k, 1)), np.tile(group.normals, (k, 1)),
-                      group.material, group.lights, group.model_view)
+                      group.material, group.lights, group.model_view,
+                      np.tile(group.tangents, (k, 1)))
         deltas = {f"d{name}": np.zeros((k * n, 3)) for name in radii}
         for j, (name, axis, sign) in enumerate(steps):
             deltas[f"d{name}"][j * n:(j + 1) * n, axis] = sign * radii[name]
@@ -125,4 +132,4 @@ def _own(term: Term | None, base: Terms, L: np.ndarray, value: np.ndarray | None
     if term is None or value is None:
         return np.zeros(len(base.P))
     return budget.own_error(term.module, dict(term.options), base.N, L, base.V,
-                            term.params, value, p)
+                            term.params, value, p, base.T)
