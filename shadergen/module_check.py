@@ -11,14 +11,16 @@ the layers above it. The package's ``__init__`` imports this module.
 from __future__ import annotations
 
 from .modules import Module
-from .pair_check import check_composed
+from .pair_check import check_composed, check_definitions
 from .registry import install_glsl_check
 from .snippet_check import check_module
 
 
 def check_glsl(module: type[Module]) -> None:
-    """The module's snippets compiled alone, then one pair composed with it."""
+    """The module's snippets compiled alone, no function another module or the library
+    defines too, then one pair composed with it."""
     check_module(module)
+    check_definitions(module)
     check_composed(module)
 
 

@@ -19,10 +19,15 @@ from .templating import read_snippet
 
 _LINE = re.compile(r"^(ERROR|WARNING): 0:(\d+): (.*)$")
 
-#: the dialect each precision's snippets are checked in: mediump forms only ever
-#: reach ES targets
-_HEADER = {"highp": ["#version 330 core"],
-           "mediump": ["#version 300 es", "precision mediump float;"]}
+#: the dialects each precision's snippets are checked in: mediump forms only ever
+#: reach ES targets; ES 1.00 (es100, WebGL1) as well, which has no uint, %, >>, array
+#: constructors, round() or 1.0f: a snippet valid in 3.30 and ES 3.00 only registered,
+#: and generate --target es100 wrote a pair glslang rejects
+_HEADERS = {"highp": [("#version 330 core",), ("#version 100", "precision highp float;")],
+            "mediump": [("#version 300 es", "precision mediump float;"),
+                        ("#version 100", "precision mediump float;")]}
+#: what a message adds for the ES 1.00 check: which target needs it
+_ES100 = " (in GLSL ES 1.00, which target es100 composes it for)"
 
 
 def snippet_sets(module: type[Module], precision: str) -> list[list[Path]]:
@@ -41,25 +46,31 @@ def snippet_sets(module: type[Module], precision: str) -> list[list[Path]]:
 
 def check_module(module: type[Module]) -> None:
     """Raise UserError with glslang's first message at the snippet's own line."""
+    checks: list[tuple[str, list[tuple[Path, int, int]], str]] = []  # text, parts, where
     for precision in PRECISIONS:
         sets = snippet_sets(module, precision)
-        head = "\n".join(_HEADER[precision]) + "\n" + prelude(precision)
-        for paths in sets:
-            if not paths:
-                continue
-            parts: list[tuple[Path, int, int]] = []  # (file, first line, line count)
-            text = head
-            line = head.count("\n") + 1
-            for path in paths:
-                source = _read(module, path)
-                parts.append((path, line, source.count("\n") + 1))
-                text += source + "\n"
-                line += source.count("\n") + 1
-            text += "void main() {}\n"
-            result = validate_sources([(f"{module.name}.frag", text)])[0]
-            if not result.ok:
-                raise UserError(_first_error(module, result.messages, parts))
-        _check_functions(module, sets)
+        for header in _HEADERS[precision]:
+            head = "\n".join(header) + "\n" + prelude(precision)
+            for paths in sets:
+                if not paths:
+                    continue
+                parts: list[tuple[Path, int, int]] = []  # (file, first line, line count)
+                text = head
+                line = head.count("\n") + 1
+                for path in paths:
+                    source = _read(module, path)
+                    parts.append((path, line, source.count("\n") + 1))
+                    text += source + "\n"
+                    line += source.count("\n") + 1
+                checks.append((text + "void main() {}\n", parts,
+                               _ES100 if header[0] == "#version 100" else ""))
+    # one glslang process for every dialect and set; the first failure in order is told
+    results = validate_sources([(f"{module.name}.frag", text) for text, _, _ in checks])
+    for (_, parts, where), result in zip(checks, results):
+        if not result.ok:
+            raise UserError(_first_error(module, result.messages, parts) + where)
+    for precision in PRECISIONS:
+        _check_functions(module, snippet_sets(module, precision))
 
 
 #: a global declaration of an interface variable (a parameter line ends in , or ))
