@@ -8,6 +8,7 @@ from pathlib import Path
 from .. import scene_file
 from ..errors import UserError, show_path
 from ..files import write_all
+from ._output import add_output_flags, output_of
 from ._common import (print_path, add_light_form_flags, check_framebuffer, check_output_file, gbuffer_of,
                       check_samples, check_size, light_form_of, whole_number, wxh)
 
@@ -34,9 +35,6 @@ def add_view_flags(p: argparse.ArgumentParser) -> None:
                    f"{DEFAULT_SCENE_SIZE[1]}; the showcase 960x1200)")
     p.add_argument("--samples", type=whole_number, default=4, metavar="N",
                    help="multisampling samples per pixel, 0 for none (default 4)")
-    p.add_argument("--gamma", action="store_true",
-                   help="sRGB-encode the linear output (gamma-correct); default: linear "
-                   "values clamped to [0, 1], as the course's gl_FragColor")
     p.add_argument("--pipeline", choices=("forward", "deferred"), default="forward",
                    help="forward: one program per material draws each object lit; "
                    "deferred: a G-buffer, then the lights added from it (one sample per "
@@ -45,6 +43,7 @@ def add_view_flags(p: argparse.ArgumentParser) -> None:
                    help="the deferred G-buffer: precise (32-bit float channels) or compact "
                    "(16-bit channels, the position rebuilt from depth). Default: precise")
     add_light_form_flags(p, scene_default=True)
+    add_output_flags(p)  # --exposure, --tone-map, --encoding, --gamma (docs/output.md)
 
 
 def check_deferred_frame(description: scene_file.SceneDescription, size: tuple[int, int],
@@ -64,6 +63,18 @@ def check_deferred_frame(description: scene_file.SceneDescription, size: tuple[i
         raise UserError(f"--size {size[0]}x{size[1]} --pipeline deferred: the G-buffer and "
                         f"light target would take {need / 2**30:.1f} GiB of memory, more "
                         f"than the {MAX_FRAMEBUFFER_BYTES >> 30} GiB allowed; lower --size")
+
+
+def driver_error(exc: Exception, size: tuple[int, int], samples: int) -> UserError:
+    """The driver's refusal as one line that blames what it was: a program it did not
+    compile or link (a module's GLSL: --size had nothing to do with it), else the
+    frame's memory."""
+    text = " ".join(str(exc).split())
+    if any(word in text.lower() for word in ("compil", "link", "shader")):
+        return UserError(f"the GL driver did not compile a program of this scene (a "
+                         f"module's GLSL): {text}")
+    return UserError(f"--size {size[0]}x{size[1]} --samples {samples}: the GL driver could "
+                     f"not draw the frame: {text}")
 
 
 #: ``WxH`` (the shared validator of commands/_common.py)
@@ -97,8 +108,10 @@ def run(args: argparse.Namespace) -> int:
     check_samples(args.samples)
     if args.size is not None:
         check_size(args.size)
+    output_of(args)  # contradicting output flags before the scene is read
     description, default_size, is_showcase = load(args.scene)
     form = light_form_of(args, description.light_form)
+    output = output_of(args, getattr(description, "output", None))
     if not description.objects:
         raise UserError(f"{show_path(args.scene)}: no [[objects]]: nothing to render")
     size = check_view_args(args, default_size)
@@ -119,18 +132,18 @@ def run(args: argparse.Namespace) -> int:
     ctx = shared_headless()
     check_gl_limits(ctx, size, args.samples, textures)
     scene = build_scene(ctx, description, pipeline=args.pipeline, gbuffer=args.gbuffer,
-                        light_form=form)
+                        light_form=form, output=output)
     if args.pipeline == "deferred":
         print(scene.deferred.programs.layout.summary())
     try:
         linear = render_linear(scene, size, args.samples)
     except moderngl.Error as exc:  # memory past what its limits allow, or a user
         # module's GLSL the driver's compiler refused: the driver's words say which
-        raise UserError(f"--size {size[0]}x{size[1]} --samples {args.samples}: the GL "
-                        f"driver could not draw the frame: {exc}") from None
+        raise driver_error(exc, size, args.samples) from None
     finally:
         scene.release()
-    rgb8 = to_8bit(linear, gamma=args.gamma)
+    # with a stage the shader wrote display values: to_8bit clamps and rounds alone
+    rgb8 = to_8bit(linear)
     if is_showcase:
         from ..runtime.showcase import annotate
 
