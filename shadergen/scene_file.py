@@ -58,6 +58,7 @@ from .errors import UserError, show, show_path, unknown_name
 from .files import check_file_name, check_path_text
 from .lightset import Light, LightSet, light
 from .material import COLOUR_PARAMS, KD_SOURCES, Material, material
+from .output import Output, output_from_table
 from .params import Param
 from .registry import DEFAULT_REGISTRY, Registry
 from .scene_checks import check_camera_frame, check_camera_space, check_depth_range
@@ -133,6 +134,8 @@ class SceneDescription:
     background: tuple[float, float, float] = (0.0, 0.0, 0.0)
     #: how several lights of a kind are written (compose's light_form)
     light_form: str = "auto"
+    #: the scene's [output] stage (docs/output.md); None: linear unclamped radiance
+    output: Output | None = None
 
 
 #: the largest scene file read, in bytes (a scene is a few kB; a mesh goes in its own file)
@@ -199,7 +202,7 @@ def load(path: str | Path, registry: Registry = DEFAULT_REGISTRY) -> SceneDescri
 def parse(data: Mapping[str, Any], name: str = "scene", folder: Path | None = None,
           where: str = "scene", registry: Registry = DEFAULT_REGISTRY) -> SceneDescription:
     _only(data, ("name", "target", "background", "modules", "light_form", "camera", "lights",
-                 "objects"), where)
+                 "objects", "output"), where)
     _load_modules(data.get("modules", []), folder, where, registry)
     if "name" in data:
         scene_name = check_file_name(_string(data["name"], f"{where}: name"), f"{where}: name")
@@ -208,6 +211,9 @@ def parse(data: Mapping[str, Any], name: str = "scene", folder: Path | None = No
     target = _string(data.get("target", DEFAULT_TARGET), f"{where}: target")
     get_target(target)
     light_form = parse_form(data.get("light_form", "auto"), f"{where}: light_form")
+    # [output]: exposure (or ev100), tone_map, encoding (docs/output.md)
+    output = output_from_table(data["output"], f"{where}: [output]") if "output" in data \
+        else None
     with _prefixed(where):
         background = BACKGROUND.check("scene", data.get("background", BACKGROUND.default))
     camera = _camera(data.get("camera", {}), where)
@@ -224,7 +230,7 @@ def parse(data: Mapping[str, Any], name: str = "scene", folder: Path | None = No
                     for i, t in enumerate(objects_data))
     check_camera_space(camera, lights, objects, where)
     return SceneDescription(scene_name, target, camera, lights, objects, folder or Path.cwd(),
-                            background, light_form)  # type: ignore[arg-type]
+                            background, light_form, output)  # type: ignore[arg-type]
 
 
 def _load_modules(files: object, folder: Path | None, where: str, registry: Registry) -> None:

@@ -11,6 +11,7 @@ from ..files import write_all
 from ..scene_file import SceneDescription
 from ._common import (check_frames, check_output_file, check_samples, check_size,
                       light_form_of, whole_number)
+from ._output import output_of
 from .render import add_view_flags, check_view_args, load
 
 
@@ -42,6 +43,7 @@ def run(args: argparse.Namespace) -> int:
     check_samples(args.samples)
     if args.size is not None:
         check_size(args.size)
+    output_of(args)  # contradicting output flags before the scene is read
     description, default_size, _ = load(args.scene)
     light_form_of(args)  # the flag's form checked before any window opens
     description = _with_form(description, args)
@@ -56,8 +58,9 @@ def run(args: argparse.Namespace) -> int:
     check_scene_files(description)
     loader = (lambda: _with_form(load(args.scene)[0], args)) if args.scene else None
     # the viewer switches pipelines live (a key): --gbuffer goes with either
-    viewer = Viewer(description, size, args.samples, args.gamma, loader,
-                    pipeline=args.pipeline, gbuffer=args.gbuffer or "precise")
+    viewer = Viewer(description, size, args.samples, loader=loader,
+                    pipeline=args.pipeline, gbuffer=args.gbuffer or "precise",
+                    output=output_of(args, getattr(description, "output", None)))
     try:
         if args.frames is None:
             print(HELP)

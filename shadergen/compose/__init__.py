@@ -21,6 +21,7 @@ from ..registry import DEFAULT_REGISTRY, Registry
 from ..targets import DEFAULT_TARGET, PRECISIONS, get_target
 from ..templating import read_snippet, render
 from ..glsl import library_for
+from ..output import EXPOSURE_UNIFORM, Output, check_output, template_stage
 from ..version import __version__
 from .defaults import defaults
 from .fragment import fragment
@@ -44,6 +45,7 @@ def compose(
     light_loops: bool | None = None,
     allow_over_limits: bool = False,
     light_form: str = "auto",
+    output: Output | None = None,
 ) -> ShaderPair:
     """The GLSL pair of ``material`` under ``lights``, cached by structural key.
 
@@ -62,7 +64,13 @@ def compose(
     target guarantees (GLSL ES 1.00 Appendix A's counting, shadergen/compose/limits.py)
     is refused with a UserError naming the count, the limit and a remedy, unless
     ``allow_over_limits`` (for a device known to offer more). Light counts no target
-    can hold are refused before anything is composed."""
+    can hold are refused before anything is composed.
+
+    ``output`` (docs/output.md): the output stage of a pair for the screen (exposure,
+    tone map, encoding); its tone map and encoding are in the key, its exposure is the
+    uniform ``uExposure``. None (the default): no stage, the pair writes linear
+    unclamped radiance (for a float target or a later pass)."""
+    output = check_output(output)
     name = parse_form(light_form)
     allow_over_limits = check_bool_argument(allow_over_limits, "allow_over_limits")  # "no" is true
     if light_loops is not None:
@@ -76,7 +84,8 @@ def compose(
         raise unknown_name("precision", precision, PRECISIONS)
     structure = material.structure if isinstance(material, Material) else material
     loops, step = form_of(name, structure, counts_of(lights, registry), target, registry)
-    return compose_spec(spec_of(material, lights, target, precision, registry, loops, step),
+    return compose_spec(spec_of(material, lights, target, precision, registry, loops, step,
+                                output.form if output else None),
                         registry, allow_over_limits)
 
 
@@ -138,10 +147,24 @@ def _title(p: Plan) -> str:
     return f"{' + '.join(parts) or 'no BRDF'}; lights: {lights}"
 
 
+def _output_stage(p: Plan, io: Interface) -> tuple[Interface, dict[str, Any] | None]:
+    """The output stage's uniform after the pair's own, and what the template spells."""
+    stage = template_stage(p.spec.output)
+    if stage is None:
+        return io, None
+    exposure = Variable(EXPOSURE_UNIFORM, "float", "exposure: the linear scale on the "
+                        "radiance before tone mapping (1: as shaded)", stage="fragment",
+                        param=("output", "exposure"),
+                        feed={"source": "output", "field": "exposure", "how": "value"})
+    return Interface(io.attributes, io.varyings, io.vertex_uniforms,
+                     (*io.fragment_uniforms, exposure)), stage
+
+
 def _compose(p: Plan, registry: Registry) -> ShaderPair:
     t = get_target(p.spec.target)
-    io = interface(p)
-    f = fragment(p)
+    own = interface(p)
+    io, stage = _output_stage(p, own)
+    f = fragment(p, stage["sources"] if stage else ())
     title = _title(p)
     common = {
         "version_line": t.version_line,
@@ -176,12 +199,14 @@ def _compose(p: Plan, registry: Registry) -> ShaderPair:
         "needs_tangent": Need.TANGENT in p.needs,
         "ka": "uKa",
         "inputs": (),  # main reads its inputs from the varyings and uniforms
+        "output": stage,
     })
     options = {role: dict(mod.resolve_options(None))
                for role, mod in (("diffuse", p.diffuse), ("specular", p.specular)) if mod}
     return ShaderPair(p.spec, pair_name(p.spec, registry), vertex, frag, io.attributes,
                       io.varyings, io.uniforms, title, f.library.constants,
-                      defaults(p, io), options,
+                      {**defaults(p, own), **({EXPOSURE_UNIFORM: 1.0} if stage else {})},
+                      options,
                       {role: mod.departures for role, mod in (("diffuse", p.diffuse),
                                                               ("specular", p.specular)) if mod},
                       limits.limits(io, t), _light_kinds(p))

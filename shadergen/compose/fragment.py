@@ -126,7 +126,8 @@ def _terms(p: Plan, kd: Expr, sources: list[str]) -> tuple[Term, ...]:
     return tuple(terms)
 
 
-def fragment(p: Plan) -> Fragment:
+def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragment:
+    """``output_sources``: the output stage's snippets, whose library names count too."""
     loops = p.spec.light_loops
     kd_source = p.kd_source
     kd_main = kd_source if kd_source in ("texture", "vertex") else None
@@ -194,7 +195,8 @@ def fragment(p: Plan) -> Fragment:
                 _at(light, i) for i in range(passes, count) for light in first)))
     named = {"safeNormalize"} if p.needs & {Need.N, Need.V, Need.TANGENT, Need.H} else set()
     named.add("MAX_VALUE")  # main clamps the output (inf past the largest float)
-    library = library_for([s.source for s in snippets] + [" ".join(sorted(named))],
+    library = library_for([s.source for s in snippets] + list(output_sources)
+                          + [" ".join(sorted(named))],
                           p.spec.precision)
     sequenced, writes_color = _sequence(tuple(blocks))
     return Fragment(library, tuple(snippets), brdf, views, sequenced, kd_main, writes_color)

@@ -36,6 +36,10 @@ class PairSpec:
     #: lights per pass of that loop: k > 1 writes k lights in its body (a partial
     #: unroll), the count's remainder after it, unrolled
     light_step: int = 1
+    #: the output stage's (tone map, encoding) of a pair for the screen; None: no stage
+    #: (linear unclamped radiance, for a float target or a later pass). Its exposure is a
+    #: uniform, not in the spec
+    output: tuple[str, str] | None = None
 
     @cached_property
     def key(self) -> str:
@@ -48,13 +52,15 @@ class PairSpec:
             del fields["modules"]
         if self.light_step == 1:
             del fields["light_step"]
+        if self.output is None:
+            del fields["output"]
         canonical = json.dumps(fields, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
 
 def spec_of(material: Material | MaterialStructure, lights: LightsLike, target: str,
             precision: str, registry: Registry, light_loops: bool = False,
-            light_step: int = 1) -> PairSpec:
+            light_step: int = 1, output: tuple[str, str] | None = None) -> PairSpec:
     """The spec of a pair; ``light_loops`` and ``light_step`` are kept only where they
     change the source (a kind with enough lights to loop over), so that one source has
     one key."""
@@ -62,7 +68,8 @@ def spec_of(material: Material | MaterialStructure, lights: LightsLike, target: 
     counts = counts_of(lights, registry)
     loops = light_loops and has_loop(structure, counts, registry, light_step)
     return PairSpec(structure, counts, target, precision, loops,
-                    modules_digest(structure, counts, registry), light_step if loops else 1)
+                    modules_digest(structure, counts, registry), light_step if loops else 1,
+                    output)
 
 
 def modules_digest(structure: MaterialStructure, counts: LightCounts,
@@ -105,7 +112,8 @@ def pair_name(spec: PairSpec, registry: Registry) -> str:
     loops = ""
     if spec.light_loops:
         loops = "-loops" + (str(spec.light_step) if spec.light_step > 1 else "")
-    return f"{'+'.join(terms)}__{lights}__{spec.target}{precision}{loops}"
+    output = f"__{spec.output[0]}-{spec.output[1]}" if spec.output else ""
+    return f"{'+'.join(terms)}__{lights}__{spec.target}{precision}{loops}{output}"
 
 
 def _term_name(term: Term | None, role: str, registry: Registry) -> str:

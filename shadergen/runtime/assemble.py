@@ -5,6 +5,7 @@ from __future__ import annotations
 import moderngl
 
 from ..scene_checks import check_object_meshes
+from ..output import Output
 from ..scene_file import SceneDescription
 from ..targets import DEFAULT_TARGET, get_target
 from .loading import mesh_from_name
@@ -22,14 +23,16 @@ def runtime_target(target: str) -> str:
 
 def build_scene(ctx: moderngl.Context, description: SceneDescription, *,
                 pipeline: str = "forward", gbuffer: str = "precise",
-                light_form: str | None = None) -> Scene:
+                light_form: str | None = None, output: Output | None = None) -> Scene:
     """Meshes are made once per name: objects naming the same mesh share it (and its
-    buffers), each with its own material and vertex arrays."""
+    buffers), each with its own material and vertex arrays. ``output``: the stage the
+    command line asks for, else the scene's own ``[output]``."""
     scene = Scene(ctx, description.lights, description.camera,
                   target=runtime_target(description.target),
                   background=description.background, folder=description.folder,
                   light_form=light_form or description.light_form, pipeline=pipeline,
-                  gbuffer=gbuffer)
+                  gbuffer=gbuffer,
+                  output=output if output is not None else getattr(description, "output", None))
     meshes: dict[str, Mesh] = {}
     for obj in description.objects:
         if obj.mesh not in meshes:

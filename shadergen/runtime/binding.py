@@ -24,8 +24,10 @@ from ..compose.forms import parse_form
 from ..errors import UserError
 from ..lightset import LightSet
 from ..material import Material
+from ..output import Output, check_output
 from ..targets import DEFAULT_TARGET
 from .mesh import Mesh
+from .output import write_exposure
 from .resources import Resources
 from .transforms import gl_bytes, normal_matrix
 
@@ -37,8 +39,11 @@ class MaterialBinding:
 
     def __init__(self, resources: Resources, material: Material, lights: LightSet, *,
                  target: str = DEFAULT_TARGET, folder: Path | None = None,
-                 light_loops: bool = False, light_form: str = "auto") -> None:
+                 light_loops: bool = False, light_form: str = "auto",
+                 output: Output | None = None) -> None:
         self.resources = resources
+        #: the output stage (docs/output.md); None: linear unclamped radiance
+        self._output = check_output(output)
         self.target = target
         #: compose(..., light_form=): how several lights of a kind are written
         #: (``light_loops``, the older spelling, is the form ``loops``)
@@ -79,10 +84,23 @@ class MaterialBinding:
         self._light_values = values
 
     @property
+    def output(self) -> Output | None:
+        return self._output
+
+    @output.setter
+    def output(self, output: Output | None) -> None:
+        """Another stage: a new tone map or encoding is a new program, a new exposure
+        only a uniform."""
+        output = check_output(output)
+        if (output and output.form) != (self._output and self._output.form):
+            self._pair = None
+        self._output = output
+
+    @property
     def pair(self) -> ShaderPair:
         if self._pair is None:
             self._pair = compose(self._material, self._lights, self.target,
-                                 light_form=self.light_form)
+                                 light_form=self.light_form, output=self._output)
         return self._pair
 
     @property
@@ -99,6 +117,7 @@ class MaterialBinding:
         prog = self.program
         bind_object(prog, self._material, matP, matVM, self.resources, self.folder)
         write_uniforms(prog, self._light_values)
+        write_exposure(prog, self._output)
         vao = mesh.vertex_array(prog)
         self._selected = mesh
         return vao

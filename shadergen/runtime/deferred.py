@@ -21,6 +21,7 @@ import numpy as np
 
 from ..deferred import DeferredProgram, DeferredSet, compose_deferred, light_range, split_lights
 from ..glsl import CONSTANTS_BY_NAME
+from .output import display_background, output_stage, write_exposure
 from ..lightset import Light, LightSet
 from ..scene_file import Camera
 from ..templating import render
@@ -38,14 +39,17 @@ MIN_DISTANCE = float(CONSTANTS_BY_NAME["MIN_DISTANCE"].highp)
 LIT_LARGEST = {"precise": "3.4e38", "compact": "65504.0"}
 
 
-def copy_sources(gbuffer: str) -> tuple[str, str]:
-    """The copy pass's vertex and fragment sources for the lit image of ``gbuffer``."""
+def copy_sources(gbuffer: str, output: tuple[str, str] | None = None) -> tuple[str, str]:
+    """The copy pass's vertex and fragment sources for the lit image of ``gbuffer``, with
+    the output stage of ``output`` (tone map, encoding): the one place a deferred frame
+    runs it (its G-buffer and light passes write floats for a later pass)."""
     version = "#version 330 core"
     vertex = render("screen_vertex.glsl.j2", {
         "version_line": version, "es": False, "generator": "shadergen",
         "title": "copy of the lit image", "key": "-"})
     fragment = render("deferred_copy.glsl.j2", {"version_line": version,
-                                                "largest": LIT_LARGEST[gbuffer]})
+                                                "largest": LIT_LARGEST[gbuffer],
+                                                "output": output_stage(output)})
     return vertex, fragment
 
 
@@ -124,10 +128,12 @@ class DeferredRenderer:
         return prog
 
     def _copy_program(self) -> moderngl.Program:
-        key = f"copy-{self.programs.layout.format}"
+        output = getattr(self.scene, "output", None)
+        form = output.form if output is not None else None
+        key = f"copy-{self.programs.layout.format}-{form}"
         prog = self._programs.get(key)
         if prog is None:
-            vertex, fragment = copy_sources(self.programs.layout.format)
+            vertex, fragment = copy_sources(self.programs.layout.format, form)
             prog = self.scene.ctx.program(vertex_shader=vertex, fragment_shader=fragment)
             self._programs[key] = prog
         return prog
@@ -285,12 +291,13 @@ class DeferredRenderer:
     def _copy_pass(self, clear: bool) -> None:
         """The lit image into the framebuffer bound now, where a surface was drawn."""
         if clear:
-            self.scene.ctx.clear(*self.scene.background, 1.0, depth=1.0)
+            self.scene.ctx.clear(*display_background(self.scene), 1.0, depth=1.0)
         copy = self._copy_program()
         self._targets["light"].use(0)
         self._targets["depth"].use(1)
         write_sampler(copy, "uImage", 0)
         write_sampler(copy, "uDepth", 1)
+        write_exposure(copy, getattr(self.scene, "output", None))
         self._vertex_array(copy).render(moderngl.TRIANGLES, vertices=3)
 
     def _regions(self, programs: DeferredSet, mat_v: np.ndarray, mat_p: np.ndarray,

@@ -18,12 +18,14 @@ from ..lightset import LightSet
 from ..material import Material
 from ..errors import UserError, show
 from ..scene_file import BACKGROUND, Camera
+from ..output import Output, check_output
 from ..targets import DEFAULT_TARGET, get_target
 from ..deferred import check_format, check_pipeline
 from .binding import MaterialBinding
 from .deferred import DeferredRenderer
 from .frame import SceneObject, projection_matrix, view_matrix
 from .mesh import Mesh
+from .output import display_background
 from .resources import Resources
 from .transforms import finite32, normal_matrix
 
@@ -42,8 +44,12 @@ class Scene:
                  target: str = DEFAULT_TARGET, background: tuple[float, float, float] =
                  (0.0, 0.0, 0.0), resources: Resources | None = None,
                  folder: Path | None = None, light_loops: bool = False,
-                 light_form: str = "auto", pipeline: str = "forward", gbuffer: str = "precise") -> None:
+                 light_form: str = "auto", pipeline: str = "forward", gbuffer: str = "precise",
+                 output: Output | None = None) -> None:
         self.ctx = ctx
+        #: the output stage of every pair for the screen, and of the deferred copy
+        #: (docs/output.md); None: linear unclamped radiance, as before stages existed
+        self._output = check_output(output, "Scene(output)")
         self.lights = _light_set(lights)
         if camera is not None and not isinstance(camera, Camera):
             raise UserError(f"Scene(camera) = {show(camera)} must be a Camera, not a "
@@ -93,6 +99,29 @@ class Scene:
         self._lights = _light_set(lights)  # a str was an AttributeError at the draw
 
     @property
+    def output(self) -> Output | None:
+        return self._output
+
+    @output.setter
+    def output(self, output: Output | None) -> None:
+        """Another stage for every object: a new exposure writes a uniform at the next
+        draw, a new tone map or encoding compiles its programs then."""
+        self._output = check_output(output, "Scene.output")
+        for obj in self.objects:
+            obj.binding.output = self._output
+
+    @property
+    def exposure(self) -> float:
+        return self._output.exposure if self._output is not None else 1.0
+
+    @exposure.setter
+    def exposure(self, value: float) -> None:
+        """The stage's exposure alone (a uniform); a scene with no stage gets one
+        (tone map none, linear), which compiles its programs once."""
+        base = self._output or Output()
+        self.output = Output(base.tone_map, base.encoding, value)
+
+    @property
     def compilations(self) -> int:
         """Programs compiled so far: one per material structure × light set."""
         return self.resources.compilations
@@ -104,7 +133,8 @@ class Scene:
                             f"{type(mesh).__name__}")
         model = np.eye(4) if matM is None else _model_matrix(matM)
         binding = MaterialBinding(self.resources, material, self.lights, target=self.target,
-                                  folder=self.folder, light_form=self.light_form)
+                                  folder=self.folder, light_form=self.light_form,
+                                  output=self._output)
         obj = SceneObject(name or f"object{len(self.objects)}", mesh, binding, model)
         self.objects.append(obj)
         return obj
@@ -119,7 +149,7 @@ class Scene:
             self.deferred.draw(aspect, clear)
             return
         if clear:
-            self.ctx.clear(*self.background, 1.0, depth=1.0)
+            self.ctx.clear(*display_background(self), 1.0, depth=1.0)
         self.ctx.enable(moderngl.DEPTH_TEST)
         mat_v = view_matrix(self.camera)
         mat_p = projection_matrix(self.camera, aspect)

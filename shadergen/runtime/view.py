@@ -21,13 +21,13 @@ from typing import Any
 import numpy as np
 
 from ..errors import UserError
+from ..output import Output
 from ..scene_checks import MAX_DEPTH_RANGE
 from ..scene_file import Camera, SceneDescription
 from .assemble import build_scene
 from .context import attach_current, captured_stderr, check_gl_limits, driver_said
 from .controls import Controls
 
-GL_FRAMEBUFFER_SRGB = 0x8DB9  # writes to an sRGB-capable framebuffer get sRGB-encoded
 
 HELP = ("drag: orbit   scroll: zoom   Tab: next object   B: cycle BRDF   "
         "Left/Right: pick parameter   Up/Down: change it   R: reset view   F5: reload   "
@@ -96,7 +96,14 @@ class Viewer:
     def __init__(self, description: SceneDescription, size: tuple[int, int],
                  samples: int = 4, gamma: bool = False,
                  loader: Callable[[], SceneDescription] | None = None,
-                 pipeline: str = "forward", gbuffer: str = "precise") -> None:
+                 pipeline: str = "forward", gbuffer: str = "precise",
+                 output: Output | None = None) -> None:
+        # gamma, the older spelling: the sRGB encoding in the shader, as `render --gamma`
+        # (the window is never sRGB-capable: the stage encodes, GL must not again)
+        if gamma and output is None:
+            output = Output(encoding="srgb")
+        #: the output stage (docs/output.md), kept across reloads
+        self.output = output
         #: reads the scene file again (F5); None for the showcase
         self.loader = loader
         glfw = _glfw()
@@ -117,7 +124,7 @@ class Viewer:
         glfw.window_hint(glfw.OPENGL_PROFILE, glfw.OPENGL_CORE_PROFILE)
         glfw.window_hint(glfw.OPENGL_FORWARD_COMPAT, True)
         glfw.window_hint(glfw.SAMPLES, samples)
-        glfw.window_hint(glfw.SRGB_CAPABLE, gamma)
+        glfw.window_hint(glfw.SRGB_CAPABLE, False)
         self.name = description.name
         with captured_stderr() as said:
             try:
@@ -144,9 +151,8 @@ class Viewer:
             glfw.destroy_window(self.window)
             glfw.terminate()
             raise
-        if gamma:  # the same sRGB curve as `render --gamma`, applied by GL on write
-            self.ctx.enable_direct(GL_FRAMEBUFFER_SRGB)
-        self.scene = build_scene(self.ctx, description, pipeline=pipeline, gbuffer=gbuffer)
+        self.scene = build_scene(self.ctx, description, pipeline=pipeline, gbuffer=gbuffer,
+                                 output=output)
         self.controls = Controls(self.scene)
         self.orbit = Orbit(description.camera)
         self._drag: tuple[float, float] | None = None
@@ -211,7 +217,7 @@ class Viewer:
         try:
             description = self.loader()
             scene = build_scene(self.ctx, description, pipeline=self.scene.pipeline,
-                                gbuffer=self.scene.deferred.gbuffer)
+                                gbuffer=self.scene.deferred.gbuffer, output=self.output)
         except UserError as exc:
             print(f"shadergen view: reload: {exc}", file=sys.stderr)
             return False
