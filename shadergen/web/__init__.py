@@ -16,3 +16,15 @@ def runtime_source() -> str:
     """The runtime as one ES module (its modules bundled), which a page inlines and
     writes beside it as shadergen.js."""
     return bundle(HERE)
+
+
+#: the package's files that are not the runtime: the page's own code and template
+PAGE_ONLY = frozenset({"app.js", "index.html"})
+
+
+def runtime_files() -> dict[str, bytes]:
+    """The runtime as a user installs it (``shadergen web --runtime-only DIR``): its ES
+    modules, ``package.json`` and the TypeScript declarations, by file name."""
+    names = sorted(p.name for p in HERE.iterdir() if p.is_file() and p.suffix in (".js", ".ts", ".json")
+                   and p.name not in PAGE_ONLY)
+    return {name: (HERE / name).read_bytes() for name in names}

@@ -34,3 +34,4 @@ export {
   LINEAR8_TOLERANCE, srgbToLinear, linearToSrgb, loadImage, textureMode, Texture
 } from "./textures.js";
 export { Scene } from "./scenes.js";
+export { threeLights, threeGeometry, threeMaterial } from "./three.js";

@@ -42,7 +42,11 @@ def test_the_node_unit_tests_pass(tmp_path):
     out = done.stdout + done.stderr
     assert done.returncode == 0, out[-4000:]
     counts = {k: int(v) for k, v in re.findall(r"^# (pass|fail|skipped) (\d+)$", out, re.M)}
-    assert counts.get("fail") == 0 and counts.get("skipped") == 0, out[-2000:]
+    # three.test.mjs skips without npm's three (tests/web/npm): allowed only where npm is
+    # absent outside CI (scripts/setup.sh installs it wherever npm is)
+    three_missing = not (NODE_TESTS.parent / "npm" / "node_modules" / "three").is_dir()
+    may_skip = three_missing and shutil.which("npm") is None and not os.environ.get("CI")
+    assert counts.get("fail") == 0 and (may_skip or counts.get("skipped") == 0), out[-2000:]
     assert counts.get("pass", 0) >= 11, out[-2000:]
 
 
