@@ -28,3 +28,16 @@ fi
     | grep -v "^WARNING: Location" || true
 .venv/bin/python -c "import shadergen, moderngl, glfw" \
     || { echo "setup: the install failed" >&2; exit 1; }
+
+# the browser tests' npm tools (tests/web/npm: three.js, TypeScript), pinned by its lock
+# file; again only when the lock file is newer than what npm installed
+npm_dir=tests/web/npm
+if command -v npm >/dev/null 2>&1; then
+    if [ ! -f "$npm_dir/node_modules/.package-lock.json" ] \
+            || [ "$npm_dir/package-lock.json" -nt "$npm_dir/node_modules/.package-lock.json" ]; then
+        npm ci --prefix "$npm_dir" --no-audit --no-fund --silent \
+            || { echo "setup: npm ci in $npm_dir failed" >&2; exit 1; }
+    fi
+else
+    echo "setup: npm is not installed: the three.js and TypeScript tests will skip" >&2
+fi
