@@ -71,6 +71,14 @@ class Registry:
     pairs: OrderedDict[str, CachedPair] = field(default_factory=OrderedDict, repr=False)
     _identities: dict[type[Module], _Identity] = field(default_factory=dict, repr=False)
 
+    def __repr__(self) -> str:
+        """Short, for it is in help()'s signatures as a default argument (the dataclass's
+        repr listed every module class): ``DEFAULT_REGISTRY`` or the counts."""
+        if self is globals().get("DEFAULT_REGISTRY"):
+            return "DEFAULT_REGISTRY"
+        return (f"Registry(lights={len(self.lights)}, diffuse={len(self.diffuse)}, "
+                f"specular={len(self.specular)}, quantizers={len(self.quantizers)})")
+
     def register(self, module: type[Module], check_glsl: bool = True) -> type[Module]:
         """Add a module class (usable as a decorator), replacing one of the same name.
         Its declaration is checked, then its snippets are compiled by glslang unless
