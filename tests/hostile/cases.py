@@ -1247,4 +1247,6 @@ def _api() -> list[ApiCase]:
     return cases
 
 
-API_CASES: list[ApiCase] = _api()
+from .cases_modules import API_CASES as MODULE_API_CASES  # noqa: E402 - it imports ApiCase
+
+API_CASES: list[ApiCase] = _api() + MODULE_API_CASES
