@@ -8,9 +8,11 @@ meanings, units) must stay on its line. Snippet files are checked by glslang in
 
 from __future__ import annotations
 
+import inspect
 import math
 import os
 import unicodedata
+from pathlib import Path
 
 from .errors import UserError, show
 from .expressions import check_expression
@@ -82,7 +84,7 @@ def check_declaration(module: object) -> None:
         _check_param(label, module.name, p)
     if not module.all_snippet_paths() and _needs_snippet(module):
         raise UserError(f"module {label}: no snippet file {module.stem or module.name}.glsl "
-                        f"in {module.folder()}")
+                        f"in {module.folder()}{_why_that_file(module)}")
 
 
 #: a module name's length: it becomes file names (pairs, snippets) and GLSL identifiers
@@ -153,6 +155,27 @@ def _check_param(label: str, owner: str, p: Param) -> None:
     _check_text(label, f"param {p.name} meaning", p.meaning)
     _check_text(label, f"param {p.name} unit", p.unit)
     p.check(owner, p.default)
+
+
+def _why_that_file(module: type[Module]) -> str:
+    """Why the snippet has that name: its ``stem``, else its ``name``, never the Python
+    file's (a module renamed to ``lambert`` looks for lambert.glsl); and the .glsl file
+    a ``stem`` could name instead: the Python file's namesake, or the folder's only one."""
+    if module.stem:
+        return f" (its stem = {module.stem!r} names it)"
+    folder = module.folder()
+    there = sorted(p.stem for p in folder.glob("*.glsl")) if folder.is_dir() else []
+    try:
+        source = inspect.getsourcefile(module)
+    except TypeError:  # a class made where there is no file
+        source = None
+    own = Path(source).stem if source else ""
+    hint = own if own in there else (there[0] if len(there) == 1 else "")
+    why = (f" (a snippet is named after the module's name = {module.name!r}, or its stem, "
+           "not after the Python file")
+    if hint:
+        return f"{why}; {hint}.glsl is there: declare stem = {hint!r})"
+    return f"{why}; declare stem = 'FILE' to read FILE.glsl)"
 
 
 def _needs_snippet(module: type[Module]) -> bool:

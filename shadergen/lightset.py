@@ -3,7 +3,7 @@
 from __future__ import annotations
 
 import itertools
-from collections.abc import Iterable, Mapping
+from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
 from typing import Any, Union
 
@@ -39,13 +39,29 @@ class Light:
         return self.module.chosen_options()
 
     def uniform_values(self, view: np.ndarray | None = None) -> dict[str, Any]:
-        """Values by uniform suffix, moved into camera space by ``view`` (matV)."""
-        return self.module.uniform_values(self.params, check_view(view))
+        """Values by uniform suffix, moved into camera space by ``view`` (matV); a
+        UserError naming the parameter if a moved value is past float32."""
+        return _camera_values(self, check_view(view), f"light {self.kind!r}")
 
     def with_params(self, **changes: object) -> Light:
         """A copy with parameter values changed, checked by the light's own module
         (whatever registry it came from)."""
         return _checked(self.module, {**self.params, **changes})
+
+
+def _camera_values(item: Light, view: np.ndarray | None, label: str) -> dict[str, Any]:
+    """``item``'s uniform values moved by ``view``, each finite in float32: a point of
+    1e30 through a view that scales by 1e10 was 1e40, which reaches a float uniform as
+    inf."""
+    values = item.module.uniform_values(item.params, view)
+    for u in item.module.uniforms():
+        moved = np.asarray(values.get(u.name, 0.0), dtype=np.float64)
+        if not (np.all(np.isfinite(moved)) and np.all(np.abs(moved) <= FLOAT32_MAX)):
+            what = f"{u.param} = {show(item.params[u.param])}" if u.param else u.name
+            raise UserError(f"{label}: {what} moved into camera space by "
+                            f"uniform_values(view) is {show(moved.tolist())}, past float32's "
+                            f"largest value {FLOAT32_MAX:.3g}")
+    return values
 
 
 def light(kind: str, *, registry: Registry = DEFAULT_REGISTRY, **params: object) -> Light:
@@ -86,8 +102,15 @@ def _checked(module: type[LightModule], params: Mapping[str, object]) -> Light:
 
 @dataclass(frozen=True)
 class LightSet:
+    """The lights of a scene, in the order given; ``for light in lights`` walks them.
+    ``registry`` orders the kinds (the pair's structure) and is the one the lights came
+    from."""
+
     lights: tuple[Light, ...]
     registry: Registry = field(default=DEFAULT_REGISTRY, compare=False, repr=False)
+
+    def __iter__(self) -> Iterator[Light]:
+        return iter(self.lights)
 
     def __post_init__(self) -> None:  # the argument checks: a tuple of Light, bounded
         lights = check_lights_argument(self.lights, argument="LightSet(lights)")
@@ -111,9 +134,10 @@ class LightSet:
         """Per uniform GLSL name (``uSpotPosition``), the list of values, one per light."""
         view = check_view(view)
         values: dict[str, list[Any]] = {}
-        for item in self.lights:
+        for i, item in enumerate(self.lights):
             prefix = item.module.prefix()
-            for suffix, v in item.uniform_values(view).items():
+            label = f"LightSet.lights[{i}] ({item.kind})"
+            for suffix, v in _camera_values(item, view, label).items():
                 values.setdefault(f"u{prefix}{suffix}", []).append(v)
         return values
 

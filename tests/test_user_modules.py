@@ -274,3 +274,71 @@ def test_registration_runs_the_validation_layer_s_check(tmp_path, monkeypatch):
     monkeypatch.setattr(registry, "GLSL_CHECK", [])
     with pytest.raises(RuntimeError, match="no GLSL check is installed"):
         s.Registry().register(wrap)
+
+
+def test_need_T_is_the_tangent_and_a_wrong_name_lists_the_members():
+    """The docs' arguments are N, T, L, V, H; the member was Need.TANGENT alone, and
+    Need.T a bare AttributeError: T."""
+    assert s.Need.T is s.Need.TANGENT and s.Need.P is s.Need.POSITION
+    assert list(s.Need) == [s.Need.N, s.Need.L, s.Need.V, s.Need.H, s.Need.POSITION,
+                            s.Need.TEXCOORD, s.Need.TANGENT]  # aliases are no new members
+    with pytest.raises(AttributeError, match=r"Need has no member 'TEX'; the members are "
+                       r"Need\.N, Need\.L, .*Need\.TANGENT, Need\.T, Need\.P"):
+        s.Need.TEX  # noqa: B018
+
+
+def test_a_module_that_needs_need_T_composes_with_the_tangent(tmp_path):
+    module = _module(tmp_path, "aniso", """
+        float aniso(vec3 N, vec3 T, vec3 L)
+        {
+            return saturate(dot(N, L)) * (0.5 + 0.5 * dot(T, L));
+        }
+    """, role="diffuse", function="aniso", needs=frozenset({s.Need.N, s.Need.T, s.Need.L}))
+    reg = s.DEFAULT_REGISTRY.copy()
+    reg.register(module)
+    pair = s.compose(s.material("aniso", registry=reg), [s.light("directional", registry=reg)])
+    assert "aTangent" in [a.name for a in pair.attributes]
+
+
+def test_the_snippet_is_found_from_name_and_the_error_says_so(tmp_path):
+    """Renaming a module to lambert looks for lambert.glsl: the error says which file,
+    why, and the stem that reads the file that is there."""
+    folder = tmp_path / "mine"
+    folder.mkdir()
+    (folder / "wrap.glsl").write_text(textwrap.dedent(WRAP))
+    (folder / "wrap.py").write_text(textwrap.dedent('''
+        from shadergen import BrdfModule, Need, Param, register
+
+        @register
+        class Wrap(BrdfModule):
+            name = "lambert"; title = "Wrap"; role = "diffuse"; function = "wrapDiffuse"
+            needs = frozenset({Need.N, Need.L})
+            params = (Param("wrap", "float", 0.5, 0.0, 1.0, "how far light wraps"),)
+    '''))
+    with pytest.raises(UserError, match=r"no snippet file lambert\.glsl in .*mine \(a snippet "
+                       r"is named after the module's name = 'lambert', or its stem, not after "
+                       r"the Python file; wrap\.glsl is there: declare stem = 'wrap'\)"):
+        s.load_modules(folder / "wrap.py", s.DEFAULT_REGISTRY.copy())
+    text = (folder / "wrap.py").read_text().replace('name = "lambert";',
+                                                    'name = "lambert"; stem = "wrap";')
+    (folder / "wrap.py").write_text(text)
+    reg = s.DEFAULT_REGISTRY.copy()
+    s.load_modules(folder / "wrap.py", reg)
+    assert reg.diffuse["lambert"].function == "wrapDiffuse"
+
+
+def test_help_shows_the_default_registry_by_name_not_its_whole_repr():
+    import pydoc
+
+    for obj in (s.material, s.LightSet, s.light):
+        text = pydoc.render_doc(obj, renderer=pydoc.plaintext)
+        assert "registry: 'Registry' = DEFAULT_REGISTRY" in text, text[:400]
+        assert "<class 'shadergen" not in text  # the dataclass's repr named every module
+    assert repr(s.Registry()) == "Registry(lights=0, diffuse=0, specular=0, quantizers=0)"
+
+
+def test_a_light_set_iterates_over_its_lights():
+    lights = s.LightSet((s.light("ambient"), s.light("spot"), s.light("directional")))
+    assert [light.kind for light in lights] == ["ambient", "spot", "directional"]
+    assert list(lights) == list(lights.lights)
+    assert s.compose(s.material(), list(lights)).key == s.compose(s.material(), lights).key
