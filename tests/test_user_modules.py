@@ -342,3 +342,14 @@ def test_a_light_set_iterates_over_its_lights():
     assert [light.kind for light in lights] == ["ambient", "spot", "directional"]
     assert list(lights) == list(lights.lights)
     assert s.compose(s.material(), list(lights)).key == s.compose(s.material(), lights).key
+
+
+def test_every_field_of_the_precision_object_is_documented():
+    """error_budget's p (shadergen/precision.py) was documented nowhere."""
+    from dataclasses import fields
+
+    from shadergen.precision import Precision
+
+    guide = (Path(__file__).resolve().parents[1] / "docs" / "modules.md").read_text()
+    for name in [f.name for f in fields(Precision)] + ["vector", "pow_rel"]:
+        assert f"| `p.{name}" in guide, name
