@@ -15,6 +15,7 @@ from ..errors import UserError, show_path
 from ..files import TEMP_PREFIX, check_path_text, folder_lock
 from ..targets import PRECISIONS
 from ._common import add_light_form_flags, light_form_of, print_path
+from ._output import add_output_flags, output_of
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -35,6 +36,7 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--precision", default="highp", metavar="PRECISION",
                    help=f"float precision: {', '.join(PRECISIONS)}")
     add_light_form_flags(p, loops_flag=True, scene_default=True)
+    add_output_flags(p)  # --exposure, --tone-map, --encoding, --gamma (docs/output.md)
     p.set_defaults(run=run)
 
 
@@ -43,6 +45,7 @@ def run(args: argparse.Namespace) -> int:
 
     check_target(args.target)
     light_form_of(args)  # a wrong --light-form before the scene is read
+    output_of(args)  # contradicting output flags before the scene is read
     if args.precision not in PRECISIONS:
         from ..errors import unknown_name
 
@@ -65,7 +68,8 @@ def run(args: argparse.Namespace) -> int:
 
     check_scene_files(description)
     files = build(description, args.target, args.precision,
-                  light_form=light_form_of(args, description.light_form))
+                  light_form=light_form_of(args, description.light_form),
+                  output=output_of(args, description.output))
     write_folder(out, files, shown)
     print_path(shown / "index.html")
     return 0

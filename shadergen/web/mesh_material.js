@@ -11,6 +11,7 @@ import { program, upload, flat } from "./programs.js";
 import { materialValue } from "./values.js";
 import { LightFrame } from "./lights.js";
 import { Texture } from "./textures.js";
+import { outputValue } from "./output.js";
 
 /** Vertex streams (positions, normals, texcoords, colors, tangents: Float32Array) and
  *  triangle indices; a stream's buffer is made on the first select that needs it. */
@@ -202,6 +203,7 @@ export class Material {
         gl.bindTexture(gl.TEXTURE_2D, texture.texture);
         gl.uniform1i(u.location, spec.unit);
       } else if (f.source === "material") upload(gl, u, this._fixed.get(u.name), sabotage);
+      else if (f.source === "output") upload(gl, u, outputValue(this, f), sabotage); // output.js
       else if (f.source === "light") {
         if (!this._lights) throw new Error(`${u.name}: no lights set (Material.setLights)`);
         upload(gl, u, this._lights.value(u), sabotage);

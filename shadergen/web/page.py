@@ -36,6 +36,7 @@ from ..compose.forms import form_name
 from ..errors import ComposeError, UserError, show
 from ..files import fit_name
 from ..material import Material
+from ..output import Output
 from ..scene_file import SceneDescription
 from ..targets import get_target
 from . import HERE, runtime_source
@@ -58,10 +59,12 @@ WIDTHS = {"positions": 3, "normals": 3, "texcoords": 2, "colors": 3, "tangents":
 
 def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
           precision: str = "highp", light_loops: bool = False,
-          light_form: str | None = None) -> dict[str, bytes]:
+          light_form: str | None = None, output: Output | None = None) -> dict[str, bytes]:
     """Every file of the page, by path relative to the output folder. ``light_form``
     (compose's; default the scene file's) or, the older way, ``light_loops``."""
     form = light_form or ("loops" if light_loops else description.light_form)
+    # the output stage (docs/output.md): the command line's, else the scene's [output]
+    output = output if output is not None else description.output
     check_target(target)
     if not description.objects:
         raise UserError(f"scene {show(description.name)} has no [[objects]]: nothing to draw")
@@ -73,7 +76,7 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
     objects = []
     for obj in description.objects:
         pair = compose(obj.material, description.lights, target, precision,
-                       light_form=form)
+                       light_form=form, output=output)
         name = by_key.get(pair.key)
         if name is None:
             # a file name (pairs/NAME.vert): a long structural name gets a hash (files.py)
@@ -117,7 +120,11 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
         "light_loops": any(p.spec.light_loops for p in pairs.values()),
         "light_forms": sorted({form_name((p.spec.light_loops, p.spec.light_step))
                                for p in pairs.values()}),
-        "background": [float(x) for x in description.background],
+        # cleared as the stage makes it (the background is no pair's output)
+        "background": [float(x) for x in (output.apply(description.background) if output
+                                          else description.background)],
+        "output": output and {"tone_map": output.tone_map, "encoding": output.encoding,
+                              "exposure": output.exposure},
         "camera": _plain(asdict(description.camera)),
         "lights": [{"kind": lt.kind, "params": _plain(dict(lt.params))}
                    for lt in description.lights.lights],

@@ -25,6 +25,8 @@ export class Scene {
     this.lights = scene.lights;
     this.objects = objects;
     this.options = options;
+    // the output stage's exposure (a uniform; setExposure of output.js changes it)
+    this.exposure = scene.output?.exposure ?? 1;
   }
 
   static async create(gl, data, options = {}) {
@@ -72,6 +74,7 @@ export class Scene {
     const frame = new LightFrame(this.lights, matV, this.options);
     for (const obj of this.objects) {
       obj.material.setLights(frame);
+      obj.material.exposure = this.exposure;
       obj.mesh.draw(obj.material, matP, multiply4(matV, obj.matM));
     }
   }

@@ -35,3 +35,4 @@ export {
 } from "./textures.js";
 export { Scene } from "./scenes.js";
 export { threeLights, threeGeometry, threeMaterial } from "./three.js";
+export { MAX_EXPOSURE, setExposure, outputOf } from "./output.js";

@@ -1,0 +1,124 @@
+"""One image everywhere (issue 24): the same scene with the same output stage gives the
+same 8-bit picture from ``shadergen render``, the Python API, ``view --screenshot`` and
+``shadergen web`` on WebGL2 and WebGL1.
+
+Each side runs the stage in its own fragment shader (float32) and its own framebuffer
+rounds to 8 bits; render is the reference. The rule, on the interior pixels of
+tests/web/helpers.py (ERODE pixels from any silhouette): every pixel within
+STAGE_LEVELS = 1 level, except at most STAGE_LOOSE_FRACTION of them (0.1 %) within
+STAGE_MAX_LEVELS = 3: two float32 pipelines (SwiftShader against llvmpipe) differ by
+an ulp or two before the encoding, whose slope (12.92 near 0, 1/2.4 x^-0.58 above the
+knee) magnifies them in the darks, where a rounding lands on the other side of a
+level. Measured on course.toml, aces + srgb, exposure 1.5: 2 of 58,280 pixels at 2
+levels, none beyond. The sabotage, the encoding left out of the reference, fails it.
+"""
+
+from __future__ import annotations
+
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from shadergen.cli import main
+from shadergen.output import Output
+
+from tiers import fast_first
+from .helpers import SCENES, browser_image, description, interior, size_of
+
+STAGE_LEVELS = 1
+STAGE_MAX_LEVELS = 3
+STAGE_LOOSE_FRACTION = 0.001
+
+#: the stage every side draws with, as flags and as the API's value
+FLAGS = ["--tone-map", "aces", "--encoding", "srgb", "--exposure", "1.5"]
+OUTPUT = Output("aces", "srgb", 1.5)
+#: the example scenes (the showcase and the test scenes are the browser tests' own)
+EXAMPLES = [name for name, path in SCENES.items() if path is not None
+            and path.parent.name == "examples"]
+
+
+def read_png(path: Path) -> np.ndarray:
+    from PIL import Image
+
+    with Image.open(path) as img:
+        return np.asarray(img.convert("RGB")).copy()
+
+
+def render_png(name: str, tmp: Path, flags: list[str]) -> np.ndarray:
+    size = size_of(name)
+    out = tmp / f"{name}-render.png"
+    assert main(["render", str(SCENES[name]), "-o", str(out), "--size",
+                 f"{size[0]}x{size[1]}", "--samples", "0", *flags]) == 0
+    return read_png(out)
+
+
+def api_image(name: str, output: Output) -> np.ndarray:
+    from shadergen.runtime.assemble import build_scene
+    from shadergen.runtime.context import shared_headless
+    from shadergen.runtime.render import render_linear, to_8bit
+
+    scene = build_scene(shared_headless(), description(name), output=output)
+    try:
+        return to_8bit(render_linear(scene, size_of(name), samples=0))
+    finally:
+        scene.release()
+
+
+def agrees(image: np.ndarray, reference: np.ndarray, mask: np.ndarray) -> tuple[bool, str]:
+    diff = np.abs(image.astype(int) - reference.astype(int)).max(axis=-1)[mask]
+    loose = float((diff > STAGE_LEVELS).mean())
+    ok = diff.max() <= STAGE_MAX_LEVELS and loose <= STAGE_LOOSE_FRACTION
+    return ok, (f"{diff.size} interior pixels: largest difference {diff.max()}/255, "
+                f"{100 * loose:.3f} % beyond {STAGE_LEVELS}/255")
+
+
+@pytest.mark.parametrize("name", fast_first(EXAMPLES, "course"))
+def test_one_image_from_render_api_and_web(page, tmp_path, name):
+    size = size_of(name)
+    mask = interior(name, size)
+    reference = render_png(name, tmp_path, FLAGS)
+    sides = {"api": api_image(name, OUTPUT)}
+    for target in ("es300", "es100"):
+        folder = tmp_path / f"web-{target}"
+        assert main(["web", str(SCENES[name]), "-o", str(folder), "--target", target,
+                     *FLAGS]) == 0
+        sides[f"web {target}"] = browser_image(page, folder, size)
+    for side, image in sides.items():
+        ok, said = agrees(image, reference, mask)
+        print(f"{name} {side}: {said}")
+        assert ok, f"{name}: {side} against render: {said}"
+
+
+def test_view_screenshot_is_the_render(tmp_path, xvfb_display):
+    name = "course"
+    size = size_of(name)
+    shot = tmp_path / "window.png"
+    done = subprocess.run([sys.executable, "-m", "shadergen", "view", str(SCENES[name]),
+                           "--size", f"{size[0]}x{size[1]}", "--samples", "0", *FLAGS,
+                           "--frames", "2", "--screenshot", str(shot)],
+                          capture_output=True, text=True, timeout=300,
+                          env={**os.environ, "DISPLAY": xvfb_display})
+    assert done.returncode == 0, done.stderr
+    ok, said = agrees(read_png(shot), render_png(name, tmp_path, FLAGS),
+                      interior(name, size))
+    assert ok, f"view --screenshot against render: {said}"
+
+
+def test_encoding_left_out_on_one_side_fails(page, tmp_path):
+    """The sabotage: the page encodes, the reference does not (its stage is the same
+    but for the encoding): the rule that the sides pass must fail."""
+    name = "course"
+    size = size_of(name)
+    folder = tmp_path / "web"
+    assert main(["web", str(SCENES[name]), "-o", str(folder), *FLAGS]) == 0
+    web = browser_image(page, folder, size)
+    linear = render_png(name, tmp_path, ["--tone-map", "aces", "--exposure", "1.5"])
+    ok, said = agrees(web, linear, interior(name, size))
+    assert not ok, f"the encoding left out went unnoticed: {said}"
+    ok, said = agrees(api_image(name, Output("aces", "linear", 1.5)),
+                      render_png(name, tmp_path, FLAGS), interior(name, size))
+    assert not ok, f"the API without the encoding went unnoticed: {said}"
