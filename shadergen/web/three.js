@@ -145,7 +145,8 @@ function fixedValues(THREE, manifest, values) {
 /** A THREE.RawShaderMaterial that draws `pair` ({vertex, fragment, manifest}) with the
  *  material `values` (flat: {ka, kd, ks, sigma2, ns, ...}) under the lights of the scene
  *  three.js draws; `material.userData.shadergen.setValues(values)` changes the values.
- *  options: intensityScale (threeLights), debugSabotage (tests only). */
+ *  options: intensityScale (threeLights), exposure (a pair with an output stage: its
+ *  uExposure, default 1), debugSabotage (tests only). */
 export function threeMaterial(THREE, pair, values, options = {}) {
   if (typeof THREE?.RawShaderMaterial !== "function") {
     throw new Error(`threeMaterial: THREE is ${shown(THREE)}, not the three.js module (import * as THREE from "three")`);
@@ -174,6 +175,7 @@ export function threeMaterial(THREE, pair, values, options = {}) {
       else if (f.how === "matrix" && f.source === "camera+object") uniform.value = matVM;
       else if (f.how === "normal_matrix") uniform.value = Float32Array.from(normalMatrix(matVM));
       else if (f.source === "light") uniform.value = threeValue(u, last.lights.value(u));
+      else if (f.source === "output" && f.field === "exposure") uniform.value = options.exposure ?? 1;
       else if (fixed.has(u.name)) uniform.value = fixed.get(u.name);
       else throw new Error(`uniform ${u.name}: feed ${JSON.stringify(f)} is not one this bridge knows`);
     }
