@@ -37,12 +37,18 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help=f"float precision: {', '.join(PRECISIONS)}")
     add_light_form_flags(p, loops_flag=True, scene_default=True)
     add_output_flags(p)  # --exposure, --tone-map, --encoding, --gamma (docs/output.md)
+    p.add_argument("--runtime-only", metavar="DIR",
+                   help="write only the runtime into DIR (its ES modules, package.json, "
+                   "shadergen.d.ts and shadergen.bundle.js, a classic script for file:// "
+                   "pages; docs/web.md), no page: with no SCENE")
     p.set_defaults(run=run)
 
 
 def run(args: argparse.Namespace) -> int:
     from ..web.page import build, check_target
 
+    if args.runtime_only is not None:
+        return run_runtime_only(args)
     check_target(args.target)
     light_form_of(args)  # a wrong --light-form before the scene is read
     output_of(args)  # contradicting output flags before the scene is read
@@ -72,6 +78,16 @@ def run(args: argparse.Namespace) -> int:
                   output=output_of(args, description.output))
     write_folder(out, files, shown)
     print_path(shown / "index.html")
+    return 0
+
+
+def run_runtime_only(args: argparse.Namespace) -> int:
+    from ..web.runtime_package import write_runtime
+
+    if args.scene is not None or args.output is not None:
+        raise UserError("--runtime-only DIR writes the runtime alone: give no SCENE and no -o")
+    for path in write_runtime(args.runtime_only):
+        print_path(path)
     return 0
 
 
