@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import functools
 import itertools
 from collections.abc import Iterable, Iterator, Mapping
 from dataclasses import dataclass, field
@@ -11,7 +12,7 @@ import numpy as np
 
 from . import api_checks
 from .errors import UserError, show, type_name
-from .modules import LightModule
+from .modules import LightModule, Uniform
 from .params import FLOAT32_MAX, Value
 from .registry import DEFAULT_REGISTRY, Registry
 
@@ -52,16 +53,24 @@ class Light:
 def _camera_values(item: Light, view: np.ndarray | None, label: str) -> dict[str, Any]:
     """``item``'s uniform values moved by ``view``, each finite in float32: a point of
     1e30 through a view that scales by 1e10 was 1e40, which reaches a float uniform as
-    inf."""
+    inf. Only what ``view`` moves is looked at (the rest was checked when it was given)."""
     values = item.module.uniform_values(item.params, view)
-    for u in item.module.uniforms():
-        moved = np.asarray(values.get(u.name, 0.0), dtype=np.float64)
-        if not (np.all(np.isfinite(moved)) and np.all(np.abs(moved) <= FLOAT32_MAX)):
-            what = f"{u.param} = {show(item.params[u.param])}" if u.param else u.name
-            raise UserError(f"{label}: {what} moved into camera space by "
-                            f"uniform_values(view) is {show(moved.tolist())}, past float32's "
-                            f"largest value {FLOAT32_MAX:.3g}")
+    if view is None:
+        return values
+    for u in _moved(item.module):
+        moved = values[u.name]
+        if not all(abs(x) <= FLOAT32_MAX for x in np.ravel(moved)):  # NaN fails it too
+            raise UserError(f"{label}: {u.param} = {show(item.params[u.param])} moved into "
+                            f"camera space by uniform_values(view) is "
+                            f"{show(np.asarray(moved, dtype=np.float64).tolist())}, past "
+                            f"float32's largest value {FLOAT32_MAX:.3g}")
     return values
+
+
+@functools.lru_cache(maxsize=None)
+def _moved(module: type[LightModule]) -> tuple[Uniform, ...]:
+    """The uniforms of ``module`` that uniform_values(view) moves into camera space."""
+    return tuple(u for u in module.uniforms() if u.space == "camera")
 
 
 def light(kind: str, *, registry: Registry = DEFAULT_REGISTRY, **params: object) -> Light:
