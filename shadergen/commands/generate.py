@@ -12,7 +12,9 @@ from ..errors import UserError, show, show_path
 from ..files import check_file_name, check_path_text, fit_name, write_all
 from ..lightset import LightSet, light, no_lights
 from ..material import Material
+from ..output import Output
 from ..registry import DEFAULT_REGISTRY
+from ._output import add_output_flags, output_of
 from ._common import (print_path, add_light_form_flags, add_target_flags, gbuffer_of, key_values,
                       light_form_of)
 
@@ -46,6 +48,7 @@ def register(sub: argparse._SubParsersAction) -> None:
                    help="the deferred G-buffer: precise (32-bit channels, default) or "
                    "compact (16-bit channels, the position rebuilt from depth)")
     add_target_flags(p, default=None)
+    add_output_flags(p)  # --exposure, --tone-map, --encoding, --gamma (docs/output.md)
     p.set_defaults(run=run)
 
 
@@ -92,6 +95,8 @@ class Chosen:
     counts: dict[str, int]
     target: str
     light_form: str
+    #: the scene's [output] stage (docs/output.md); None without one or a scene
+    output: Output | None = None
 
     def light_set(self) -> LightSet:
         """The lights as a set: the scene's, or each counted kind at its default values."""
@@ -138,16 +143,19 @@ def _from_scene(args: argparse.Namespace) -> Chosen:
     if not scene.objects:
         raise UserError(f"{args.scene}: no [[objects]]: nothing to generate")
     return Chosen(tuple(obj.material for obj in scene.objects), scene.lights, {},
-                  args.target or scene.target, light_form_of(args, scene.light_form))
+                  args.target or scene.target, light_form_of(args, scene.light_form),
+                  scene.output)
 
 
 def _forward_files(args: argparse.Namespace, chosen: Chosen) -> dict[str, str]:
     """NAME.vert, NAME.frag and NAME.json per distinct material structure."""
     lights = chosen.scene_lights if chosen.scene_lights is not None else chosen.counts
     pairs: dict[str, tuple[ShaderPair, Material]] = {}
+    output = output_of(args, chosen.output)  # a pair for the screen: its output stage
     for mat in chosen.materials:
         pair = compose(mat, lights, chosen.target, args.precision,
-                       light_form=chosen.light_form, allow_over_limits=args.allow_over_limits)
+                       light_form=chosen.light_form, allow_over_limits=args.allow_over_limits,
+                       output=output)
         # the manifest's values: the scene's lights, and the first object of the structure
         pairs.setdefault(pair.key, (pair, mat))
     if args.name and len(pairs) > 1:
@@ -173,6 +181,7 @@ def _check_deferred_flags(args: argparse.Namespace) -> None:
 
 def run(args: argparse.Namespace) -> int:
     light_form_of(args)  # a wrong --light-form before anything is read
+    output_of(args)  # contradicting output flags before anything is read
     args.gbuffer = gbuffer_of(args)  # --gbuffer alone was ignored: it needs the pipeline
     if args.name is not None:
         check_file_name(args.name, "--name")
@@ -182,6 +191,10 @@ def run(args: argparse.Namespace) -> int:
         from ..deferred.files import deferred_files
 
         _check_deferred_flags(args)
+        if output_of(args) is not None:
+            raise UserError("--exposure, --tone-map, --encoding, --gamma: the deferred "
+                            "programs write floats for a later pass and carry no output "
+                            "stage (a runtime's final copy runs it: docs/output.md)")
         chosen = choose(args)
         files, summary = deferred_files([m.structure for m in chosen.materials],
                                         chosen.light_set(), chosen.target, args.gbuffer,
