@@ -150,3 +150,18 @@ def template_stage(form: Form | None) -> dict[str, Any] | None:
                          for m, path, source in zip((tone, encoding), paths, sources)],
             "sources": sources, "constants": library_for(sources, "highp").constants,
             "title": f"{tone.title}, {encoding.title}"}
+
+
+def manifest_section(form: Form | None) -> dict[str, Any]:
+    """The manifest's ``output``: whether the pair ends in a stage, so that an engine
+    knows whether to tone map and encode again (docs/output.md)."""
+    if form is None:
+        return {"stage": False, "writes": "linear RGB, not clamped (HDR): tone map and "
+                "encode after (or render into a GL_SRGB8_ALPHA8 target)"}
+    tone, encoding = Output(*form).modules
+    writes = ("sRGB-encoded display values in [0, 1]: write into a UNORM8 target, not an "
+              "sRGB one (it would encode twice)" if encoding.name != "linear" else
+              "linear display values in [0, 1]: encode after (or render into a "
+              "GL_SRGB8_ALPHA8 target)")
+    return {"stage": True, "tone_map": tone.name, "encoding": encoding.name,
+            "exposure_uniform": EXPOSURE_UNIFORM, "writes": writes}
