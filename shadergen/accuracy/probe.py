@@ -94,8 +94,9 @@ class Probe:
         pixels = np.stack([index % ROW, index // ROW], axis=1).astype(np.float32)
         positions = np.concatenate([g.positions for g in groups]).astype(np.float32)
         normals = np.concatenate([g.normals for g in groups]).astype(np.float32)
-        tangents = np.concatenate([g.tangents for g in groups  # type: ignore[misc]
-                                   ]).astype(np.float32)
+        # every group has its tangents (Group sets them): the filter is for the type
+        tangents = np.concatenate([g.tangents for g in groups if g.tangents is not None]
+                                  ).astype(np.float32)
         ctx, prog = self.ctx, self.program
         data = np.hstack([positions, normals, tangents, pixels]).astype(np.float32)
         buf = ctx.buffer(data.tobytes())
