@@ -14,12 +14,13 @@ def _renamed_module() -> object:
     looked for lambert.glsl without saying why."""
     import shadergen as s
 
-    folder = Path(tempfile.mkdtemp(prefix=".shadergen-"))
-    (folder / "wrap.glsl").write_text("float wrapDiffuse(vec3 N, vec3 L) { return 1.0; }\n")
-    module = type("Wrap", (s.BrdfModule,), {
-        "snippet_dir": folder, "name": "lambert", "title": "Wrap", "role": "diffuse",
-        "function": "wrapDiffuse", "needs": frozenset({s.Need.N, s.Need.L})})
-    return s.Registry().register(module)
+    with tempfile.TemporaryDirectory(prefix=".shadergen-") as name:
+        folder = Path(name)
+        (folder / "wrap.glsl").write_text("float wrapDiffuse(vec3 N, vec3 L) { return 1.0; }\n")
+        module = type("Wrap", (s.BrdfModule,), {
+            "snippet_dir": folder, "name": "lambert", "title": "Wrap", "role": "diffuse",
+            "function": "wrapDiffuse", "needs": frozenset({s.Need.N, s.Need.L})})
+        return s.Registry().register(module)
 
 
 def _far_light_through_a_scaling_view() -> object:
