@@ -96,8 +96,8 @@ def check_light_counts(counts: Mapping[object, object], where: str = "lights",
     for kind, count in counts.items():
         name = check_name_argument(kind, f"{where}: light kind", allow_none=False)
         assert name is not None
-        if registry is not None:
-            registry.light(name)
+        if registry is not None:  # an alias ("point") is counted under its light's name
+            name = registry.light(name).name
         out[name] = out.get(name, 0) + check_light_count(name, count, where)
     total = sum(out.values())
     if total > MAX_LIGHTS:

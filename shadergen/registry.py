@@ -41,6 +41,25 @@ class CachedPair(Protocol):
     def key(self) -> str: ...
 
 
+#: the names three.js and glTF users type for a built-in, by table: each is accepted
+#: wherever a name is read (the CLI's flags, scene files, the Python API, through
+#: Registry.light and Registry.brdf) and becomes the built-in's own name, so a pair, its
+#: key and its manifest are the same whichever was written; ``shadergen list`` shows them.
+#: A module registered under an alias's name is that module, not the alias.
+ALIASES: dict[str, dict[str, str]] = {
+    # three.js's PointLight, glTF KHR_lights_punctual's "point"
+    "light": {"point": "positional"},
+    # the microfacet lobe of three.js's MeshStandardMaterial and glTF's metallic-roughness
+    "specular": {"ggx": "cook_torrance"},
+}
+
+
+def aliases(table: str, known: Mapping[str, object]) -> dict[str, str]:
+    """The aliases of ``table`` ("light", "diffuse", "specular", "quantizer") whose name
+    ``known`` holds and that no module of ``known`` is named by."""
+    return {a: n for a, n in ALIASES.get(table, {}).items() if n in known and a not in known}
+
+
 #: the check registration runs on a module's GLSL unless ``check_glsl`` is false:
 #: installed by shadergen.module_check (the validation layer, which the package imports)
 GLSL_CHECK: list[Callable[[type[Module]], None]] = []
@@ -111,8 +130,12 @@ class Registry:
         if not isinstance(name, str):
             raise UserError(f"light must be a name, got {name!r}")
         module = self.lights.get(name) or self.forms.get(name)
-        if module is None:
-            raise unknown_name("light", name, self.light_forms())
+        if module is None:  # an alias (three.js's "point"), else unknown
+            every = self.light_forms()
+            known = aliases("light", every)
+            if name not in known:
+                raise unknown_name("light", name, [*every, *known])
+            module = every[known[name]]
         if not options:
             return module
         kind = self.lights.get(module.kind_name())
@@ -194,10 +217,11 @@ class Registry:
 def _pick(table: dict[str, Any], what: str, name: str) -> Any:
     if not isinstance(name, str):
         raise UserError(f"{what} must be a name, got {name!r}")
+    known = aliases(what, table)
     try:
-        return table[name]
+        return table[known.get(name, name)]
     except KeyError:
-        raise unknown_name(what, name, table) from None
+        raise unknown_name(what, name, [*table, *known]) from None
 
 
 def _stamps(paths: tuple[Path, ...]) -> tuple[tuple[int, int], ...]:

@@ -271,10 +271,13 @@ def _list_of_tables(value: object, where: str) -> list[Mapping[str, Any]]:
 
 @contextlib.contextmanager
 def _prefixed(where: str) -> Iterator[None]:
-    """A UserError raised in the body says where: ``bad.toml: camera.fov = ...``."""
+    """A UserError raised in the body says where: ``bad.toml: camera.fov = ...`` (as it
+    is, where ``where`` is "")."""
     try:
         yield
     except UserError as exc:
+        if not where:
+            raise
         raise UserError(f"{where}: {exc}") from None
 
 
@@ -331,10 +334,10 @@ def material_from_table(table: Mapping[str, Any], where: str = "material",
     if not isinstance(toon, bool):
         raise UserError(f"{where}.toon = {show(toon)} must be true or false")
     modules = []
-    if diffuse:
-        modules.append(("diffuse", registry.brdf("diffuse", diffuse)))
-    if specular:
-        modules.append(("specular", registry.brdf("specular", specular)))
+    for role, name in (("diffuse", diffuse), ("specular", specular)):
+        if name:  # a scene names the key (the CLI's flags, --diffuse, name themselves)
+            with _prefixed(f"{where}.{role}" if variants_where is None else ""):
+                modules.append((role, registry.brdf(role, name)))
     if toon:
         modules.append(("toon", registry.quantizer("toon")))
     routed: dict[str, dict[str, object]] = {"diffuse": {}, "specular": {}, "toon": {}}

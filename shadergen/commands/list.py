@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ..modules import Module
-from ..registry import DEFAULT_REGISTRY
+from ..registry import DEFAULT_REGISTRY, aliases
 from ..targets import TARGETS
 
 
@@ -41,6 +41,13 @@ def run(args: argparse.Namespace) -> int:
         for module in table.values():
             out += describe(module)
         out.append("")
+    named = [f"  {alias:<14} = {name} ({what})" for what, table in
+             (("light", r.light_forms()), ("diffuse", r.diffuse), ("specular", r.specular))
+             for alias, name in aliases(what, table).items()]
+    if named:
+        out.append("Aliases (the names three.js and glTF use; accepted wherever a name is "
+                   "read):")
+        out += [*named, ""]
     out.append("Material colours: ka, kd, ks (vec3, linear RGB, >= 0); kd_source: uniform | "
                "texture | vertex")
     out.append("")
