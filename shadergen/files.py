@@ -123,9 +123,10 @@ def write_all(folder: str | Path, files: Mapping[str, str | bytes]) -> list[Path
     renamed into place (os.replace is atomic on one file system) under the folder's lock.
     On any failure (Ctrl-C included) the temporary files are removed, and so is the
     folder if this call made it."""
-    out = check_path_text(folder, "output folder")
+    given = check_path_text(folder, "output folder")
     for name in files:
         check_file_name(name, "output file name")
+    out = resolved(given, "output folder")  # one name for the folder: a link's target
     if out.exists() and not out.is_dir():
         raise UserError(f"output folder {show_path(folder)} is a file, not a folder")
     for name in files:
@@ -146,8 +147,9 @@ def write_all(folder: str | Path, files: Mapping[str, str | bytes]) -> list[Path
     try:
         with folder_lock(out):
             for name, content in files.items():
-                fd, tmp = tempfile.mkstemp(prefix=TEMP_PREFIX, dir=out)
-                temps.append((Path(tmp), out / name))
+                final = _through_link(out / name, given / name)
+                fd, tmp = tempfile.mkstemp(prefix=TEMP_PREFIX, dir=final.parent)
+                temps.append((Path(tmp), final))
                 os.fchmod(fd, mode)  # mkstemp makes 0600; the usual 0666 & ~umask instead
                 with os.fdopen(fd, "wb") as fh:
                     fh.write(content.encode("utf-8") if isinstance(content, str) else content)
@@ -165,7 +167,35 @@ def write_all(folder: str | Path, files: Mapping[str, str | bytes]) -> list[Path
             for path in made:  # deepest first; only the folders this call made, if empty
                 with contextlib.suppress(OSError):
                     path.rmdir()
-    return [final for _, final in temps]
+    return [given / name for name in files]
+
+
+def resolved(path: Path, what: str) -> Path:
+    """``path`` with every symbolic link and ``..`` resolved, once: the folder each later
+    step names (``e/../e`` stays reachable while e is renamed; a link to a folder stays a
+    link, its target is written). A link that leads back to itself is refused."""
+    real = Path(os.path.realpath(path))
+    if real.is_symlink():  # realpath stops at a loop
+        raise UserError(f"{what} {show_path(path)} is a symbolic link that leads back to "
+                        "itself")
+    return real
+
+
+def _through_link(path: Path, given: Path) -> Path:
+    """Where a file written as ``path`` goes: a symbolic link's target (the file it
+    names is replaced, the user's link stays a link), else ``path``."""
+    if not path.is_symlink():
+        return path
+    real = Path(os.path.realpath(path))
+    if real.is_symlink():  # a loop: the link itself is replaced by the file
+        return path
+    if real.exists() and not real.is_file():
+        raise UserError(f"{show_path(given)} is a link to {show_path(real)}, which is not a "
+                        "regular file (a folder, device, pipe or socket)")
+    if not real.parent.is_dir():
+        raise UserError(f"{show_path(given)} is a link into folder {show_path(real.parent)}, "
+                        "which does not exist")
+    return real
 
 
 def write_file(path: str | Path, content: str | bytes) -> Path:

@@ -12,7 +12,7 @@ from pathlib import Path
 
 from .. import scene_file
 from ..errors import UserError, show_path
-from ..files import TEMP_PREFIX, check_path_text, folder_lock
+from ..files import TEMP_PREFIX, check_path_text, folder_lock, resolved
 from ..targets import PRECISIONS
 from ._common import add_light_form_flags, light_form_of, print_path
 from ._output import add_output_flags, output_of
@@ -96,7 +96,7 @@ def resolved_folder(path: Path, flag: str) -> Path:
     symbolic link to a folder: every rename then names the real folder, and a link stays
     a link to the new page); refused when it is the working folder or holds it, which
     renaming away would pull from under the shell that runs this."""
-    real = Path(os.path.realpath(path))
+    real = resolved(path, flag)
     shown = show_path(path)
     if real.parent == real:
         raise UserError(f"{flag} {shown}: give a folder below the file system's root")
