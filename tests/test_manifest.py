@@ -7,6 +7,7 @@ import json
 from importlib import resources
 
 import fastjsonschema
+import numpy as np
 import pytest
 
 import shadergen as s
@@ -146,3 +147,41 @@ def test_departures_from_the_textbook_are_listed_and_hold():
     assert mi.reference(N, np.array([[1.0, 0.0, 0.0]]), Lf, m=0.0)[0] == 0.0
     manifest = s.compose(s.material("minnaert", "phong"), {"spot": 1}).manifest
     assert manifest["material"]["specular"]["departures"] == list(listed["phong"])
+
+
+def test_a_shared_pair_lists_each_objects_values(tmp_path, validate):
+    """Objects that share a pair each have their values in `objects` (docs/manifest.md):
+    examples/area.toml's two emitters share one pair, and its `uKa` was the first one's
+    (the blue emitter's was in no file). No material uniform of a scene's manifest has a
+    `value`, which would be one object's only."""
+    from pathlib import Path
+
+    from shadergen import scene_file
+    from shadergen.cli import main
+
+    scene_path = Path(__file__).resolve().parent.parent / "examples" / "area.toml"
+    assert main(["generate", str(scene_path), "-o", str(tmp_path)]) == 0
+    scene = scene_file.load(str(scene_path))
+    manifests = [json.loads(p.read_text()) for p in sorted(tmp_path.glob("*.json"))]
+    listed: dict[int, dict] = {}
+    for manifest in manifests:
+        validate(manifest)
+        material_uniforms = {u["name"] for u in manifest["uniforms"]
+                             if u["feed"]["source"] == "material"}
+        for u in manifest["uniforms"]:
+            assert not (u["name"] in material_uniforms and "value" in u), u["name"]
+        for entry in manifest["objects"]:
+            assert set(entry["values"]) <= material_uniforms
+            listed[entry["index"]] = entry
+    # every object is listed once, with its own colour
+    assert sorted(listed) == list(range(len(scene.objects)))
+    for i, obj in enumerate(scene.objects):
+        assert listed[i]["name"] == obj.name
+        own = obj.material.uniform_values()
+        for name, value in listed[i]["values"].items():
+            assert np.asarray(value, dtype=float) == pytest.approx(
+                np.asarray(own[name], dtype=float)), (obj.name, name)
+    shared = [m for m in manifests if len(m["objects"]) > 1]
+    assert shared, "area.toml's emitters share a pair"
+    colours = {tuple(o["values"]["uKa"]) for o in shared[0]["objects"]}
+    assert len(colours) == len(shared[0]["objects"])

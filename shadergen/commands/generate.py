@@ -8,6 +8,7 @@ from dataclasses import dataclass
 from .. import scene_file
 from ..api_checks import MAX_LIGHTS
 from ..compose import ShaderPair, compose
+from ..compose.pair import SceneObjectValues
 from ..errors import UserError, show, show_path
 from ..files import check_file_name, check_path_text, fit_name, write_all
 from ..lightset import LightSet, light, no_lights
@@ -97,6 +98,8 @@ class Chosen:
     light_form: str
     #: the scene's [output] stage (docs/output.md); None without one or a scene
     output: Output | None = None
+    #: the scene's objects' names, in the order of ``materials``; None without a scene
+    names: tuple[str, ...] | None = None
 
     def light_set(self) -> LightSet:
         """The lights as a set: the scene's, or each counted kind at its default values."""
@@ -144,31 +147,36 @@ def _from_scene(args: argparse.Namespace) -> Chosen:
         raise UserError(f"{args.scene}: no [[objects]]: nothing to generate")
     return Chosen(tuple(obj.material for obj in scene.objects), scene.lights, {},
                   args.target or scene.target, light_form_of(args, scene.light_form),
-                  scene.output)
+                  scene.output, tuple(obj.name for obj in scene.objects))
 
 
 def _forward_files(args: argparse.Namespace, chosen: Chosen) -> dict[str, str]:
     """NAME.vert, NAME.frag and NAME.json per distinct material structure."""
     lights = chosen.scene_lights if chosen.scene_lights is not None else chosen.counts
-    pairs: dict[str, tuple[ShaderPair, Material]] = {}
+    pairs: dict[str, tuple[ShaderPair, list[SceneObjectValues]]] = {}
     output = output_of(args, chosen.output)  # a pair for the screen: its output stage
-    for mat in chosen.materials:
+    names = chosen.names or ("",) * len(chosen.materials)
+    for index, (mat, name) in enumerate(zip(chosen.materials, names)):
         pair = compose(mat, lights, chosen.target, args.precision,
                        light_form=chosen.light_form, allow_over_limits=args.allow_over_limits,
                        output=output)
-        # the manifest's values: the scene's lights, and the first object of the structure
-        pairs.setdefault(pair.key, (pair, mat))
+        # the objects that share the pair, each with its own values (docs/manifest.md)
+        pairs.setdefault(pair.key, (pair, []))[1].append((index, name, mat))
     if args.name and len(pairs) > 1:
         raise UserError(f"--name {args.name}: the scene has {len(pairs)} distinct materials; "
                         "leave --name out to use the structural names")
     files: dict[str, str] = {}
-    for pair, mat in pairs.values():
+    for pair, objects in pairs.values():
         # the structure's own name can pass the file-name rule's length: its head and a
         # hash then (nobody wrote it; with two materials, --name is no way out)
         base = check_file_name(args.name, "--name") if args.name else fit_name(pair.name)
         files[f"{base}.vert"] = pair.vertex
         files[f"{base}.frag"] = pair.fragment
-        files[f"{base}.json"] = pair.manifest_json(mat, chosen.scene_lights)
+        # a scene's objects each have their values in `objects`; the flags' one material
+        # gives the uniforms' `value`s
+        files[f"{base}.json"] = (
+            pair.manifest_json(lights=chosen.scene_lights, objects=objects)
+            if chosen.names is not None else pair.manifest_json(objects[0][2]))
     return files
 
 

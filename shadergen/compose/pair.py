@@ -3,12 +3,13 @@
 from __future__ import annotations
 
 import json
-from collections.abc import Mapping
+from collections.abc import Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 from ..version import __version__
 from ..glsl import Constant
+from ..output import manifest_section
 from ..lightset import LightSet
 from ..material import Material
 from ..modules import Module, camel
@@ -29,6 +30,11 @@ CONVENTIONS = {
     "light_uniforms": "one value per light (array_length); a kind with one light declares "
                       "a plain uniform: bind by the bare name",
 }
+
+
+#: one object of a scene that draws with the pair: (its index in the scene's [[objects]],
+#: its name, its material); the manifest's ``objects`` (docs/manifest.md)
+SceneObjectValues = tuple[int, str, Material]
 
 
 @dataclass(frozen=True)
@@ -70,8 +76,15 @@ class ShaderPair:
         return self.manifest_for()
 
     def manifest_for(self, material: Material | None = None,
-                     lights: LightSet | None = None) -> dict[str, Any]:
-        """The manifest, with the values ``material`` and ``lights`` give (docs/manifest.md)."""
+                     lights: LightSet | None = None,
+                     objects: Sequence[SceneObjectValues] | None = None) -> dict[str, Any]:
+        """The manifest, with the values ``material`` and ``lights`` give (docs/manifest.md).
+
+        ``objects``, for a pair that a scene's objects share: each object's material
+        values go in the manifest's ``objects``, and no material uniform has a ``value``
+        (which would be one object's only); ``material`` is then left out."""
+        if objects is not None and material is not None:
+            raise ValueError("manifest_for: give material or objects, not both")
         m = self.spec.material
         precision = self.spec.precision
         given = _given(material, lights)
@@ -90,6 +103,7 @@ class ShaderPair:
         textures = [{"uniform": v.name, **TEXTURE,
                      **({"image": material.texture} if material and material.texture else {})}
                     for v in self.uniforms if v.glsl_type == "sampler2D"]
+        extra = {} if objects is None else {"objects": [self._object(*o) for o in objects]}
         return {
             "manifest_version": 2,
             "shadergen": __version__,
@@ -109,6 +123,8 @@ class ShaderPair:
             "lights": {kind: count for kind, count in self.spec.lights},
             "light_kinds": {name: dict(entry) for name, entry in self.light_kinds.items()},
             "light_loops": self.spec.light_loops,
+            "light_form": _form_name(self.spec.light_loops, self.spec.light_step),
+            "light_step": self.spec.light_step,
             "conventions": CONVENTIONS,
             "attributes": [_entry(v) for v in self.attributes],
             "varyings": [_entry(v) for v in self.varyings],
@@ -118,11 +134,35 @@ class ShaderPair:
                         **({"changes_model": c.changes_model} if c.changes_model else {})}
                        for c in self.constants],
             "limits": dict(self.limits),
+            # whether the pair ends in an output stage (docs/output.md)
+            "output": manifest_section(self.spec.output),
+            **extra,
         }
 
+    def _object(self, index: int, name: str, material: Material) -> dict[str, Any]:
+        """One entry of the manifest's ``objects``: the object's material values."""
+        if material.structure != self.spec.material:
+            raise ValueError(f"manifest_for: object {name!r} has another material structure "
+                             "than the pair's")
+        given = _given(material, None)
+        out: dict[str, Any] = {"index": index, "name": name,
+                               "values": {v.name: given[v.name] for v in self.uniforms
+                                          if v.name in given}}
+        images = {v.name: material.texture for v in self.uniforms
+                  if v.glsl_type == "sampler2D" and material.texture}
+        if images:
+            out["images"] = images
+        return out
+
     def manifest_json(self, material: Material | None = None,
-                      lights: LightSet | None = None) -> str:
-        return json.dumps(self.manifest_for(material, lights), indent=2) + "\n"
+                      lights: LightSet | None = None,
+                      objects: Sequence[SceneObjectValues] | None = None) -> str:
+        return json.dumps(self.manifest_for(material, lights, objects), indent=2) + "\n"
+
+
+def _form_name(loops: bool, step: int) -> str:
+    """The light form a pair is written in (compose/forms.py): never ``auto``."""
+    return ("loops" + (str(step) if step > 1 else "")) if loops else "unrolled"
 
 
 def _entry(v: Variable) -> dict[str, Any]:
