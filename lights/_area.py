@@ -3,10 +3,11 @@ the reference, and the closed forms its approximations are built on.
 
 A sphere of radius r and colour C at distance d emits the radiance Le = C / (pi r^2)
 from its whole surface, so that far away it brings what a point light of colour C
-brings (C / d^2): the solid angle of the sphere is pi r^2 / d^2 there. Distances are
-floored as a point light's are: dist = max(d, r, 1 cm), and the cap's half-angle sigma
-has sin(sigma) = r / dist (a fragment inside the sphere sees the hemisphere towards
-its centre, as one touching it).
+brings (C / d^2): the solid angle of the sphere is pi r^2 / d^2 there. The distance is
+dist = max(d, r) (floored at highp's MIN_EMITTER_DISTANCE, 1e-9, for a radius that rounds
+to 0), and the cap's half-angle sigma has sin(sigma) = r / dist (a fragment inside the
+sphere sees the hemisphere towards its centre, as one touching it). No 1 cm floor: with a
+radius the irradiance is finite at every distance (colour / r^2 on the surface).
 """
 
 from __future__ import annotations
@@ -15,11 +16,13 @@ from collections.abc import Mapping
 
 import numpy as np
 
+from shadergen.glsl import CONSTANTS_BY_NAME
 from shadergen.params import Value
 
 from ._geometry import rows, to_camera_point, unit_or_zero
-from .positional import MIN_DISTANCE
 
+#: the distance floor where a size sets none (the GLSL's MIN_EMITTER_DISTANCE at highp)
+MIN_EMITTER_DISTANCE = float(CONSTANTS_BY_NAME["MIN_EMITTER_DISTANCE"].highp)
 #: Gauss-Legendre nodes per panel and direction of the reference (see :func:`cap_nodes`)
 REFERENCE_RESOLUTION = 40
 
@@ -39,10 +42,11 @@ def basis(a: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
 def cap(P: np.ndarray, centre: np.ndarray, radius: float
         ) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
     """(a, d, dist, s): the unit direction to the centre (0 at the centre), the distance,
-    the floored distance max(d, r, 1 cm) and s = sin(sigma) = r / dist, per fragment."""
+    the floored distance max(d, r, MIN_EMITTER_DISTANCE) and s = sin(sigma) = r / dist,
+    per fragment."""
     to_centre = np.asarray(centre, np.float64) - np.asarray(P, np.float64)
     d = np.linalg.norm(to_centre, axis=1)
-    dist = np.maximum(d, max(float(radius), MIN_DISTANCE))
+    dist = np.maximum(d, max(float(radius), MIN_EMITTER_DISTANCE))
     return unit_or_zero(to_centre), d, dist, float(radius) / dist
 
 

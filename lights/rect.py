@@ -112,6 +112,35 @@ class RectLight(LightModule):
                 "axis_v": (-half * np.sin(a), half * np.cos(a), 0.0)}
 
     @classmethod
+    def area_gap(cls, P: np.ndarray, values: Mapping[str, Value]) -> np.ndarray:
+        """Each fragment's distance to the rectangle."""
+        c, u, v = (np.asarray(values[k], np.float64) for k in ("position", "axis_u", "axis_v"))
+        d = np.asarray(P, np.float64) - c
+        lu, lv = float(np.linalg.norm(u)), float(np.linalg.norm(v))
+        x = np.maximum(np.abs(d @ u) / lu - lu, 0.0)
+        y = np.maximum(np.abs(d @ v) / lv - lv, 0.0)
+        z = d @ np.cross(u, v) / (lu * lv)
+        return np.sqrt(x * x + y * y + z * z)
+
+    @classmethod
+    def area_bound(cls, values: Mapping[str, Value]) -> tuple[np.ndarray, float]:
+        """The ball that holds the emitter: its centre and radius (the half-diagonal)."""
+        u, v = (np.asarray(values[k], np.float64) for k in ("axis_u", "axis_v"))
+        return np.asarray(values["position"], np.float64), float(np.linalg.norm(u + v))
+
+    @classmethod
+    def area_near(cls, values: Mapping[str, Value], gap: np.ndarray, rng: np.random.Generator
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        """Fragments |gap| times the shorter half-axis in front of the emitting side, over a
+        point of the rectangle, and its unit normal."""
+        c, u, v = (np.asarray(values[k], np.float64) for k in ("position", "axis_u", "axis_v"))
+        m = np.cross(u, v) / float(np.linalg.norm(np.cross(u, v)))
+        xy = rng.uniform(-1.0, 1.0, (len(gap), 2))
+        scale = min(float(np.linalg.norm(u)), float(np.linalg.norm(v)))
+        P = c + xy[:, :1] * u + xy[:, 1:] * v + scale * np.abs(gap)[:, None] * m
+        return P, np.broadcast_to(m, P.shape).copy()
+
+    @classmethod
     def reference(cls, P: np.ndarray, values: Mapping[str, Value],  # type: ignore[override]
                   view: np.ndarray | None = None, *, N: np.ndarray | None = None,
                   resolution: int | None = None, planes: list[Plane] | None = None

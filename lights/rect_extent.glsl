@@ -9,10 +9,10 @@ bool rectIsPoint(vec3 c, vec3 u, vec3 v) { return dot(safeNormalize(u), u) + dot
 
 // The solid angle over the area of a rectangle seen as a point c from P: cos(theta_e) / d^2,
 // 0 behind its emitting side. 1 / d^2 as (1 / d)^2: d^2 overflows fp16 past 256; max: a
-// light at P (a point light's 1 cm floor)
+// light at P (MIN_EMITTER_DISTANCE: a point's d is at least POINT_EMITTER_SIZE / size there)
 float rectPointRatio(vec3 c, vec3 m)
 {
     vec3 l = safeNormalize(c);
-    float inv = 1.0 / max(dot(l, c), MIN_DISTANCE);
+    float inv = 1.0 / max(dot(l, c), MIN_EMITTER_DISTANCE);
     return max(-dot(l, m), 0.0) * inv * inv;
 }

@@ -32,7 +32,8 @@ float rectAtanRatio(float y, float x)
 // Strackee 1983: tan(omega / 2) = a.(b x c) / (1 + a.b + a.c + b.c) for unit corners, where
 // a.(b x c) = area h / (|a| |b| |c|) at height h): no division by an area that may round to 0;
 // 0 behind the emitting side; a point-sized rectangle's is cos(theta_e) / d^2. max: a corner
-// at P has no direction (1 cm, a point light's floor)
+// at P has no direction (MIN_EMITTER_DISTANCE; no 1 cm floor: the height h <= |p0| keeps
+// h / |p0| <= 1, so the ratio is finite at any distance)
 float rectSolidAngleRatio(vec3 P, vec3 position, vec3 u, vec3 v)
 {
     vec3 c = position - P;
@@ -47,10 +48,11 @@ float rectSolidAngleRatio(vec3 P, vec3 position, vec3 u, vec3 v)
     vec3 a2 = safeNormalize(p2);
     vec3 a3 = safeNormalize(p3);
     // 1 / |p| as 1 / (unit(p).p): p.p overflows fp16 past 256; max: a corner at P has no
-    // direction (MIN_DISTANCE, a point light's floor)
-    float k = max(-dot(c, m), 0.0) / max(dot(a0, p0), MIN_DISTANCE) / max(dot(a2, p2), MIN_DISTANCE);
-    float i1 = 1.0 / max(dot(a1, p1), MIN_DISTANCE);
-    float i3 = 1.0 / max(dot(a3, p3), MIN_DISTANCE);
+    // direction (MIN_EMITTER_DISTANCE floors the distance, as large as 1 / |p|^2 allows)
+    float k = max(-dot(c, m), 0.0) / max(dot(a0, p0), MIN_EMITTER_DISTANCE)
+        / max(dot(a2, p2), MIN_EMITTER_DISTANCE);
+    float i1 = 1.0 / max(dot(a1, p1), MIN_EMITTER_DISTANCE);
+    float i3 = 1.0 / max(dot(a3, p3), MIN_EMITTER_DISTANCE);
     float x1 = 1.0 + dot(a0, a1) + dot(a0, a2) + dot(a1, a2);
     float x3 = 1.0 + dot(a0, a2) + dot(a0, a3) + dot(a2, a3);
     return rectIsPoint(c, u, v) ? rectPointRatio(c, m) : k * (i1 * rectAtanRatio(area * k * i1, x1) + i3 * rectAtanRatio(area * k * i3, x3));

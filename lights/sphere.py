@@ -71,6 +71,29 @@ class SphereLight(LightModule):
         return {"position": centre, "radius": size}
 
     @classmethod
+    def area_gap(cls, P: np.ndarray, values: Mapping[str, Value]) -> np.ndarray:
+        """Each fragment's distance to the emitter's surface (negative inside the sphere)."""
+        centre = np.asarray(values["position"], np.float64)
+        return np.linalg.norm(np.asarray(P, np.float64) - centre, axis=1) \
+            - float(values["radius"])  # type: ignore[arg-type]
+
+    @classmethod
+    def area_bound(cls, values: Mapping[str, Value]) -> tuple[np.ndarray, float]:
+        """The ball that holds the emitter: its centre and radius."""
+        return np.asarray(values["position"], np.float64), float(values["radius"])  # type: ignore[arg-type]
+
+    @classmethod
+    def area_near(cls, values: Mapping[str, Value], gap: np.ndarray, rng: np.random.Generator
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        """Fragments at ``gap`` radii from the surface (negative: inside), on the eye's
+        side (+z) of the centre, and the outward normals of the surface there."""
+        out = rng.normal(size=(len(gap), 3))
+        out[:, 2] = np.abs(out[:, 2])
+        out /= np.linalg.norm(out, axis=1, keepdims=True)
+        centre = np.asarray(values["position"], np.float64)
+        return centre + float(values["radius"]) * (1.0 + gap)[:, None] * out, out  # type: ignore[arg-type]
+
+    @classmethod
     def reference(cls, P: np.ndarray, values: Mapping[str, Value],  # type: ignore[override]
                   view: np.ndarray | None = None, *, N: np.ndarray | None = None,
                   resolution: int | None = None, planes: list[_area.Plane] | None = None

@@ -86,6 +86,35 @@ class TubeLight(LightModule):
                 "radius": 0.5 * size}
 
     @classmethod
+    def area_gap(cls, P: np.ndarray, values: Mapping[str, Value]) -> np.ndarray:
+        """Each fragment's distance to the capsule's surface (negative inside it)."""
+        a, b = (np.asarray(values[k], np.float64) for k in "ab")
+        P = np.asarray(P, np.float64)
+        ab = b - a
+        t = np.clip((P - a) @ ab / max(float(ab @ ab), 1e-300), 0.0, 1.0)
+        return np.linalg.norm(P - a - t[:, None] * ab, axis=1) - float(values["radius"])  # type: ignore[arg-type]
+
+    @classmethod
+    def area_bound(cls, values: Mapping[str, Value]) -> tuple[np.ndarray, float]:
+        """The ball that holds the emitter: its centre and radius."""
+        a, b = (np.asarray(values[k], np.float64) for k in "ab")
+        return 0.5 * (a + b), 0.5 * float(np.linalg.norm(b - a)) + float(values["radius"])  # type: ignore[arg-type]
+
+    @classmethod
+    def area_near(cls, values: Mapping[str, Value], gap: np.ndarray, rng: np.random.Generator
+                  ) -> tuple[np.ndarray, np.ndarray]:
+        """Fragments at ``gap`` radii from the cylinder's surface (negative: inside),
+        beside a point of the segment, and the surface's outward normals there."""
+        a, b = (np.asarray(values[k], np.float64) for k in "ab")
+        e = (b - a) / max(float(np.linalg.norm(b - a)), 1e-300)
+        out = rng.normal(size=(len(gap), 3))
+        out -= (out @ e)[:, None] * e
+        out[:, 2] = np.abs(out[:, 2])
+        out /= np.linalg.norm(out, axis=1, keepdims=True)
+        foot = a + rng.uniform(0.0, 1.0, len(gap))[:, None] * (b - a)
+        return foot + float(values["radius"]) * (1.0 + gap)[:, None] * out, out  # type: ignore[arg-type]
+
+    @classmethod
     def reference(cls, P: np.ndarray, values: Mapping[str, Value],  # type: ignore[override]
                   view: np.ndarray | None = None, *, N: np.ndarray | None = None,
                   resolution: int | None = None, planes: list[_area.Plane] | None = None

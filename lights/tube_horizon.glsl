@@ -1,13 +1,14 @@
 // Tube light, diffuse incidence: its irradiance over colour x tubeSolidAngle, the mean cosine
 // over the tube. Half a sphere light's horizon-clipped form factor at each end, and the line
 // of width 2r clipped to the horizon N.X >= 0 first: its Lambert integral of h (N.X) / |X|^4
-// along the axis is (N.foot (Q1 - Q0) / h^2 + N.e h (1 / D0^2 - 1 / D1^2)) / 2, D^2 = h^2 + x^2
+// along the axis is (N.foot (Q1 - Q0) / h^2 + N.e h (1 / D0^2 - 1 / D1^2)) / 2, D^2 = h^2 + x^2,
+// and h (1 / D0^2 - 1 / D1^2) = (sin^2(phi1) - sin^2(phi0)) / h
 float tubeMeanCosine(vec3 P, vec3 N, vec3 a, vec3 b, float radius)
 {
     vec3 e = safeNormalize(b - a);
     vec3 toA = a - P;
     vec3 line = tubeLine(P, a, b, radius);
-    float len = line.y - line.x;
+    float len = tubeLength(a, b);
     float h = line.z;
     float nf = dot(N, toA - line.x * e);
     float ne = dot(N, e);
@@ -16,8 +17,9 @@ float tubeMeanCosine(vec3 P, vec3 N, vec3 a, vec3 b, float radius)
     float xc = -nf / (ne >= 0.0 ? max(ne, MIN_DIVISOR) : min(ne, -MIN_DIVISOR));
     float lo = ne >= 0.0 ? clamp(xc, line.x, line.y) : line.x;
     float hi = ne >= 0.0 ? line.y : clamp(xc, line.x, line.y);
-    vec2 angles = tubeLineAngles(lo, hi, h);
-    float side = nf / (h * h) * angles.x + ne * h * (1.0 / (h * h + lo * lo) - 1.0 / (h * h + hi * hi));
+    // the clipped length from the whole one, as hi - lo loses its precision where |lo| >> len
+    vec3 angles = tubeLineAngles(lo, hi, len - (lo - line.x) - (line.y - hi), h);
+    float side = nf / (h * h) * angles.x + ne * angles.z / h;
     float ia = tubeInvDistance(toA, radius);
     float ib = tubeInvDistance(b - P, radius);
     // each ball's sine r / dist; min: r * (1 / r) may round past 1, and sqrt(1 - s^2) would
@@ -36,5 +38,7 @@ vec3 tubeHorizonL(vec3 P, vec3 N, vec3 a, vec3 b, float radius)
 {
     vec3 toward = tubeNearestL(P, a, b);
     float f = tubeMeanCosine(P, N, a, b, radius);
-    return (f * N + sqrt(1.0 - f * f) * safeNormalize(toward - dot(N, toward) * N)) * (dot(toward, toward) * float(f > 0.0));
+    vec3 across = toward - dot(N, toward) * N;
+    across -= dot(N, across) * N;
+    return (f * N + sqrt(1.0 - f * f) * safeNormalize(across)) * (dot(toward, toward) * float(f > 0.0));
 }

@@ -69,11 +69,13 @@ vec4 tubeSample(vec3 P, vec3 N, float k, float n, vec3 a, vec3 b, float radius)
     float sb = min(radius / max(dot(ub, b - P), MIN_DIVISOR), 1.0);
     bool inside = dNear <= radius;
     // the meridian of a (of the nearest point inside), and b's from it: minus the angle between
-    // them, from its sine and cosine (exact at a = b; no acos of a cosine past 1)
+    // them, from its sine and cosine (exact at a = b; no acos of a cosine past 1); the sine as
+    // |ua x (b - a)| / |b - P|, as ua x ub of two nearly equal unit vectors is their rounding
+    // (a short tube: 2.5 % at l = 4e-6, 1 away); max: P at b (inside, so unused) is 0 / 0
     vec3 centre = inside ? toNear : toA;
     // max: P on the segment has centre = 0, and atan(0, 0) is undefined (P is unlit there)
     float alphaA = atan(max(dot(centre, u), MIN_DIVISOR), dot(centre, e));
-    float toB = inside ? 0.0 : -atan(length(cross(ua, ub)), dot(ua, ub));
+    float toB = inside ? 0.0 : -tubeAtan(length(cross(ua, b - a)) / max(dot(ub, b - P), MIN_DIVISOR), dot(ua, ub));
     float rhoA = inside ? 0.5 * PI : tubeAsin(sa);
     float rhoB = inside ? 0.5 * PI : tubeAsin(sb);
     sa = inside ? 1.0 : sa;

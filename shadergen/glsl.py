@@ -53,6 +53,11 @@ CONSTANTS: tuple[Constant, ...] = (
     Constant("MIN_DISTANCE", "0.01", "0.01",
              "a light is never nearer than 1 cm: 1/d^2 stays finite",
              "radiance = colour / max(d, 0.01)^2"),
+    Constant("MIN_EMITTER_DISTANCE", "1.0e-9", "0.01",
+             "an area light's distance floor where its size sets none (a radius of 0: 1/d^2 "
+             "would be infinite); on mediump the point light's 1 cm, as fp16 holds no 1/d^2 "
+             "past 65504",
+             "an area light's distances are max(d, its radius, the value)"),
     Constant("MIN_DIVISOR", "1.0e-12", "6.2e-5", "floor of a divisor that may reach 0 (0/0 is NaN)"),
     Constant("MIN_EXPONENT", "1.0e-4", "1.0e-4", "pow(x, 0) is undefined at x = 0 (GLSL spec)",
              "an exponent below 1e-4 counts as 1e-4"),

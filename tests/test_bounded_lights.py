@@ -153,7 +153,10 @@ def test_a_sabotaged_window_is_caught(probes, tmp_path):
         snippet_dir = tmp_path
 
     registry = DEFAULT_REGISTRY.copy()
-    registry.register(Sabotaged)
+    # unchecked: its copy of positional.glsl defines what the built-in positional does,
+    # which registration refuses (a pair with both would not compile); this case's pair
+    # holds the sabotaged light alone
+    registry.register(Sabotaged, check_glsl=False)
     result = Catalogue(probes).run(_case("positional_windowed-past-range", registry),
                                    "glsl330", "highp")
     assert not all(c.ok for c in result.by_material.values())

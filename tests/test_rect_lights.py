@@ -354,8 +354,10 @@ def test_point_sized_rectangle_sabotaged(gl, tmp_path):
     assert "< POINT_EMITTER_SIZE" in text
     extent.write_text(text.replace("< POINT_EMITTER_SIZE", "< 0.0"))
     registry = DEFAULT_REGISTRY.copy()
+    # unchecked: its copy of rect.glsl defines what rect_karis's does, which registration
+    # refuses (a pair with both would not compile); these pairs hold the rectangle alone
     registry.register(type("Rect", (Rect,), {"snippet_dir": tmp_path,
-                                             "__module__": __name__}))
+                                             "__module__": __name__}), check_glsl=False)
     cache = ProbeCache(gl)
     for target, prec, half, _, bound in (POINT_CASES[0], POINT_CASES[2]):
         assert _point_error(cache, "rect", half, target, prec, registry) > 10 * bound

@@ -36,6 +36,16 @@ from .timing import frame_times
 RADII = (0.05, 0.2, 0.5, 1.0)
 #: how far below the horizon the centre of the emitter may be (cosine)
 BELOW = -0.3
+#: the near-emitter fragments' distances to the emitter's surface, over the emitter's radius
+#: (a rectangle's shorter half-axis): log-uniform in [NEAR[0], NEAR[1]], and a share INSIDE
+#: of them within the emitter (a sphere's or capsule's inside, NEAR[1] to 0.9 of the way to
+#: its centre or axis)
+NEAR = (1.0e-3, 0.3)
+INSIDE = 0.25
+#: where a fragment lies (AreaRow's max_REGION columns, and the region of each row's max):
+#: within the emitter; less than half the emitter's bounding radius R from its surface; else
+#: with the ball of radius R across the horizon; else wholly above (or below) it
+REGIONS = ("inside", "near", "horizon", "far")
 
 
 @dataclass
@@ -50,9 +60,23 @@ class AreaRow:
     nonfinite: int
     samples: int
     #: the reference's own change, max |ref - ref at twice the nodes| / max(|ref|, 1e-3),
-    #: on the first 32 fragments of each group: how far the errors can be trusted
+    #: on the first 16 fragments of each group: how far the errors can be trusted
     ref_change: float = math.nan
     frame: float = math.nan
+    #: the median and the 99th percentile of the fragments' abs error
+    p50: float = math.nan
+    p99: float = math.nan
+    #: the region (REGIONS) of the fragment with the largest error
+    max_region: str = ""
+    #: the largest abs error in each region, and its fragments' count (nan: none there)
+    max_inside: float = math.nan
+    max_near: float = math.nan
+    max_horizon: float = math.nan
+    max_far: float = math.nan
+    n_inside: int = 0
+    n_near: int = 0
+    n_horizon: int = 0
+    n_far: int = 0
 
 
 def area_kinds(registry: Registry = DEFAULT_REGISTRY) -> list[str]:
@@ -73,19 +97,25 @@ def brdf_materials(registry: Registry = DEFAULT_REGISTRY) -> list[tuple[str, Mat
 
 
 def groups(mat: Material, kind: str, n: int, seed: int = SEED, grid: bool = True,
-           radii: Sequence[float] = RADII) -> list[Group]:
+           radii: Sequence[float] = RADII, near: bool = True) -> list[Group]:
     """About ``n`` fragments lit by one emitter of ``kind`` per group, one group per
     radius and parameter combination (``grid``: samples.PARAM_GRID's, else the
     material's own); the emitter's centre from 0.6 to 3.5 away, N facing it down to
-    17 degrees below the horizon, V at least 6 degrees above it."""
+    17 degrees below the horizon, V at least 6 degrees above it. With ``near``, a third
+    as many again beside the emitter, a group per radius and combination after those:
+    NEAR[0] to NEAR[1] of its radius from its surface, a share INSIDE within it where it
+    has an inside (the module's ``area_near``), N facing the surface as above."""
     registry = mat.registry
     # the same fragments for every kind (the approximations of a shape meet the same
     # reference), other ones for every material
     rng = np.random.default_rng([seed, sum(map(ord, repr(mat.structure)))])
+    # a stream of its own: the other fragments are those of a measurement without them
+    near_rng = np.random.default_rng([seed, sum(map(ord, repr(mat.structure))), 1])
     sets = param_sets(mat) if grid else [{}]
     combos = [(r, combo) for r in radii for combo in sets]
     per = max(1, n // len(combos))
-    out = []
+    out: list[Group] = []
+    near_groups: list[Group] = []
     for radius, combo in combos:
         changes = {k: v for role in combo.values() for k, v in role.items()}
         m = mat.with_params(**changes) if changes else mat
@@ -96,13 +126,27 @@ def groups(mat: Material, kind: str, n: int, seed: int = SEED, grid: bool = True
         L = unit(centre - P)
         V = unit(-P)
         N = around(rng, L, per, low=BELOW)
-        ok = np.einsum("ij,ij->i", N, V) >= 0.1
-        N = np.where(ok[:, None], N, unit(L + V))
         # the module says what an emitter of this size about this centre is
-        shape = registry.light(kind).area_emitter(tuple(centre), radius)  # type: ignore[attr-defined]
+        module = registry.light(kind)
+        shape = module.area_emitter(tuple(centre), radius)  # type: ignore[attr-defined]
         lt = light(kind, registry=registry, color=(4.0, 4.0, 4.0), **shape)
-        out.append(Group(P, N, m, (lt,)))
-    return out
+        out.append(Group(P, _seen(N, L, V), m, (lt,)))
+        if near and hasattr(module, "area_near"):
+            k = max(1, per // 3)
+            gap = np.exp(near_rng.uniform(*np.log(NEAR), k))
+            gap = np.where(near_rng.uniform(size=k) < INSIDE,
+                           -near_rng.uniform(NEAR[1], 0.9, k), gap)
+            Pn, out_n = module.area_near(lt.params, gap, near_rng)
+            Pn = f32(Pn)
+            near_groups.append(Group(Pn, _seen(around(near_rng, -out_n, k, low=BELOW), -out_n,
+                                               unit(-Pn)), m, (lt,)))
+    return out + near_groups
+
+
+def _seen(N: np.ndarray, L: np.ndarray, V: np.ndarray) -> np.ndarray:
+    """N, or unit(L + V) where the eye is less than 6 degrees above N's horizon."""
+    ok = np.einsum("ij,ij->i", N, V) >= 0.1
+    return np.where(ok[:, None], N, unit(L + V))
 
 
 def _errors(gpu: Sequence[np.ndarray], ref: Sequence[np.ndarray]) -> tuple[float, float, float, int]:
@@ -117,6 +161,41 @@ def _errors(gpu: Sequence[np.ndarray], ref: Sequence[np.ndarray]) -> tuple[float
     finite = np.where(np.isfinite(err), err, np.inf)
     return (float(np.max(finite)), float(np.mean(finite)),
             float(np.max(np.concatenate(rel), initial=0.0)), bad)
+
+
+def regions(g: Group, registry: Registry = DEFAULT_REGISTRY) -> np.ndarray:
+    """Each fragment's region, an index into REGIONS, from its light module's ``area_gap``
+    and ``area_bound`` (camera space: the area groups have no view); a module without
+    them puts every fragment in ``far``."""
+    lt = g.lights[0]
+    module = registry.light(lt.kind)
+    P = g.camera_positions()
+    out = np.full(len(P), REGIONS.index("far"))
+    if not (hasattr(module, "area_gap") and hasattr(module, "area_bound")):
+        return out
+    centre, bound = module.area_bound(lt.params)
+    gap = module.area_gap(P, lt.params)
+    across = np.abs(np.einsum("ij,ij->i", g.normals, centre - P)) < bound
+    out[across] = REGIONS.index("horizon")
+    out[gap < 0.5 * bound] = REGIONS.index("near")
+    out[gap < 0.0] = REGIONS.index("inside")
+    return out
+
+
+def _stats(gpu: Sequence[np.ndarray], ref: Sequence[np.ndarray], where: np.ndarray
+           ) -> dict[str, float | int | str]:
+    """p50, p99, the region of the max, and each region's max and count, of the fragments'
+    abs error (the largest of its colour channels; a NaN/Inf counts as inf)."""
+    err = np.concatenate([np.abs(g.astype(np.float64) - r) for g, r in zip(gpu, ref)])
+    err = np.where(np.isfinite(err), err, np.inf).max(axis=1)
+    out: dict[str, float | int | str] = {
+        "p50": float(np.percentile(err, 50)), "p99": float(np.percentile(err, 99)),
+        "max_region": REGIONS[int(where[int(np.argmax(err))])]}
+    for i, name in enumerate(REGIONS):
+        mine = err[where == i]
+        out[f"max_{name}"] = float(np.max(mine)) if len(mine) else math.nan
+        out[f"n_{name}"] = int(len(mine))
+    return out
 
 
 def chunked(g: Group, p: Precision, size: int = 16) -> np.ndarray:
@@ -145,9 +224,11 @@ def reference_change(gs: Sequence[Group], p: Precision, k: int = 16) -> float:
 def measure(ctx: moderngl.Context, *, n: int = 1024, size: int = 256, frames: int = 15,
             precisions: Sequence[tuple[str, str]] = (("glsl330", "highp"), ("es300", "mediump")),
             kinds: Sequence[str] | None = None, registry: Registry = DEFAULT_REGISTRY,
-            progress: Callable[[str], None] | None = None) -> list[AreaRow]:
-    """Every area kind x BRDF x precision: errors against the float64 integral, and the
-    frame time (all rows of a precision interleaved in one timing session)."""
+            progress: Callable[[str], None] | None = None, seed: int = SEED,
+            brdfs: Sequence[str] | None = None) -> list[AreaRow]:
+    """Every area kind x BRDF x precision (``brdfs``: only those BRDFs): errors against
+    the float64 integral, and the frame time (all rows of a precision interleaved in one
+    timing session)."""
     cache = ProbeCache(ctx)
     rows: list[AreaRow] = []
     draws = []
@@ -157,17 +238,21 @@ def measure(ctx: moderngl.Context, *, n: int = 1024, size: int = 256, frames: in
         for kind in kinds if kinds is not None else area_kinds(registry):
             shape = registry.light(kind).area_shape  # type: ignore[attr-defined]
             for name, mat in brdf_materials(registry):
+                if brdfs is not None and name not in brdfs:
+                    continue
                 if progress:
                     progress(f"{kind} {name} [{prec}]")
-                gs = groups(mat, kind, n)
+                gs = groups(mat, kind, n, seed=seed)
                 gpu = cache.evaluate(gs, target, prec)
                 if (shape, name, prec) not in known:  # one reference per shape
                     known[(shape, name, prec)] = ([chunked(g, p) for g in gs],
                                                   reference_change(gs, p))
                 ref, change = known[(shape, name, prec)]
                 mx, mean, rel, bad = _errors(gpu, ref)
+                where = np.concatenate([regions(g, registry) for g in gs])
                 rows.append(AreaRow(kind, name, prec, mx, mean, rel, bad,
-                                    sum(len(g) for g in gs), change))
+                                    sum(len(g) for g in gs), change,
+                                    **_stats(gpu, ref, where)))  # type: ignore[arg-type]
                 draws.append((cache.probe(gs[-1], target, prec), gs[-1]))
     if frames > 0:
         for _, prec in precisions:
@@ -184,9 +269,10 @@ def table(rows: Sequence[AreaRow], shape: Callable[[str], str] | None = None) ->
     a ``front`` column marks with * the rows on their shape's Pareto front."""
     timed = shape is not None and all(not math.isnan(r.frame) for r in rows)
     front = pareto(rows, shape) if timed and shape is not None else set()
-    head = ["light", "brdf", "prec", "max abs", "mean abs", "max rel", "ref change",
-            "NaN/Inf", "ms", *(["front"] if timed else [])]
+    head = ["light", "brdf", "prec", "max abs", "mean abs", "p50", "p99", "max at", "max rel",
+            "ref change", "NaN/Inf", "ms", *(["front"] if timed else [])]
     lines = [[r.kind, r.brdf, r.precision, f"{r.max_abs:.2e}", f"{r.mean_abs:.2e}",
+              f"{r.p50:.1e}", f"{r.p99:.1e}", r.max_region or "-",
               f"{r.max_rel:.2e}", f"{r.ref_change:.1e}", str(r.nonfinite),
               "-" if math.isnan(r.frame) else f"{1e3 * r.frame:.2f}",
               *(["*" if (r.kind, r.brdf, r.precision) in front else ""] if timed else [])]
@@ -210,4 +296,5 @@ def pareto(rows: Sequence[AreaRow], shape: Callable[[str], str]) -> set[tuple[st
     return front
 
 
-__all__ = ["AreaRow", "area_kinds", "groups", "measure", "pareto", "table", "PARAM_GRID"]
+__all__ = ["AreaRow", "REGIONS", "area_kinds", "groups", "measure", "pareto", "regions", "table",
+           "PARAM_GRID"]
