@@ -103,6 +103,15 @@ def _parser_class() -> type:
     return _Parser
 
 
+#: what ``shadergen --help`` says above the commands
+DESCRIPTION = ("Write GLSL vertex/fragment shader pairs from light and BRDF modules, check "
+               "them with glslang, draw them, and measure their accuracy and speed. "
+               "'shadergen COMMAND --help' tells more about a command.")
+EPILOG = ("Exit status: 0 done, 1 a shader rejected or out of tolerance, 2 bad input (one "
+          "line on stderr), 3 glslangValidator cannot run, 130 interrupted. "
+          "Docs: docs/cli.md.")
+
+
 def build_parser() -> Any:
     import importlib
     import pkgutil
@@ -110,7 +119,7 @@ def build_parser() -> Any:
     from . import __version__, commands
 
     parser_class = _parser_class()
-    parser = parser_class(prog="shadergen", description=__doc__.splitlines()[0])
+    parser = parser_class(prog="shadergen", description=DESCRIPTION, epilog=EPILOG)
     parser.add_argument("--version", action="version", version=f"shadergen {__version__}")
     parser.add_argument("--debug", action="store_true", help="show tracebacks")
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=parser_class)

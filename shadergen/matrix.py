@@ -24,10 +24,11 @@ from dataclasses import dataclass, field
 from pathlib import Path
 
 from .compose import PairSpec, compose
-from .errors import UserError
+from .errors import UserError, unknown_name
 from .glslang import validate_files
 from .material import MaterialStructure
-from .registry import DEFAULT_REGISTRY, Registry
+from .modules import Module
+from .registry import DEFAULT_REGISTRY, Registry, aliases
 from .targets import TARGETS, get_target
 
 TermChoice = tuple[str, tuple[tuple[str, str], ...]] | None
@@ -126,6 +127,74 @@ def mediump_specs(registry: Registry = DEFAULT_REGISTRY,
         yield from specs(registry, es, counts=(1,), precision="mediump")
 
 
+def modules_of(spec: PairSpec, registry: Registry) -> list[type[Module]]:
+    """The modules a pair is composed from: its BRDFs, its quantizer, its lights."""
+    m = spec.material
+    out: list[type[Module]] = [registry.brdf(role, term[0]) for role, term in
+                               (("diffuse", m.diffuse), ("specular", m.specular)) if term]
+    if m.quantizer:
+        out.append(registry.quantizer(m.quantizer))
+    return out + [registry.light(kind) for kind, _ in spec.lights]
+
+
+@dataclass(frozen=True)
+class Only:
+    """validate --all's filters, each a set of names (empty: no filter): a pair is kept
+    when it has one of each filter's names. ``diffuse``, ``specular``: its model
+    ("none": no such term); ``lights``: a light it has (a kind is every form of it:
+    ``sphere`` is ``sphere_karis`` too); ``uses``: a module of any role it is made of."""
+
+    diffuse: frozenset[str] = frozenset()
+    specular: frozenset[str] = frozenset()
+    lights: frozenset[str] = frozenset()
+    uses: frozenset[type[Module]] = frozenset()
+
+    def __bool__(self) -> bool:
+        return any((self.diffuse, self.specular, self.lights, self.uses))
+
+    def keeps(self, spec: PairSpec, registry: Registry) -> bool:
+        m = spec.material
+        for names, term in ((self.diffuse, m.diffuse), (self.specular, m.specular)):
+            if names and (term[0] if term else "none") not in names:
+                return False
+        if self.lights and not any(k in self.lights or registry.light(k).kind_name()
+                                   in self.lights for k, _ in spec.lights):
+            return False
+        return not self.uses or any(mod in self.uses for mod in modules_of(spec, registry))
+
+
+def only(registry: Registry, diffuse: Sequence[str] = (), specular: Sequence[str] = (),
+         light: Sequence[str] = (), uses: Sequence[str] = ()) -> Only:
+    """The filters, each name checked against ``registry`` (an alias becomes its module's
+    name); an unknown one is a UserError naming the flag and the value written."""
+    def brdfs(role: str, names: Sequence[str]) -> frozenset[str]:
+        with _flag(f"--{role}"):
+            return frozenset("none" if n == "none" else registry.brdf(role, n).name
+                             for n in names)
+
+    with _flag("--light"):
+        kinds = frozenset(registry.light(n).name for n in light)
+    every: dict[str, type[Module]] = {**registry.light_forms(), **registry.diffuse,
+                                      **registry.specular, **registry.quantizers}
+    every.update({a: every[n] for table, known in (("light", registry.light_forms()),
+                                                   ("diffuse", registry.diffuse),
+                                                   ("specular", registry.specular))
+                  for a, n in aliases(table, known).items()})
+    for name in uses:
+        if name not in every:
+            raise unknown_name("module", name, every, "--uses")
+    return Only(brdfs("diffuse", diffuse), brdfs("specular", specular), kinds,
+                frozenset(every[n] for n in uses))
+
+
+@contextlib.contextmanager
+def _flag(flag: str) -> Iterator[None]:
+    try:
+        yield
+    except UserError as exc:
+        raise UserError(f"{flag}: {exc}") from None
+
+
 @dataclass
 class Summary:
     pairs: int = 0
@@ -136,6 +205,12 @@ class Summary:
     seconds: float = 0.0
     #: the mediump pairs, counted apart (their failures are in ``failures`` too)
     mediump: Summary | None = None
+    #: the pairs (of every form) made with a module that is not an unmodified built-in
+    #: (loaded by --module, or a built-in's snippet edited), and those modules' names
+    user_pairs: int = 0
+    user_modules: tuple[str, ...] = ()
+    #: what the filters kept, as the command line said it ("" for the whole matrix)
+    only: str = ""
 
     def add(self, other: Summary) -> None:
         self.pairs += other.pairs
@@ -151,9 +226,12 @@ class Summary:
                 f"{self.refused} refused as unlit")
 
     def line(self) -> str:
-        text = f"validate --all: {self.counts()} (no BRDF, no ambient)"
+        text = f"validate --all{self.only}: {self.counts()} (no BRDF, no ambient)"
         if self.mediump is not None:
             text += f"; mediump on the ES targets, 1 light per kind: {self.mediump.counts()}"
+        if self.user_modules:
+            text += (f"; {self.user_pairs} pairs of every form use a loaded module "
+                     f"({', '.join(self.user_modules)})")
         return f"{text} in {self.seconds:.1f} s"
 
 
@@ -248,24 +326,44 @@ def check_chunk(chunk: Sequence[PairSpec]) -> Summary:
     return summary
 
 
-def validate_all(jobs: int | None = None, progress: bool = True,
+def validate_all(jobs: int | None = None, progress: bool = False,
                  targets: Sequence[str] | None = None, chunk_size: int = 40,
-                 registry: Registry = DEFAULT_REGISTRY) -> Summary:
-    """The whole matrix of ``registry``'s modules through glslang, in parallel."""
+                 registry: Registry = DEFAULT_REGISTRY, keep: Only | None = None,
+                 only: str = "") -> Summary:
+    """The matrix of ``registry``'s modules through glslang, in parallel: the whole, or
+    the pairs ``keep`` keeps (``only``: the flags that said so, for the summary). With
+    ``progress``, a bar with a count and an ETA on stderr (the command decides when:
+    commands/_progress.py)."""
     from tqdm import tqdm
 
     global _REGISTRY, _WORKDIR
     _REGISTRY = registry
     start = time.perf_counter()
+    # the bar comes first: listing and filtering the pairs takes seconds on a loaded machine
+    bar = tqdm(total=0, unit="pair", desc="validate", mininterval=1.0, leave=False,
+               disable=not progress, dynamic_ncols=True)
+    bar.set_postfix_str("listing the pairs")
     highp = list(specs(registry, targets)) + list(loop_specs(registry, targets))
     mediump = list(mediump_specs(registry, targets))
+    if keep:
+        highp = [s for s in highp if keep.keeps(s, registry)]
+        mediump = [s for s in mediump if keep.keeps(s, registry)]
+        if not highp and not mediump:
+            bar.close()
+            raise UserError(f"no pair of the matrix has{only}: the filters leave nothing "
+                            "to validate")
     chunks = [(False, highp[i:i + chunk_size]) for i in range(0, len(highp), chunk_size)]
     chunks += [(True, mediump[i:i + chunk_size]) for i in range(0, len(mediump), chunk_size)]
     total, medium = Summary(), Summary()
+    user = {m for m in registry.modules() if registry.digest(m)}
+    if user:
+        total.user_modules = tuple(sorted({m.name for m in user}))
+        total.user_pairs = sum(any(m in user for m in modules_of(s, registry))
+                               for s in highp + mediump)
+    total.only = only
     jobs = jobs or os.cpu_count() or 1
-    # disable=None: no bar when stderr is not a terminal (CI logs stay short)
-    bar = tqdm(total=len(highp) + len(mediump), unit="pair",
-               disable=None if progress else True, desc="validate", mininterval=1.0)
+    bar.total = len(highp) + len(mediump)
+    bar.set_postfix_str("")
     with tempfile.TemporaryDirectory(prefix="shadergen-matrix-") as work:
         _WORKDIR = work
         try:
@@ -277,7 +375,7 @@ def validate_all(jobs: int | None = None, progress: bool = True,
                     bar.update(part.pairs)
         finally:
             _WORKDIR = None
-    bar.close()
+            bar.close()
     total.failures += medium.failures
     total.mediump = medium if mediump else None
     total.seconds = time.perf_counter() - start

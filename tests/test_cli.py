@@ -197,3 +197,25 @@ def test_no_lights_names_every_light_kind(tmp_path, pipeline):
     line, = done.stderr.strip().splitlines()
     kinds = line.split("(KIND: ", 1)[1].rstrip(")").split(", ")
     assert kinds == list(DEFAULT_REGISTRY.light_forms())
+
+
+def test_top_level_help_is_for_users(capsys):
+    """`shadergen --help` said "one sub-command per module of ``shadergen.commands``"."""
+    from shadergen.cli import main
+
+    with pytest.raises(SystemExit):
+        main(["--help"])
+    text = capsys.readouterr().out
+    assert "``" not in text and "shadergen.commands" not in text
+    assert "GLSL vertex/fragment shader pairs" in text and "Exit status" in text
+
+
+def test_accuracy_plot_help_names_every_format_it_writes(capsys):
+    """--plot said "scatter plot PNG"; --cases area writes SVG."""
+    from shadergen.cli import main
+
+    with pytest.raises(SystemExit):
+        main(["accuracy", "--help"])
+    text = " ".join(capsys.readouterr().out.split())
+    plot = text.split("--plot FILE ", 1)[1]  # the option's line, not the usage's "FILE]".split(" --", 1)[0]
+    assert ".png" in plot and ".svg" in plot and "SVG for --cases area" in plot

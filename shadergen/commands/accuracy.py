@@ -11,6 +11,21 @@ from ..errors import UserError, show_path
 from ..registry import DEFAULT_REGISTRY
 from ._common import (MAX_ACCURACY_SAMPLES, check_count, check_frames, check_framebuffer,
                       check_output_file, check_size, whole_number)
+from ._progress import Steps, wanted
+
+CASE_SETS = ("random", "stiff", "all", "area", "deferred")
+#: the flags each --cases set reads, besides --json and --no-progress: another one given
+#: is refused before the work, not ignored after minutes of it (``--cases area --case
+#: nope`` ran the whole area measurement)
+READS = {
+    "random": ("csv", "plot", "size", "frames", "samples", "seed"),
+    "stiff": ("case", "describe"),
+    "all": ("csv", "plot", "size", "frames", "samples", "seed", "case", "describe"),
+    "area": ("light", "csv", "plot", "size", "frames", "samples"),
+    "deferred": ("scene", "size", "frames"),
+}
+#: the targets and precisions of --cases area's rows
+AREA_PRECISIONS = (("glsl330", "highp"), ("es300", "mediump"))
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -35,20 +50,25 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "this shape (sphere, rect, tube); repeatable")
     p.add_argument("--json", metavar="FILE", help="write the results as JSON")
     p.add_argument("--csv", metavar="FILE", help="write the variant table as CSV")
-    p.add_argument("--plot", metavar="FILE", help="scatter plot PNG of error against time")
+    p.add_argument("--plot", metavar="FILE",
+                   help="plot of error against frame time: an image (.png, .svg or .pdf) "
+                   "for the variant table, an SVG for --cases area")
     p.add_argument("--size", type=whole_number, default=None, metavar="N",
                    help="frame size for timing, N x N pixels (default 1024)")
     p.add_argument("--frames", type=whole_number, default=None, metavar="N",
                    help="timed frames per variant after warm-up, median reported "
                    "(default 25; 0: no timing)")
     p.add_argument("--samples", type=whole_number, default=None, metavar="N",
-                   help="random samples per variant (default 4096)")
+                   help="random samples per variant (default 4096; --cases area: 512)")
     p.add_argument("--seed", type=int, default=None, metavar="N", help="sample seed")
     p.add_argument("--case", action="append", metavar="NAME",
-                   help="with --cases stiff: only this case; repeatable")
+                   help="with --cases stiff or all: only this stiff case; repeatable")
     p.add_argument("--describe", action="store_true",
-                   help="with --cases stiff: print each case's inputs, limit and tolerance")
-    p.add_argument("--no-progress", action="store_true", help="no progress lines on stderr")
+                   help="with --cases stiff or all: print each case's inputs, limit and "
+                   "tolerance")
+    p.add_argument("--no-progress", action="store_true",
+                   help="no progress bar (it shows only when stderr is a terminal and the "
+                   "CI variable is not set)")
     p.set_defaults(run=run)
 
 
@@ -111,12 +131,11 @@ def _area(args: argparse.Namespace) -> int:
     ctx = shared_headless()
     check_gl_limits(ctx, (size, size))
 
-    def progress(what: str) -> None:
-        if not args.no_progress:
-            print(f"  {what}", file=sys.stderr, flush=True)
-
-    rows = area.measure(ctx, n=n, size=size, frames=frames, progress=progress,
-                        kinds=kinds, registry=DEFAULT_REGISTRY)
+    steps = (len(kinds or area.area_kinds(DEFAULT_REGISTRY))
+             * len(area.brdf_materials(DEFAULT_REGISTRY)) + (frames > 0)) * len(AREA_PRECISIONS)
+    with Steps(steps, "accuracy area", wanted(args.no_progress)) as progress:
+        rows = area.measure(ctx, n=n, size=size, frames=frames, progress=progress, kinds=kinds,
+                            precisions=AREA_PRECISIONS, registry=DEFAULT_REGISTRY)
     print(area.table(rows, lambda kind: DEFAULT_REGISTRY.light(kind).area_shape))  # type: ignore[attr-defined]
     renderer = str(ctx.info.get("GL_RENDERER", ""))
     if args.json:
@@ -143,9 +162,6 @@ def _deferred(args: argparse.Namespace) -> int:
 
     check_size(args.size)
     check_frames(args.frames, low=0)
-    for flag in ("plot", "csv", "samples", "seed", "case"):
-        if getattr(args, flag) not in (None, []):  # --seed 0 too
-            raise UserError(f"--{flag} does not go with --cases deferred")
     size = _positive("size", args.size, 512, 1)
     check_framebuffer(size)
     frames = _positive("frames", args.frames, 5, 0)
@@ -161,12 +177,11 @@ def _deferred(args: argparse.Namespace) -> int:
     ctx = shared_headless()
     check_gl_limits(ctx, (size, size))
 
-    def progress(what: str) -> None:
-        if not args.no_progress:
-            print(f"  {what}", file=sys.stderr, flush=True)
-
-    rows = deferred_rows.measure(ctx, [("showcase", showcase.description()), *scenes],
-                                 size=size, frames=frames, progress=progress)
+    measured = [("showcase", showcase.description()), *scenes]
+    with Steps(len(measured) * len(deferred_rows.GBUFFERS), "accuracy deferred",
+               wanted(args.no_progress)) as progress:
+        rows = deferred_rows.measure(ctx, measured, size=size, frames=frames,
+                                     progress=progress)
     print(deferred_rows.table(rows))
     if args.json:
         rep.write_json(Path(args.json), {"renderer": str(ctx.info.get("GL_RENDERER", "")),
@@ -180,20 +195,45 @@ def _deferred(args: argparse.Namespace) -> int:
     return 0
 
 
-def run(args: argparse.Namespace) -> int:
-    from ..accuracy import cases as catalogue
-    from ..accuracy import report, samples, timing
+def given(args: argparse.Namespace, flag: str) -> bool:
+    """Whether ``--flag`` is on the command line (``--seed 0`` and ``--frames 0`` too)."""
+    value = getattr(args, flag)
+    return value is not None and value is not False and value != []  # 0 == False
 
-    if args.cases not in ("random", "stiff", "all", "area", "deferred"):
-        raise UserError(f"--cases {args.cases!r}: choose random, stiff, all, area or deferred")
-    # numpy's generators take a seed in [0, 2^128): -1 was a traceback
-    check_count(args.seed, "--seed", 0, 2 ** 128 - 1)
-    if args.cases == "deferred":
-        return _deferred(args)
-    if args.scene:
+
+def check_flags(args: argparse.Namespace) -> None:
+    """Refuse, before any work, a flag that the chosen --cases set would not read."""
+    if args.scene and args.cases != "deferred":
         raise UserError("--scene goes with --cases deferred")
     if args.light and args.cases != "area":
         raise UserError("--light goes with --cases area")
+    for flag in ("case", "describe"):
+        if given(args, flag) and args.cases not in ("stiff", "all"):
+            raise UserError(f"--{flag} goes with --cases stiff or all (the stiff catalogue), "
+                            f"not --cases {args.cases}")
+    if args.cases == "stiff":
+        for flag, says in (("plot", "needs"), ("csv", "writes")):
+            if given(args, flag):
+                raise UserError(f"--{flag} {says} the variant table: leave out --cases stiff")
+    for flag in ("csv", "plot", "size", "frames", "samples", "seed"):
+        if given(args, flag) and flag not in READS[args.cases]:
+            sets = " or ".join(c for c in CASE_SETS if flag in READS[c] and c != "all")
+            raise UserError(f"--{flag} does not go with --cases {args.cases} (it goes with "
+                            f"--cases {sets})")
+
+
+def run(args: argparse.Namespace) -> int:
+    from ..accuracy import cases as catalogue
+    from ..accuracy import report, samples, timing
+    from ..accuracy.variants import variants
+
+    if args.cases not in CASE_SETS:
+        raise UserError(f"--cases {args.cases!r}: choose random, stiff, all, area or deferred")
+    # numpy's generators take a seed in [0, 2^128): -1 was a traceback
+    check_count(args.seed, "--seed", 0, 2 ** 128 - 1)
+    check_flags(args)
+    if args.cases == "deferred":
+        return _deferred(args)
     if args.cases == "area":
         return _area(args)
     check_size(args.size)  # the validators render, view and bench use too
@@ -206,20 +246,14 @@ def run(args: argparse.Namespace) -> int:
     seed = args.seed if args.seed is not None else samples.SEED
     tables = args.cases in ("random", "all")
     stiff = args.cases in ("stiff", "all")
-    if args.plot and not tables:
-        raise UserError("--plot needs the variant table: leave out --cases stiff")
     if args.plot and frames == 0:
         raise UserError("--plot needs frame times: --frames must be at least 1")
-    if args.csv and not tables:
-        raise UserError("--csv writes the variant table: leave out --cases stiff")
     registry = DEFAULT_REGISTRY  # with the modules --module loaded into it
     known = [c.name for c in catalogue.catalogue(registry)]
     for name in args.case or []:
         if name not in known:
             from ..errors import unknown_name
             raise unknown_name("stiff case", name, known)
-    if (args.case or args.describe) and not stiff:
-        raise UserError("--case and --describe go with --cases stiff")
     for flag, suffixes in (("json", ()), ("csv", ()), ("plot", (".png", ".svg", ".pdf"))):
         check_output_file(getattr(args, flag), f"--{flag}", suffixes, "an image")
     if args.plot:
@@ -230,15 +264,18 @@ def run(args: argparse.Namespace) -> int:
     ctx = shared_headless()
     check_gl_limits(ctx, (size, size))
 
-    def progress(what: str) -> None:
-        if not args.no_progress:
-            print(f"  {what}", file=sys.stderr, flush=True)
-
+    chosen = variants(registry) if tables else []
+    cases = catalogue.by_name(args.case, registry) if stiff else []
+    timed = len({v.precision for v in chosen}) if frames > 0 else 0
+    # the bar ends before the tables are printed: the two would share a terminal
+    with Steps(len(chosen) + timed + len(cases), f"accuracy {args.cases}",
+               wanted(args.no_progress)) as progress:
+        rep = report.measure(ctx, size=size, frames=frames, n=n, seed=seed, chosen=chosen,
+                             progress=progress, registry=registry) if tables else None
+        results = report.run_catalogue(ctx, cases, progress=progress) if stiff else []
     payload: dict[str, object] = {}
     failed = 0
-    if tables:
-        rep = report.measure(ctx, size=size, frames=frames, n=n, seed=seed, progress=progress,
-                             registry=registry)
+    if rep is not None:
         print(report.table(rep))
         from ..accuracy.variants import no_reference, no_reference_lines
         for line in no_reference_lines(registry):  # a module with nothing to compare with
@@ -251,8 +288,6 @@ def run(args: argparse.Namespace) -> int:
         if args.plot:
             report.plot(rep, Path(args.plot))
     if stiff:
-        cases = catalogue.by_name(args.case, registry)
-        results = report.run_catalogue(ctx, cases, progress=progress)
         if tables:
             print()
         print(report.stiff_table(results))

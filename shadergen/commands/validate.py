@@ -8,6 +8,7 @@ import sys
 
 from ..errors import UserError, ValidationFailure, escape_controls
 from ..targets import get_target
+from ._progress import wanted
 
 #: exit status when glslangValidator cannot run at all (missing, a shared library
 #: missing, a crash): no shader was judged, so neither 0 nor 1 (1: a shader is invalid,
@@ -15,6 +16,8 @@ from ..targets import get_target
 TOOL_FAILED = 3
 #: --jobs past this many worker processes per core is refused (each is a whole Python)
 MAX_JOBS_PER_CORE = 8
+#: validate --all's filters (shadergen/matrix.py's Only), by flag
+FILTERS = ("diffuse", "specular", "light", "uses")
 
 
 def register(sub: argparse._SubParsersAction) -> None:
@@ -27,7 +30,22 @@ def register(sub: argparse._SubParsersAction) -> None:
     p.add_argument("--all", action="store_true", help="the whole variant matrix")
     p.add_argument("--jobs", type=int, default=None, help="worker processes (default: cores)")
     p.add_argument("--target", action="append", help="with --all: only this target; repeatable")
-    p.add_argument("--no-progress", action="store_true", help="no progress bar")
+    only = p.add_argument_group(
+        "filters of --all", "each repeatable; a pair is kept when it has one of each "
+        "filter's names (--diffuse lambert --light spot: the Lambert pairs with a spot)")
+    only.add_argument("--diffuse", action="append", default=[], metavar="NAME",
+                      help="only the pairs of this diffuse model (none: no diffuse term)")
+    only.add_argument("--specular", action="append", default=[], metavar="NAME",
+                      help="only the pairs of this specular model (none: no specular term)")
+    only.add_argument("--light", action="append", default=[], metavar="KIND",
+                      help="only the pairs with a light of this kind (a kind is each of "
+                      "its forms: sphere is sphere_karis too)")
+    only.add_argument("--uses", action="append", default=[], metavar="NAME",
+                      help="only the pairs made with this module, of any role (a module "
+                      "that --module FILE.py loads, say)")
+    p.add_argument("--no-progress", action="store_true",
+                   help="no progress bar (it shows only when stderr is a terminal and the "
+                   "CI variable is not set)")
     p.set_defaults(run=run)
 
 
@@ -46,7 +64,8 @@ def run(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace) -> int:
     from ..glslang import validate_files, validator
-    from ..matrix import validate_all
+    from ..matrix import only, validate_all
+    from ..registry import DEFAULT_REGISTRY
 
     if args.all == bool(args.files):
         raise UserError("give FILE... or --all (not both)")
@@ -55,6 +74,9 @@ def _run(args: argparse.Namespace) -> int:
             if given is not None:
                 raise UserError(f"{flag} goes with --all (a file's stage comes from its name, "
                                 "its dialect from its #version)")
+        for flag in FILTERS:
+            if getattr(args, flag):
+                raise UserError(f"--{flag} goes with --all: it narrows the variant matrix")
     if args.all:
         for t in args.target or []:
             get_target(t)
@@ -65,9 +87,12 @@ def _run(args: argparse.Namespace) -> int:
             # 10^20 overflowed a C int in multiprocessing; 10^6 forked for minutes
             raise UserError(f"--jobs {args.jobs} is more than {MAX_JOBS_PER_CORE} per core "
                             f"({MAX_JOBS_PER_CORE * cores} on these {cores} cores)")
+        keep = only(DEFAULT_REGISTRY, args.diffuse, args.specular, args.light, args.uses)
+        # each name is known by now (a module's name or an alias): shown as written
+        said = "".join(f" --{flag} {name}" for flag in FILTERS for name in getattr(args, flag))
         validator()  # a validator that cannot run stops here, not in every worker
-        summary = validate_all(jobs=args.jobs, progress=not args.no_progress,
-                               targets=args.target)
+        summary = validate_all(jobs=args.jobs, progress=wanted(args.no_progress),
+                               targets=args.target, keep=keep, only=said)
         print(summary.line())
         if summary.failures:
             details = "\n".join(f"{name}:\n{msg}" for name, msg in summary.failures[:20])

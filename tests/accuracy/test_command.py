@@ -43,7 +43,7 @@ def test_variant_table_csv_json_and_plot(tmp_path, capsys, gl):
     (["--cases", "stiff", "--plot", "x.png"], "--plot needs the variant table"),
     (["--frames", "0", "--plot", "x.png"], "--plot needs frame times"),
     (["--cases", "stiff", "--case", "grazing"], "unknown stiff case 'grazing'"),
-    (["--case", "normal-zero"], "--case and --describe go with --cases stiff"),
+    (["--case", "normal-zero"], "--case goes with --cases stiff or all"),
     (["--json", "/no/such/folder/a.json"], "does not exist"),
     (["--scene", "x.toml"], "--scene goes with --cases deferred"),
     (["--cases", "deferred", "--plot", "x.png"], "--plot does not go with --cases deferred"),

@@ -1021,11 +1021,12 @@ def _light_forms() -> list[Case]:
     return out
 
 
+from .cases_commands import CASES as COMMAND_CASES  # noqa: E402 - it imports Case from here
 from .cases_round3 import API_CASES as ROUND3_API_CASES  # noqa: E402 - it imports Case
 from .cases_round3 import CLI_CASES as ROUND3_CLI_CASES  # noqa: E402
 
 CLI_CASES: list[Case] = README_CASES + _numbers() + _strings() + _scenes() + _limits() + \
-    _files() + _deferred() + _light_forms() + ROUND3_CLI_CASES
+    _files() + _deferred() + _light_forms() + COMMAND_CASES + ROUND3_CLI_CASES
 
 
 # -- the Python API cases ----------------------------------------------------------------
@@ -1250,4 +1251,6 @@ def _api() -> list[ApiCase]:
     return cases
 
 
-API_CASES: list[ApiCase] = _api() + ROUND3_API_CASES
+from .cases_modules import API_CASES as MODULE_API_CASES  # noqa: E402 - it imports ApiCase
+
+API_CASES: list[ApiCase] = _api() + MODULE_API_CASES + ROUND3_API_CASES

@@ -1,0 +1,68 @@
+"""Hostile cases of the long commands (issue 23): a flag the run would not read is
+refused before the work, and validate --all's filters name the value written."""
+
+from __future__ import annotations
+
+from .cases import Case, scene
+
+
+def _accuracy_flags() -> list[Case]:
+    """Each flag a --cases set does not read: ``--cases area --case nope`` ran the whole
+    area measurement (8.5 min) and ``--cases deferred --describe`` exited 0."""
+    out = []
+    for cases, flag, value, expect in (
+            ("area", "--case", "nope", "--case goes with --cases stiff or all"),
+            ("area", "--describe", None, "--describe goes with --cases stiff or all"),
+            ("deferred", "--describe", None, "--describe goes with --cases stiff or all "
+             "(the stiff catalogue), not --cases deferred"),
+            ("deferred", "--case", "normal-zero", "--case goes with --cases stiff or all"),
+            ("random", "--describe", None, "--describe goes with --cases stiff or all"),
+            ("area", "--seed", "3", "--seed does not go with --cases area"),
+            ("stiff", "--samples", "64", "--samples does not go with --cases stiff"),
+            ("stiff", "--frames", "2", "--frames does not go with --cases stiff"),
+            ("stiff", "--size", "64", "--size does not go with --cases stiff"),
+            ("stiff", "--seed", "0", "--seed does not go with --cases stiff"),
+            ("deferred", "--light", "sphere", "--light goes with --cases area"),
+            ("deferred", "--samples", "8", "--samples does not go with --cases deferred"),
+            ("area", "--scene", "x.toml", "--scene goes with --cases deferred")):
+        args = ("accuracy", "--cases", cases, flag) + ((value,) if value is not None else ())
+        out.append(Case(f"accuracy --cases {cases} {flag}", args, expect))
+    return out
+
+
+def _validate_filters() -> list[Case]:
+    """validate --all's filters: an unknown name, a filter without --all, nothing left."""
+    return [
+        Case("validate --all --diffuse of no model", ("validate", "--all", "--diffuse", "lamber"),
+             "--diffuse: unknown diffuse 'lamber' (did you mean 'lambert'?)"),
+        Case("validate --all --specular of no model",
+             ("validate", "--all", "--specular", "ggxx"), "--specular: unknown specular 'ggxx'"),
+        Case("validate --all --light of no kind", ("validate", "--all", "--light", "spott"),
+             "--light: unknown light 'spott' (did you mean 'spot'?)"),
+        Case("validate --all --uses of no module", ("validate", "--all", "--uses", "wrapp"),
+             "--uses: unknown module 'wrapp'"),
+        Case("validate a file with --diffuse", ("validate", "x.frag", "--diffuse", "lambert"),
+             "--diffuse goes with --all"),
+        Case("validate --all, filters that leave no pair",
+             ("validate", "--all", "--diffuse", "none", "--uses", "lambert", "--target", "es100"),
+             "no pair of the matrix has --diffuse none --uses lambert"),
+    ]
+
+
+def _scene_models() -> list[Case]:
+    """A scene's unknown BRDF names its file and key, as every other scene error does
+    (``specular = "ggxx"`` said only "unknown specular 'ggxx'")."""
+    out = []
+    for role, name, close in (("specular", "ggxx", "ggx"), ("diffuse", "lamber", "lambert")):
+        objects = f'[[objects]]\nmaterial = {{ {role} = "{name}" }}\n'
+        out.append(Case(f"{role} = {name!r} in a scene", ("generate", "bad.toml"),
+                        f"bad.toml: objects[0].material.{role}: unknown {role} '{name}' "
+                        f"(did you mean '{close}'?)", scene(objects=objects)))
+    out.append(Case("specular of no model in a second object", ("render", "bad.toml"),
+                    "bad.toml: objects[1].material.specular: unknown specular 'phong2'",
+                    scene(objects='[[objects]]\n[[objects]]\nmaterial = { specular = '
+                          '"phong2" }\n')))
+    return out
+
+
+CASES: list[Case] = _accuracy_flags() + _validate_filters() + _scene_models()
