@@ -130,8 +130,8 @@ def check_camera_space(camera: SceneCamera, lights: LightSet,
         raise UserError(f"{where}: camera.near = {camera.near:g}, far = {camera.far:g}: the "
                         "projection matP is not finite in float32")
     for i, item in enumerate(lights.lights):
-        with np.errstate(all="ignore"):
-            values = item.uniform_values(mat_v)
+        with np.errstate(all="ignore"):  # the module's values, unchecked: told here per file
+            values = item.module.uniform_values(item.params, mat_v)
         for suffix, value in values.items():
             if not finite32(value):
                 field = suffix[:1].lower() + suffix[1:]  # the uniform's suffix: Position
