@@ -304,6 +304,11 @@ def _declared_uniforms() -> set[str]:
         for n in (1, 2):
             pair = s.compose(s.material("lambert", "blinn_phong"), {kind: n})
             sources += [pair.vertex, pair.fragment]
+    from shadergen.output import Output
+
+    # a pair for the screen with an output stage declares uExposure (docs/output.md)
+    sources.append(s.compose(s.material("lambert"), {"directional": 1},
+                             output=Output("aces", "srgb")).fragment)
     lights = s.LightSet((s.light("ambient"), s.light("spot"),
                          s.light("positional", range=4.0)))
     structures = [s.material("lambert", "blinn_phong").structure]
