@@ -1,11 +1,12 @@
 """The variant matrix: every material structure × light subset × count × target.
 
-Diffuse choices are 'none' plus every diffuse model in each of its formula
-variants, the same for specular; toon on and off; every non-empty subset of
-the light kinds with 1 and with 3 lights of each kind present; every target.
-The light-loop form is checked on the pairs with 3 lights per kind (default
-formula variants), the mediump forms on the ES targets. Pairs that would light nothing (no BRDF and no ambient light) are refused by
-the composer and counted apart.
+Diffuse choices are 'none' plus every diffuse model in each of its formula variants, the
+same for specular; toon on and off; every non-empty subset of the light kinds with 1 and
+with 3 lights of each kind present; every target. The light-loop form is checked on the
+pairs with 3 lights per kind (default formula variants), the mediump forms on the ES
+targets, the output stage's every tone map x encoding on one material (output_specs).
+Pairs that would light nothing (no BRDF and no ambient light) are refused by the
+composer and counted apart.
 """
 
 from __future__ import annotations
@@ -28,6 +29,7 @@ from .errors import UserError, unknown_name
 from .glslang import validate_files
 from .material import MaterialStructure
 from .modules import Module
+from .output import ENCODINGS, TONE_MAPS, Output
 from .registry import DEFAULT_REGISTRY, Registry, aliases
 from .targets import TARGETS, get_target
 
@@ -127,6 +129,21 @@ def mediump_specs(registry: Registry = DEFAULT_REGISTRY,
         yield from specs(registry, es, counts=(1,), precision="mediump")
 
 
+def output_specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] | None = None,
+                 precision: str = "highp") -> Iterator[PairSpec]:
+    """The output stage (docs/output.md): every tone map x encoding on ``targets`` (in
+    mediump, their ES ones) on one material, Lambert + Blinn-Phong under one directional
+    light: the stage follows the shading, whatever computed it."""
+    terms = [(n, registry.brdf(role, n).resolve_options(None))
+             for role, n in (("diffuse", "lambert"), ("specular", "blinn_phong"))]
+    structure = MaterialStructure(*terms, None, "uniform")
+    for target in targets or list(TARGETS):
+        if precision == "highp" or get_target(target).es:
+            for form in itertools.product(TONE_MAPS, ENCODINGS):
+                yield PairSpec(structure, (("directional", 1),), target, precision,
+                               output=form)
+
+
 def modules_of(spec: PairSpec, registry: Registry) -> list[type[Module]]:
     """The modules a pair is composed from: its BRDFs, its quantizer, its lights."""
     m = spec.material
@@ -213,11 +230,8 @@ class Summary:
     only: str = ""
 
     def add(self, other: Summary) -> None:
-        self.pairs += other.pairs
-        self.sources += other.sources
-        self.valid += other.valid
-        self.refused += other.refused
-        self.failures += other.failures
+        for name in ("pairs", "sources", "valid", "refused", "failures"):
+            setattr(self, name, getattr(self, name) + getattr(other, name))
 
     def counts(self) -> str:
         failed = len(self.failures) - (len(self.mediump.failures) if self.mediump else 0)
@@ -296,7 +310,8 @@ def check_chunk(chunk: Sequence[PairSpec]) -> Summary:
                 # budget (compose refuses them by default; a known device may hold them)
                 pair = compose(spec.material, dict(spec.lights), spec.target, spec.precision,
                                registry=_REGISTRY, light_loops=spec.light_loops,
-                               allow_over_limits=True)
+                               allow_over_limits=True,
+                               output=Output(*spec.output) if spec.output else None)
             except UserError:
                 summary.refused += 1
                 continue
@@ -343,8 +358,9 @@ def validate_all(jobs: int | None = None, progress: bool = False,
     bar = tqdm(total=0, unit="pair", desc="validate", mininterval=1.0, leave=False,
                disable=not progress, dynamic_ncols=True)
     bar.set_postfix_str("listing the pairs")
-    highp = list(specs(registry, targets)) + list(loop_specs(registry, targets))
-    mediump = list(mediump_specs(registry, targets))
+    highp = [*specs(registry, targets), *loop_specs(registry, targets),
+             *output_specs(registry, targets)]
+    mediump = [*mediump_specs(registry, targets), *output_specs(registry, targets, "mediump")]
     if keep:
         highp = [s for s in highp if keep.keeps(s, registry)]
         mediump = [s for s in mediump if keep.keeps(s, registry)]
