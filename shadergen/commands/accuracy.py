@@ -34,10 +34,12 @@ def register(sub: argparse._SubParsersAction) -> None:
         description="Evaluate every BRDF, formula variant, light kind and precision on the "
         "GPU at seeded samples, read the float32 results back and compare them with the "
         "modules' float64 references; time each variant on a full-frame render. "
+        "Then the output stage: each tone map and encoding against its float64 reference "
+        "and the exact sRGB curve, in 8-bit levels, with its cost per frame. "
         "--cases stiff runs the stiff-case catalogue on every target and precision "
         "instead. Exit status 1 if any sample is NaN/Inf or outside its tolerance.")
     p.add_argument("--cases", default="random", metavar="SET",
-                   help="random (the variant table, default), stiff (the catalogue), all, "
+                   help="random (the variant table and the output stage's, default), stiff (the catalogue), all, "
                    "or area (every extended light kind x BRDF against the float64 integral "
                    "over the emitter, with frame times; --plot FILE.svg: error against time), "
                    "or deferred (each G-buffer's error against forward and the float64 "
@@ -259,6 +261,9 @@ def run(args: argparse.Namespace) -> int:
     if args.plot:
         _need_matplotlib()  # before minutes of measuring, not after
 
+    import dataclasses
+
+    from ..runtime import output_rows
     from ..runtime.context import check_gl_limits, shared_headless
 
     ctx = shared_headless()
@@ -268,10 +273,13 @@ def run(args: argparse.Namespace) -> int:
     cases = catalogue.by_name(args.case, registry) if stiff else []
     timed = len({v.precision for v in chosen}) if frames > 0 else 0
     # the bar ends before the tables are printed: the two would share a terminal
-    with Steps(len(chosen) + timed + len(cases), f"accuracy {args.cases}",
+    with Steps(len(chosen) + timed + len(cases) + tables, f"accuracy {args.cases}",
                wanted(args.no_progress)) as progress:
         rep = report.measure(ctx, size=size, frames=frames, n=n, seed=seed, chosen=chosen,
                              progress=progress, registry=registry) if tables else None
+        if tables:
+            progress("the output stage")
+        outputs = output_rows.measure_rows(ctx, size, frames) if tables else []
         results = report.run_catalogue(ctx, cases, progress=progress) if stiff else []
     payload: dict[str, object] = {}
     failed = 0
@@ -287,6 +295,10 @@ def run(args: argparse.Namespace) -> int:
             report.write_csv(rep, Path(args.csv))
         if args.plot:
             report.plot(rep, Path(args.plot))
+        print()
+        print(output_rows.table(outputs, size, frames, str(ctx.info.get("GL_RENDERER", ""))))
+        payload["output"] = [dataclasses.asdict(r) for r in outputs]
+        failed += sum(not r.ok for r in outputs)
     if stiff:
         if tables:
             print()
