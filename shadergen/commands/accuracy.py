@@ -39,9 +39,10 @@ def register(sub: argparse._SubParsersAction) -> None:
         "--cases stiff runs the stiff-case catalogue on every target and precision "
         "instead. Exit status 1 if any sample is NaN/Inf or outside its tolerance.")
     p.add_argument("--cases", default="random", metavar="SET",
-                   help="random (the variant table and the output stage's, default), stiff (the catalogue), all, "
-                   "or area (every extended light kind x BRDF against the float64 integral "
-                   "over the emitter, with frame times; --plot FILE.svg: error against time), "
+                   help="random (the variant table and the output stage's, default), stiff "
+                   "(the catalogue), all, or area (every extended light kind x BRDF against "
+                   "the float64 integral over the emitter, with frame times; --plot FILE.svg: "
+                   "error against time), "
                    "or deferred (each G-buffer's error against forward and the float64 "
                    "reference, with both pipelines' frame times, on the showcase and the "
                    "--scene files)")
