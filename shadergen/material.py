@@ -2,13 +2,14 @@
 
 from __future__ import annotations
 
-from collections.abc import Mapping
+import difflib
+from collections.abc import Callable, Mapping, Sequence
 from dataclasses import dataclass, field
 from typing import Any
 
 from . import api_checks
 from .errors import UserError, show, type_name, unknown_name
-from .modules import BrdfModule, QuantizerModule, camel
+from .modules import BrdfModule, Module, QuantizerModule, camel
 from .params import INF_PARAM_RANGE, Param, Value
 from .registry import DEFAULT_REGISTRY, Registry
 
@@ -79,26 +80,98 @@ class Material:
         return values
 
     def with_params(self, **changes: object) -> Material:
-        """A copy with parameter values changed (the structure, so the key, stays)."""
-        diffuse, specular = self.diffuse, self.specular
-        qparams = dict(self.quantizer_params)
+        """A copy with parameter values changed (the structure, so the key, stays): the
+        flat names of :func:`material`'s ``**params``, and ``ka``, ``kd``, ``ks``."""
+        chosen = self.chosen()
+        label = f"{_label(chosen)}.with_params"
         colours = dict(self.colours)
-        for name, value in changes.items():
-            if name in COLOUR_PARAMS:
-                colours[name] = COLOUR_PARAMS[name].check("material", value)
-            elif diffuse and name in diffuse.module.params_by_name():
-                diffuse = _term(diffuse.module, {**diffuse.params, name: value}, dict(diffuse.options))
-            elif specular and name in specular.module.params_by_name():
-                specular = _term(specular.module, {**specular.params, name: value},
-                                 dict(specular.options))
-            elif self.quantizer and name in self.quantizer.params_by_name():
-                qparams[name] = value
-            else:
-                raise UserError(f"material has no parameter '{name}'")
+        for name in [n for n in changes if n in COLOUR_PARAMS]:
+            colours[name] = COLOUR_PARAMS[name].check("material", changes.pop(name))
+        routed = route_flat(chosen, changes, _unknown(label, chosen, self.registry),
+                            _ambiguous(label, "material(...)"))
+        diffuse, specular = self.diffuse, self.specular
+        if diffuse and routed["diffuse"]:
+            diffuse = _term(diffuse.module, {**diffuse.params, **routed["diffuse"]},
+                            dict(diffuse.options))
+        if specular and routed["specular"]:
+            specular = _term(specular.module, {**specular.params, **routed["specular"]},
+                             dict(specular.options))
+        qparams = dict(self.quantizer_params)
         if self.quantizer:
-            qparams = self.quantizer.resolve_params(qparams)
+            qparams = self.quantizer.resolve_params({**qparams, **routed["toon"]})
         return Material(diffuse, specular, self.quantizer, qparams, colours, self.kd_source,
                         self.texture, self.registry)
+
+    def chosen(self) -> list[tuple[str, type[Module]]]:
+        """The chosen terms by role ("diffuse", "specular", "toon"), as :func:`route_flat`
+        takes them."""
+        return [(role, module) for role, module in (
+            ("diffuse", self.diffuse.module if self.diffuse else None),
+            ("specular", self.specular.module if self.specular else None),
+            ("toon", self.quantizer)) if module is not None]
+
+
+#: the roles a flat value is routed to
+ROLES = ("diffuse", "specular", "toon")
+
+
+def route_flat(chosen: Sequence[tuple[str, type[Module]]], flat: Mapping[str, object],
+               unknown: Callable[[str], UserError],
+               ambiguous: Callable[[str, list[type[Module]]], UserError] | None = None,
+               ) -> dict[str, dict[str, object]]:
+    """Flat values (``sigma2 = 0.3``, ``ns = 32``) to the chosen term that declares each,
+    by role: the one routing of a scene file's [objects.material], ``--param``,
+    :func:`material`'s ``**params`` and :meth:`Material.with_params`. A name no chosen term
+    declares raises ``unknown(name)``; one that two declare, ``ambiguous(name, modules)``
+    (None: the first term's, as a scene file has no other way to name it)."""
+    routed: dict[str, dict[str, object]] = {role: {} for role in ROLES}
+    for name, value in flat.items():
+        owners = [(role, mod) for role, mod in chosen if name in mod.params_by_name()]
+        if not owners:
+            raise unknown(name)
+        if len(owners) > 1 and ambiguous is not None:
+            raise ambiguous(name, [mod for _, mod in owners])
+        routed[owners[0][0]][name] = value
+    return routed
+
+
+def material_shape(chosen: Sequence[tuple[str, type[Module]]]) -> str:
+    """The flat names a material takes, each with its model and meaning."""
+    return ", ".join([", ".join(COLOUR_PARAMS) + " (colours)"] + [
+        f"{p.name} ({mod.name}: {p.meaning})" for _, mod in chosen for p in mod.params])
+
+
+def _label(chosen: Sequence[tuple[str, type[Module]]]) -> str:
+    """``material('oren_nayar', 'blinn_phong', toon=True)``, as the material was built."""
+    names = dict((role, mod.name) for role, mod in chosen)
+    args = [show(names.get("diffuse")), show(names.get("specular"))]
+    if "toon" in names:
+        args.append("toon=True" if names["toon"] == "toon" else f"toon={show(names['toon'])}")
+    return f"material({', '.join(args)})"
+
+
+def _unknown(label: str, chosen: Sequence[tuple[str, type[Module]]],
+             registry: Registry) -> Callable[[str], UserError]:
+    def error(name: str) -> UserError:
+        accepted = [*COLOUR_PARAMS, *(p.name for _, mod in chosen for p in mod.params)]
+        close = difflib.get_close_matches(name, accepted, n=1)
+        others = [mod.name for mod in (*registry.diffuse.values(), *registry.specular.values(),
+                                       *registry.quantizers.values())
+                  if name in mod.params_by_name()]
+        hint = f" (did you mean '{close[0]}'?)" if close else \
+            f" (a parameter of {', '.join(others)}, not chosen)" if others else ""
+        return UserError(f"{label}: no parameter {show(name)}{hint}; this material takes "
+                         f"{material_shape(chosen)}")
+    return error
+
+
+def _ambiguous(label: str, instead: str) -> Callable[[str, list[type[Module]]], UserError]:
+    def error(name: str, owners: list[type[Module]]) -> UserError:
+        return UserError(f"{label}: {show(name)} is a parameter of both "
+                         f"{' and '.join(m.name for m in owners)}, so a flat {name} is "
+                         f"ambiguous; give it to one in {instead}: diffuse_params="
+                         f"{{{name!r}: ...}} or specular_params={{{name!r}: ...}}")
+    return error
 
 
 def _term(module: type[BrdfModule], params: Mapping[str, object],
@@ -124,10 +197,17 @@ def material(
     diffuse_options: Mapping[str, str] | None = None,
     specular_options: Mapping[str, str] | None = None,
     registry: Registry = DEFAULT_REGISTRY,
+    **params: float | Sequence[float],
 ) -> Material:
     """A checked material. ``toon=True`` (or a quantizer name) adds the toon steps.
 
-    ``texture`` is an image path and implies ``kd_source="texture"``.
+    ``params`` are the models' values flat, with the names a scene file's
+    [objects.material] and ``--param`` use (``sigma2=0.3, ns=32``), each routed to the
+    chosen diffuse, specular or toon model that declares it. ``diffuse_params``,
+    ``specular_params`` and ``toon_params`` (the older, nested shape) are accepted too;
+    a name given both ways, in no chosen model, or in two of them is a UserError that
+    shows the shape this material takes. ``texture`` is an image path and implies
+    ``kd_source="texture"``.
     """
     # argument checks: a wrong type is a UserError naming the argument
     diffuse = api_checks.check_name_argument(diffuse, "material(diffuse)")
@@ -147,20 +227,32 @@ def material(
         kd_source = "texture"
     if kd_source not in KD_SOURCES:
         raise unknown_name("kd source", str(kd_source), KD_SOURCES)
-    d = _term(registry.brdf("diffuse", diffuse), diffuse_params or {}, diffuse_options) \
-        if diffuse else None
-    s = _term(registry.brdf("specular", specular), specular_params or {}, specular_options) \
-        if specular else None
+    dmod = registry.brdf("diffuse", diffuse) if diffuse else None
+    smod = registry.brdf("specular", specular) if specular else None
+    q = registry.quantizer("toon" if toon is True else str(toon)) if toon else None
+    chosen: list[tuple[str, type[Module]]] = [(role, module) for role, module in (
+        ("diffuse", dmod), ("specular", smod), ("toon", q)) if module is not None]
+    label = _label(chosen)
+    flat = route_flat(chosen, params, _unknown(label, chosen, registry),
+                      _ambiguous(label, "material(...)"))
+    nested = {"diffuse": diffuse_params or {}, "specular": specular_params or {},
+              "toon": toon_params or {}}
+    for role in ROLES:
+        for name in flat[role].keys() & nested[role].keys():
+            raise UserError(f"{label}: {show(name)} is given twice, as {name}= and in "
+                            f"{role}_params; give it once (flat: this material takes "
+                            f"{material_shape(chosen)})")
+    d = _term(dmod, {**nested["diffuse"], **flat["diffuse"]}, diffuse_options) \
+        if dmod else None
+    s = _term(smod, {**nested["specular"], **flat["specular"]}, specular_options) \
+        if smod else None
     for role, term, given in (("diffuse", d, diffuse_params or diffuse_options),
                               ("specular", s, specular_params or specular_options)):
         if term is None and given:
             raise UserError(f"{role} parameters given but the material has no {role} term")
-    q = None
-    if toon:
-        q = registry.quantizer("toon" if toon is True else str(toon))
-    elif toon_params:
+    if q is None and toon_params:
         raise UserError("toon parameters given but the material has no toon")
-    qparams = q.resolve_params(toon_params or {}) if q else {}
+    qparams = q.resolve_params({**nested["toon"], **flat["toon"]}) if q else {}
     colours = {}
     for name, given_value in (("ka", ka), ("kd", kd), ("ks", ks)):
         param = COLOUR_PARAMS[name]

@@ -57,7 +57,7 @@ from .compose.forms import parse_form
 from .errors import UserError, show, show_path, unknown_name
 from .files import check_file_name, check_path_text
 from .lightset import Light, LightSet, light
-from .material import COLOUR_PARAMS, KD_SOURCES, Material, material
+from .material import COLOUR_PARAMS, KD_SOURCES, Material, material, route_flat
 from .output import Output, output_from_table
 from .params import Param
 from .registry import DEFAULT_REGISTRY, Registry
@@ -340,21 +340,18 @@ def material_from_table(table: Mapping[str, Any], where: str = "material",
                 modules.append((role, registry.brdf(role, name)))
     if toon:
         modules.append(("toon", registry.quantizer("toon")))
-    routed: dict[str, dict[str, object]] = {"diffuse": {}, "specular": {}, "toon": {}}
     accepted = list(MATERIAL_KEYS)
     for role, mod in modules:
         accepted += [p.name for p in mod.params]
-    for key, value in table.items():
-        if key in MATERIAL_KEYS:
-            continue
-        owner = next((role for role, mod in modules if key in mod.params_by_name()), None)
-        if owner is None:
-            chosen = " or ".join(mod.name for _, mod in modules) or "any model"
-            close = difflib.get_close_matches(key, accepted, n=1)
-            hint = f" (did you mean '{close[0]}'?)" if close else ""
-            raise UserError(f"{where}: {key!r} is neither a material key nor a parameter of "
-                            f"{chosen}{hint}; choose from: {', '.join(sorted(accepted))}")
-        routed[owner][key] = value
+
+    def unknown(key: str) -> UserError:
+        chosen = " or ".join(mod.name for _, mod in modules) or "any model"
+        close = difflib.get_close_matches(key, accepted, n=1)
+        hint = f" (did you mean '{close[0]}'?)" if close else ""
+        return UserError(f"{where}: {key!r} is neither a material key nor a parameter of "
+                         f"{chosen}{hint}; choose from: {', '.join(sorted(accepted))}")
+    routed = route_flat(modules, {k: v for k, v in table.items() if k not in MATERIAL_KEYS},
+                        unknown)
     options: dict[str, dict[str, str]] = {"diffuse": {}, "specular": {}}
     variants = table.get("variants", {})
     if not isinstance(variants, Mapping):

@@ -1252,5 +1252,6 @@ def _api() -> list[ApiCase]:
 
 
 from .cases_modules import API_CASES as MODULE_API_CASES  # noqa: E402 - it imports ApiCase
+from .cases_flat import API_CASES as FLAT_API_CASES  # noqa: E402 - it imports ApiCase
 
-API_CASES: list[ApiCase] = _api() + MODULE_API_CASES + ROUND3_API_CASES
+API_CASES: list[ApiCase] = _api() + MODULE_API_CASES + ROUND3_API_CASES + FLAT_API_CASES
