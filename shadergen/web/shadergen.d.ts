@@ -330,8 +330,16 @@ export interface ThreeOptions extends Options {
 export function threeLights(scene: { traverseVisible(callback: (object: any) => void): void }, options?: ThreeOptions): Light[];
 /** The geometry with the pair's attribute names (aPosition, ...) as aliases of three's. */
 export function threeGeometry<G extends { getAttribute(name: string): any; setAttribute(name: string, attribute: any): any }>(pair: Pair, geometry: G): G;
-/** A THREE.RawShaderMaterial that draws `pair` with `values`, binding its uniforms from
+/** A scene's light counts by kind, as a manifest's `lights`: {ambient: 1, positional: 2}. */
+export type LightCounts = Record<string, number>;
+/** What threeMaterial draws: one pair, or the pair for the scene's light counts (a
+ *  function, or an array or object of pairs, picked by their manifest's `lights`). */
+export type ThreePairs = Pair | readonly Pair[] | Readonly<Record<string, Pair>> | ((counts: LightCounts) => Pair);
+/** A THREE.RawShaderMaterial that draws `pairs` with `values`, binding its uniforms from
  *  the manifest on each draw (matrices from three's camera and object, lights from the
- *  scene drawn); userData.shadergen.setValues(values) changes the values. */
-export function threeMaterial<T extends ThreeModule>(THREE: T, pair: Pair, values: MaterialValues, options?: ThreeOptions):
-  InstanceType<T["RawShaderMaterial"]> & { userData: { shadergen: { pair: Pair; setValues(values: MaterialValues): void } } };
+ *  scene drawn). Given several pairs or a function, a draw whose scene's light counts
+ *  differ from the current pair's takes the pair for them and a new program (three's
+ *  needsUpdate). userData.shadergen.pair is the current pair (null before the first draw
+ *  of a function's); setValues(values) changes the values. */
+export function threeMaterial<T extends ThreeModule>(THREE: T, pairs: ThreePairs, values: MaterialValues, options?: ThreeOptions):
+  InstanceType<T["RawShaderMaterial"]> & { userData: { shadergen: { readonly pair: Pair | null; setValues(values: MaterialValues): void } } };

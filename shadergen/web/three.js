@@ -3,7 +3,10 @@
 // object (camera space, as every pair lights), the material's values, and the lights of
 // the three.js scene being drawn, moved into camera space by a LightFrame. Nothing is
 // compiled or allocated per frame but the uniforms' values. three.js is never imported:
-// the caller passes its own THREE.
+// the caller passes its own THREE. Given a function or a set of pairs instead of one, the
+// material takes the pair for the scene's light counts on the first draw and on any draw
+// after they change, and three.js builds that pair's program (material.needsUpdate), as
+// it does for its own materials when a scene's lights change.
 //
 // three.js lights in the pair's conventions (docs/web.md, "three.js"):
 //   * colour: light.color * light.intensity (linear: three keeps Color in linear sRGB),
@@ -142,32 +145,101 @@ function fixedValues(THREE, manifest, values) {
   return fixed;
 }
 
-/** A THREE.RawShaderMaterial that draws `pair` ({vertex, fragment, manifest}) with the
+/** The light counts of a list of lights, as a manifest's `lights`: {kind: n}. */
+function countsOf(lights) {
+  const counts = {};
+  for (const l of lights) counts[l.kind] = (counts[l.kind] || 0) + 1;
+  return counts;
+}
+
+/** Light counts as one key, as pair names write them: "ambient1+directional1+positional2". */
+function countsKey(counts) {
+  return Object.entries(counts || {}).filter(([, n]) => n > 0).sort(([a], [b]) => (a < b ? -1 : 1))
+    .map(([k, n]) => `${k}${n}`).join("+") || "none";
+}
+
+/** `pairs` as a function of the scene's light counts: a pair (always that one), a
+ *  function (counts) => pair, or an array or object of pairs (the one whose manifest's
+ *  lights are the counts). Returns [pick, the pair to start with or null]. */
+function pairPicker(pairs) {
+  if (typeof pairs === "function") return [(counts) => pairs(counts), null];
+  if (pairs?.manifest) return [() => pairs, checkedPair(pairs)];
+  const list = Array.isArray(pairs) ? pairs : (typeof pairs === "object" && pairs !== null ? Object.values(pairs) : null);
+  if (!list || list.length === 0) {
+    throw new Error(`threeMaterial: pairs is ${shown(pairs)}, not a pair, a function (counts) => pair, or an array or object of pairs`);
+  }
+  const byKey = new Map();
+  for (const p of list) {
+    const key = countsKey(checkedPair(p).manifest.lights);
+    if (byKey.has(key)) throw new Error(`threeMaterial: pairs ${byKey.get(key).manifest.name} and ${p.manifest.name} both have the lights ${key}`);
+    byKey.set(key, p);
+  }
+  const pick = (counts) => {
+    const p = byKey.get(countsKey(counts));
+    if (!p) throw new Error(`threeMaterial: no pair for the scene's lights ${countsKey(counts)} (the pairs have ${[...byKey.keys()].join(", ")})`);
+    return p;
+  };
+  return [pick, list[0]];
+}
+
+/** A THREE.RawShaderMaterial that draws `pairs` ({vertex, fragment, manifest}) with the
  *  material `values` (flat: {ka, kd, ks, sigma2, ns, ...}) under the lights of the scene
  *  three.js draws; `material.userData.shadergen.setValues(values)` changes the values.
+ *  `pairs` may also be a function (counts) => pair, or an array or object of pairs: on a
+ *  draw whose scene's light counts ({ambient: 1, positional: 2, ...}) are not the current
+ *  pair's, the material takes the pair for them (the function's, or the one whose
+ *  manifest has those lights) and three.js builds its program anew, as it does for its
+ *  own materials when a scene's lights change.
  *  options: intensityScale (threeLights), exposure (a pair with an output stage: its
  *  uExposure, default 1), debugSabotage (tests only). */
-export function threeMaterial(THREE, pair, values, options = {}) {
+export function threeMaterial(THREE, pairs, values, options = {}) {
   if (typeof THREE?.RawShaderMaterial !== "function") {
     throw new Error(`threeMaterial: THREE is ${shown(THREE)}, not the three.js module (import * as THREE from "three")`);
   }
-  const manifest = checkedPair(pair).manifest;
+  const [pick, first] = pairPicker(pairs);
   const body = (text) => text.slice(text.indexOf("\n") + 1); // three writes the #version line
-  const uniforms = Object.fromEntries(manifest.uniforms.map((u) => [u.name, { value: null }]));
-  const material = new THREE.RawShaderMaterial({
-    name: manifest.name, uniforms, vertexShader: body(pair.vertex), fragmentShader: body(pair.fragment),
-    glslVersion: manifest.target === "es100" ? THREE.GLSL1 : THREE.GLSL3,
-  });
-  let fixed = fixedValues(THREE, manifest, values);
+  const uniforms = {}; // one object for every pair: three reads it anew with each program
+  const material = new THREE.RawShaderMaterial({ uniforms });
+  let pair = null, manifest = null, fixed = null;
+  let given = values;
+  const fixedOf = new Map(); // pair -> its material values as uniform values
+  const fixedFor = (p) => {
+    if (!fixedOf.has(p)) fixedOf.set(p, fixedValues(THREE, p.manifest, given));
+    return fixedOf.get(p);
+  };
+  const use = (next) => {
+    if (next === pair) return;
+    checkedPair(next);
+    fixed = fixedFor(next);
+    pair = next;
+    manifest = next.manifest;
+    for (const u of manifest.uniforms) if (!Object.hasOwn(uniforms, u.name)) uniforms[u.name] = { value: null };
+    material.name = manifest.name;
+    material.vertexShader = body(next.vertex);
+    material.fragmentShader = body(next.fragment);
+    material.glslVersion = manifest.target === "es100" ? THREE.GLSL1 : THREE.GLSL3;
+    material.needsUpdate = true; // a new program, from this draw
+  };
+  const switches = pairs !== first; // a function or a collection: the pair follows the lights
+  if (first && switches) for (const p of Object.values(pairs)) fixedFor(p); // the values fit every pair
+  if (first) use(first);
   let last = null; // this frame's lights in camera space: one LightFrame a frame and camera
   material.onBeforeRender = (renderer, scene, camera, geometry, object) => {
-    threeGeometry(pair, geometry);
     const frameNumber = renderer.info.render.frame;
     if (!last || last.frame !== frameNumber || last.camera !== camera || last.scene !== scene) {
-      const frame = new LightFrame(threeLights(scene, options), camera.matrixWorldInverse.elements, options);
-      frame.check(manifest);
-      last = { frame: frameNumber, camera, scene, lights: frame };
+      const lights = threeLights(scene, options);
+      last = { frame: frameNumber, camera, scene, lights: new LightFrame(lights, camera.matrixWorldInverse.elements, options),
+               key: countsKey(countsOf(lights)), counts: countsOf(lights) };
     }
+    if (!pair || (switches && countsKey(manifest.lights) !== last.key)) {
+      const next = pick(last.counts);
+      if (next !== pair && countsKey(checkedPair(next).manifest.lights) !== last.key) {
+        throw new Error(`threeMaterial: the pair for the scene's lights ${last.key} is ${next.manifest.name}, whose lights are ${countsKey(next.manifest.lights)}`);
+      }
+      use(next);
+    }
+    last.lights.check(manifest);
+    threeGeometry(pair, geometry);
     const matVM = object.modelViewMatrix.elements;
     for (const u of manifest.uniforms) {
       const f = u.feed, uniform = uniforms[u.name];
@@ -182,8 +254,20 @@ export function threeMaterial(THREE, pair, values, options = {}) {
     material.uniformsNeedUpdate = true; // a material shared by objects: their matrices differ
   };
   material.userData.shadergen = {
-    pair,
-    setValues(newValues) { fixed = fixedValues(THREE, manifest, newValues); },
+    get pair() { return pair; },
+    setValues(newValues) {
+      const before = new Map(fixedOf);
+      fixedOf.clear();
+      given = newValues;
+      try {
+        for (const p of before.keys()) fixedFor(p);
+      } catch (e) {
+        fixedOf.clear();
+        for (const [p, v] of before) fixedOf.set(p, v);
+        throw e;
+      }
+      if (pair) fixed = fixedOf.get(pair);
+    },
   };
   return material;
 }
