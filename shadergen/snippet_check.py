@@ -14,7 +14,8 @@ from pathlib import Path
 from .errors import UserError
 from .glsl import PRECISIONS, prelude
 from .glslang import validate_sources
-from .modules import BrdfModule, Call, LightModule, Module, QuantizerModule
+from .modules import (FRAGMENT_ARGUMENTS, VECTOR_ORDER, BrdfModule, Call, LightModule, Module,
+                      QuantizerModule)
 from .templating import read_snippet
 
 _LINE = re.compile(r"^(ERROR|WARNING): 0:(\d+): (.*)$")
@@ -102,6 +103,23 @@ def _read(module: type[Module], path: Path) -> str:
     return source
 
 
+_UNDECLARED = re.compile(r"'(\w+)' : undeclared identifier")
+
+
+def _need_hint(module: type[Module], message: str) -> str:
+    """For glslang's "'V' : undeclared identifier" where V is a vector the module could
+    ask for: which Need brings it in (the function then takes it as a parameter)."""
+    m = _UNDECLARED.search(message)
+    need = FRAGMENT_ARGUMENTS.get(m.group(1)) if m else None
+    if m is None or need is None or need in module.needs:
+        return ""
+    return (f": {m.group(1)} is a parameter the module gets by declaring Need.{need.name} in "
+            f"needs (then {module.function}() takes it, in the order "
+            f"{', '.join(n.value for n in VECTOR_ORDER)})" if issubclass(module, BrdfModule)
+            else f": {m.group(1)} is an argument the module gets by declaring "
+            f"Need.{need.name} in needs")
+
+
 def _first_error(module: type[Module], messages: str,
                  parts: list[tuple[Path, int, int]]) -> str:
     for raw in messages.splitlines():
@@ -109,10 +127,11 @@ def _first_error(module: type[Module], messages: str,
         if not m or m.group(1) != "ERROR":
             continue
         n = int(m.group(2))
+        text = m.group(3).strip() + _need_hint(module, m.group(3))
         for path, first, count in parts:
             if first <= n < first + count:
-                return f"module {module.name}: {path.name}:{n - first + 1}: {m.group(3).strip()}"
-        return f"module {module.name}: {m.group(3).strip()}"
+                return f"module {module.name}: {path.name}:{n - first + 1}: {text}"
+        return f"module {module.name}: {text}"
     return f"module {module.name}: glslang rejected its snippet: {messages.splitlines()[0]}"
 
 

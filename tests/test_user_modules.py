@@ -353,3 +353,27 @@ def test_every_field_of_the_precision_object_is_documented():
     guide = (Path(__file__).resolve().parents[1] / "docs" / "modules.md").read_text()
     for name in [f.name for f in fields(Precision)] + ["vector", "pow_rel"]:
         assert f"| `p.{name}" in guide, name
+
+
+def test_an_undeclared_vector_says_which_need_brings_it(tmp_path):
+    """glslang's "'V' : undeclared identifier" alone left a newcomer guessing: the message
+    says to declare Need.V (and the parameter order); a name that is no vector gets none."""
+    uses_v = _module(tmp_path, "usesv", """
+        float usesv(vec3 N, vec3 L)
+        {
+            return max(dot(N, L), 0.0) * max(dot(N, V), 0.0);
+        }
+    """, role="diffuse", function="usesv", needs=frozenset({s.Need.N, s.Need.L}))
+    with pytest.raises(UserError, match=r"usesv\.glsl:4: 'V' : undeclared identifier: V is a "
+                       r"parameter the module gets by declaring Need\.V in needs \(then "
+                       r"usesv\(\) takes it, in the order N, T, L, V, H\)"):
+        s.Registry().register(uses_v)
+    other = _module(tmp_path, "usesq", """
+        float usesq(vec3 N, vec3 L)
+        {
+            return dot(N, L) + Q;
+        }
+    """, role="diffuse", function="usesq", needs=frozenset({s.Need.N, s.Need.L}))
+    with pytest.raises(UserError) as info:
+        s.Registry().register(other)
+    assert str(info.value).endswith("'Q' : undeclared identifier")
