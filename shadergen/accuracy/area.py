@@ -11,6 +11,7 @@ approximation and BRDF. Every light kind of a registry whose module is extended
 from __future__ import annotations
 
 import math
+import textwrap
 from collections.abc import Callable, Sequence
 from dataclasses import dataclass
 
@@ -264,9 +265,34 @@ def measure(ctx: moderngl.Context, *, n: int = 1024, size: int = 256, frames: in
     return rows
 
 
+#: what each column of table() means, printed under it (and quoted in docs/lights.md)
+COLUMNS = {
+    "max abs": "the largest |GPU - reference| over the fragments and colour channels, against "
+               "the float64 integral over the emitter (light colour 4, Kd = Ks = 1)",
+    "mean abs": "its mean over every fragment and channel",
+    "p50": "the median of the fragments' errors (each fragment's largest channel)",
+    "p99": "their 99th percentile: the max of all but the worst 1 %",
+    "max at": "the region of the fragment with the largest error: inside (within the "
+              "emitter), near (less than half the emitter's bounding radius R from its "
+              "surface), horizon (the ball of radius R across N's horizon), far (the rest); "
+              "the CSV has each region's max and count (max_inside, n_inside, ...)",
+    "max rel": "the largest |error| / |reference| where |reference| >= 1 % of the largest "
+               "of its group (one emitter size and parameter set)",
+    "ref change": "the reference's own change on doubling its nodes, max |ref - ref at 2x| "
+                  "/ max(|ref|, 1e-3) on the first 16 fragments of each group: errors "
+                  "below it are not resolved",
+    "NaN/Inf": "fragments with a non-finite result",
+    "ms": "median frame time of a full frame lit by the row's light (all rows of a "
+          "precision interleaved in one session)",
+    "front": "* where no other approximation of the same shape, BRDF and precision is both "
+             "faster and closer (max abs): the row's shape's Pareto front",
+}
+
+
 def table(rows: Sequence[AreaRow], shape: Callable[[str], str] | None = None) -> str:
-    """The rows as a text table; with ``shape`` (a kind's emitter shape) and frame times,
-    a ``front`` column marks with * the rows on their shape's Pareto front."""
+    """The rows as a text table and, under it, what each column means (COLUMNS); with
+    ``shape`` (a kind's emitter shape) and frame times, a ``front`` column marks with *
+    the rows on their shape's Pareto front."""
     timed = shape is not None and all(not math.isnan(r.frame) for r in rows)
     front = pareto(rows, shape) if timed and shape is not None else set()
     head = ["light", "brdf", "prec", "max abs", "mean abs", "p50", "p99", "max at", "max rel",
@@ -279,8 +305,11 @@ def table(rows: Sequence[AreaRow], shape: Callable[[str], str] | None = None) ->
              for r in rows]
     widths = [max(len(h), *(len(x[i]) for x in lines)) for i, h in enumerate(head)]
     fmt = "  ".join(f"{{:<{w}}}" if i < 3 else f"{{:>{w}}}" for i, w in enumerate(widths))
+    notes = [""]
+    for name in head[3:]:
+        notes += textwrap.wrap(f"{name}: {COLUMNS[name]}.", 100, subsequent_indent="    ")
     return "\n".join([fmt.format(*head), fmt.format(*["-" * w for w in widths]),
-                      *[fmt.format(*x) for x in lines]])
+                      *[fmt.format(*x) for x in lines], *notes])
 
 
 def pareto(rows: Sequence[AreaRow], shape: Callable[[str], str]) -> set[tuple[str, str, str]]:
@@ -296,5 +325,5 @@ def pareto(rows: Sequence[AreaRow], shape: Callable[[str], str]) -> set[tuple[st
     return front
 
 
-__all__ = ["AreaRow", "REGIONS", "area_kinds", "groups", "measure", "pareto", "regions", "table",
+__all__ = ["AreaRow", "COLUMNS", "REGIONS", "area_kinds", "groups", "measure", "pareto", "regions", "table",
            "PARAM_GRID"]

@@ -10,7 +10,7 @@ import math
 from collections.abc import Callable, Sequence
 from dataclasses import asdict, dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 
 import moderngl
 
@@ -23,6 +23,10 @@ from .check import TARGET_PRECISIONS, CaseResult, Catalogue, compare, merge
 from .probe import ProbeCache
 from .timing import DEFAULT_FRAMES, DEFAULT_SIZE, frame_times
 from .variants import Variant, model_error, variants
+
+if TYPE_CHECKING:
+    from matplotlib.axes import Axes
+    from matplotlib.figure import Figure
 
 #: samples per variant (spread over its parameter grid)
 DEFAULT_SAMPLES = 4096
@@ -167,50 +171,141 @@ def write_rows_csv(rows: list[dict[str, Any]], path: Path) -> None:
     write_file(path, f.getvalue())
 
 
-def plot(report: Report, path: Path) -> None:
-    """Scatter of max relative error (log) against frame time, one point per variant
-    and one panel per precision. The directional-light row is the Lambert row (the
-    same program): it is left out."""
-    import matplotlib
+#: the plot's panel rows, top to bottom: a title and which rows it shows. A light row is
+#: the base diffuse BRDF under one light kind; the others vary a BRDF (or the quantizer)
+#: under a directional light: the two never share a panel
+PANELS: tuple[tuple[str, Callable[[Row], bool]], ...] = (
+    ("BRDF and toon variants (directional light)", lambda r: r.model != "light"),
+    ("light kinds", lambda r: r.model == "light"),
+)
+#: the points' number labels: their offsets from the point (points), nearest first;
+#: past LEADER a line joins number and point
+_RADII = (6.0, 9.0, 13.0, 18.0, 24.0, 32.0, 42.0, 55.0)
+_ANGLES = (0, 45, -45, 90, -90, 135, -135, 180)
+LEADER = 13.0
 
-    matplotlib.use("Agg")
-    import matplotlib.pyplot as plt
 
-    fig, axes = plt.subplots(1, 2, figsize=(14, 6.5))
+def plot_rows(report: Report, panel: Callable[[Row], bool], precision: str) -> list[Row]:
+    """The rows one panel shows: timed, of ``precision``, chosen by ``panel`` (a PANELS
+    test). The directional-light row is the Lambert row (the same program): left out."""
+    return [r for r in report.rows if r.precision == precision and not math.isnan(r.frame)
+            and not (r.model == "light" and r.light == "directional") and panel(r)]
+
+
+def figure(report: Report) -> Figure:
+    """Scatter of max relative error (log) against frame time: a panel per PANELS row and
+    precision, each point numbered and a key beside its panel (number, colour, label),
+    the numbers placed where they overlap no other text and no point."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+
+    fig = Figure(figsize=(16, 10), dpi=110)
+    FigureCanvasAgg(fig)
+    renderer = fig.canvas.get_renderer()  # type: ignore[attr-defined]
+    grid = fig.add_gridspec(len(PANELS), 4, width_ratios=(3, 1.5, 3, 1.5), left=0.05,
+                            right=0.995, bottom=0.07, top=0.9, wspace=0.2, hspace=0.3)
     models = sorted({r.model for r in report.rows})
-    colours = {m: plt.get_cmap("tab10")(i % 10) for i, m in enumerate(models)}
-    for ax, prec in zip(axes, ("highp", "mediump")):
-        rows = [r for r in report.rows if r.precision == prec and not math.isnan(r.frame)
-                and not (r.model == "light" and r.light == "directional")]
-        rows.sort(key=lambda r: (r.max_rel, r.frame))
-        for k, r in enumerate(rows):
-            err = max(r.max_rel, 1e-9)
-            ax.scatter(1e3 * r.frame, err, color=colours[r.model], s=110 if r.default else 35,
-                       marker="*" if r.default else "o",
-                       edgecolor="black" if r.default else "none", zorder=3)
-            # neighbours in error alternate above and below their point
-            ax.annotate(r.short, (1e3 * r.frame, err), fontsize=7.5,
-                        xytext=(5, 3 if k % 2 else -9), textcoords="offset points")
-        ax.set_yscale("log")
-        ax.set_xlabel(f"median frame time at {report.size}x{report.size} (ms)")
-        ax.set_ylabel("max relative error against the float64 reference")
-        ax.set_title(f"{prec} ({'glsl330' if prec == 'highp' else 'es300'})")
-        ax.grid(True, which="both", alpha=0.3)
-        lo, hi = ax.get_xlim()
-        ax.set_xlim(lo, hi + 0.25 * (hi - lo))  # room for the labels
-    handles = [plt.Line2D([], [], color=colours[m], marker="o", linestyle="", label=m)
-               for m in models]
-    handles.append(plt.Line2D([], [], color="grey", marker="*", markeredgecolor="black",
-                              linestyle="", markersize=11, label="default variant"))
-    fig.legend(handles=handles, loc="lower center", ncol=len(handles), fontsize=8)
+    colours = {m: _colour(i) for i, m in enumerate(models)}
+    for i, (title, panel) in enumerate(PANELS):
+        for j, prec in enumerate(("highp", "mediump")):
+            ax = fig.add_subplot(grid[i, 2 * j])
+            key = fig.add_subplot(grid[i, 2 * j + 1])
+            key.axis("off")
+            _panel(ax, key, plot_rows(report, panel, prec), colours, renderer)
+            target = "glsl330" if prec == "highp" else "es300"
+            ax.set_title(f"{title}, {prec} ({target})", fontsize=10)
+            ax.set_xlabel(f"median frame time at {report.size}x{report.size} (ms)", fontsize=9)
+            ax.set_ylabel("max relative error (float64 reference)", fontsize=9)
     fig.suptitle(f"shadergen accuracy: error against frame time, {report.renderer} "
                  f"({report.rows[0].samples if report.rows else 0} seeded samples per variant; "
-                 "llvmpipe runs part of mediump in fp16)", fontsize=10)
-    fig.tight_layout(rect=(0, 0.06, 1, 0.96))
+                 "a star is a model's default variant; llvmpipe runs part of mediump in fp16)",
+                 fontsize=10)
+    return fig
+
+
+def _colour(i: int) -> tuple[float, float, float, float]:
+    import matplotlib
+
+    return matplotlib.colormaps["tab10"](i % 10)  # type: ignore[no-any-return]
+
+
+def _panel(ax: Axes, key: Axes, rows: Sequence[Row],
+           colours: dict[str, tuple[float, float, float, float]], renderer: Any) -> None:
+    """One panel's points, their numbers and its key (in the ``key`` axes beside it)."""
+    from matplotlib.lines import Line2D
+
+    ax.grid(True, which="both", alpha=0.3)
+    if not rows:
+        ax.set_yscale("log")
+        ax.text(0.5, 0.5, "no rows", transform=ax.transAxes, ha="center", va="center")
+        return
+    xy = [(1e3 * r.frame, max(r.max_rel, 1e-9)) for r in rows]
+    for (x, y), r in zip(xy, rows):
+        ax.scatter(x, y, color=colours[r.model], s=110 if r.default else 35,
+                   marker="*" if r.default else "o", edgecolor="black" if r.default else "none",
+                   zorder=3, gid=r.variant)
+    ax.set_yscale("log")  # after the points: one point alone has no log range
+    # the limits are fixed before the numbers are placed (their window boxes depend on them),
+    # with room around the points for a number on any side
+    ax.margins(0.12, 0.15)
+    ax.set_xlim(*ax.get_xlim())
+    ax.set_ylim(*ax.get_ylim())
+    _number(ax, xy, renderer)
+    handles = [Line2D([], [], color=colours[r.model], linestyle="", marker="*" if r.default
+                      else "o", markersize=9 if r.default else 5,
+                      markeredgecolor="black" if r.default else "none",
+                      label=f"{k}  {r.short}") for k, r in enumerate(rows, 1)]
+    key.legend(handles=handles, loc="upper left", frameon=False, fontsize=8,
+               handletextpad=0.3, borderaxespad=0.0)
+
+
+def _number(ax: Axes, xy: Sequence[tuple[float, float]], renderer: Any) -> None:
+    """Number the points 1, 2, ...: each number at the nearest offset (_RADII x _ANGLES)
+    where its box overlaps no number placed before it and no point, inside the axes if it
+    can be; from LEADER on, a line to its point."""
+    from matplotlib.transforms import Bbox
+
+    inside = ax.get_window_extent(renderer)
+    pixels = ax.transData.transform(xy)
+    # a marker's half-width in pixels (a star of s=110 is about 10 points across)
+    half = 5.0 * ax.figure.dpi / 72  # type: ignore[union-attr]
+    taken = [Bbox.from_extents(px - half, py - half, px + half, py + half) for px, py in pixels]
+    offsets = [(r * math.cos(math.radians(a)), r * math.sin(math.radians(a)))
+               for r in _RADII for a in _ANGLES]
+    for k, (x, y) in enumerate(xy, 1):
+        label = ax.annotate(str(k), (x, y), xytext=offsets[0], textcoords="offset points",
+                            fontsize=8, ha="center", va="center")
+        fits = []
+        for off in offsets:
+            label.xyann = off
+            box = label.get_window_extent(renderer)
+            if not any(box.overlaps(t) for t in taken):
+                fits.append((off, box))
+                if _within(box, inside):
+                    fits = [(off, box)]
+                    break
+        off, box = fits[0] if fits else (offsets[-1], label.get_window_extent(renderer))
+        label.remove()
+        leader = math.hypot(*off) >= LEADER
+        ax.annotate(str(k), (x, y), xytext=off, textcoords="offset points", fontsize=8,
+                    ha="center", va="center",
+                    arrowprops=dict(arrowstyle="-", lw=0.5, color="0.4", shrinkA=0,
+                                    shrinkB=3) if leader else None)
+        taken.append(box)
+
+
+def _within(box: Any, outer: Any) -> bool:
+    return bool(box.x0 >= outer.x0 and box.x1 <= outer.x1 and box.y0 >= outer.y0
+                and box.y1 <= outer.y1)
+
+
+def plot(report: Report, path: Path) -> None:
+    """figure(report) as an image at ``path`` (its suffix gives the format: png, svg,
+    pdf), the whole file or none (files.write_file)."""
+    fig = figure(report)
     image = io.BytesIO()
-    fig.savefig(image, format="png", dpi=110)
+    fig.savefig(image, format=path.suffix.lstrip(".").lower() or "png", dpi=fig.dpi)
     write_file(path, image.getvalue())
-    plt.close(fig)
 
 
 # -- the stiff catalogue --------------------------------------------------------------
