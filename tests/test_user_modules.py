@@ -377,3 +377,25 @@ def test_an_undeclared_vector_says_which_need_brings_it(tmp_path):
     with pytest.raises(UserError) as info:
         s.Registry().register(other)
     assert str(info.value).endswith("'Q' : undeclared identifier")
+
+
+def test_a_brdf_with_a_derived_uniform_gets_it_by_name(tmp_path, gl):
+    """A BRDF's Derived uniform was passed to its function as u<Prefix> (the derived
+    uniform has no parameter name), which no pair declares: the call names the uniform
+    the pair declares, and the pair draws."""
+    from shadergen.params import Derived
+
+    mod = _module(tmp_path, "wrapd", """
+        float wrapd(vec3 N, vec3 L, float wrap, float scale)
+        {
+            return max((dot(N, L) + wrap) * scale, 0.0);
+        }
+    """, role="diffuse", function="wrapd", needs=frozenset({s.Need.N, s.Need.L}),
+        params=(Param("wrap", "float", 0.5, 0.0, 1.0, "wrap"),),
+        derived=(Derived("scale", "float", "1 / (1 + wrap)", ("wrap",), ("1 / (1 + wrap)",)),))
+    registry = s.DEFAULT_REGISTRY.copy()
+    registry.register(mod)
+    pair = s.compose(s.material("wrapd", registry=registry), {"directional": 1})
+    assert "uniform float uWrapdScale;" in pair.fragment
+    assert "uWrapdWrap, uWrapdScale)" in pair.fragment
+    gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)

@@ -107,7 +107,9 @@ def _brdf_call(mod: type[BrdfModule], loops: bool, sources: list[str]) -> Expr:
     if mod.view_function:
         args.append(ref(f"view{mod.prefix()}") if loops else _view_call(mod))
     in_view = set(mod.view_params)
-    args += [ref(mod.uniform_name(u.param)) for u in mod.uniforms() if u.param not in in_view]
+    # each uniform by its declared name (a derived one has no parameter: it was u<Prefix>)
+    args += [ref(f"u{mod.prefix()}{u.name}") for u in mod.uniforms()
+             if u.kind == "derived" or u.param not in in_view]
     return call(mod.function, *args)
 
 
