@@ -364,7 +364,9 @@ def test_quadrature_converges_over_the_accuracy_samples(gl, brdf):
     falls by more than 2x (a midpoint rule in the row direction is first order or better,
     a factor 4 for 4x the rows, here halved for the lattice's coarser second direction)."""
     mat = dict(area.brdf_materials())[brdf]
-    groups_by_kind = [area.groups(mat, kind, 192) for kind in QUAD_KINDS]
+    # away from the emitter: beside it a fixed lattice does not converge (docs/lights.md's
+    # region table)
+    groups_by_kind = [area.groups(mat, kind, 192, near=False) for kind in QUAD_KINDS]
     e4, e16 = _quad_errors(gl, mat, groups_by_kind)
     assert np.all(np.isfinite(e4)) and np.all(np.isfinite(e16))
     assert np.mean(e16) < 0.5 * np.mean(e4), (np.mean(e4), np.mean(e16))
@@ -465,3 +467,24 @@ def test_stiff_cases_are_finite(gl, kind, target, prec):
 def test_tube_kinds_are_area_kinds():
     assert set(KINDS) <= set(area.area_kinds())
     assert {m.area_shape for m in TUBE_LIGHTS} == {"tube"}
+
+
+def test_a_tube_wider_than_a_right_angle_is_sampled(gl):
+    """Seen from P, the ends of a long tube 127 degrees apart: the quadrature's angle from
+    a's meridian to b's went through tubeAtan's small-angle series, which holds for x > 0
+    only, and drew nothing (0 against 1.34 on an accuracy sample). Every approximation is
+    lit and the quadratures within 5 % of the reference (their error on such a sample
+    before the series: 8 % for 4 rows, 0.8 % for 16)."""
+    mat = material("lambert", None, kd=(1.0,) * 3)
+    P = np.array([[0.0, 0.0, 0.0], [0.3, 0.2, 0.0]])
+    N = np.array([[0.0, 0.0, -1.0], [0.0, 0.0, -1.0]])
+    a, b, radius = np.array([-2.0, 0.0, -1.0]), np.array([2.0, 0.0, -1.0]), 0.1
+    cache = ProbeCache(gl)
+    groups = [_tube_group(mat, kind, P, N, a, b, radius) for kind in ["tube", *QUAD_KINDS]]
+    want = area.chunked(groups[0], precision_of("highp"))
+    assert np.all(want > 0.1)
+    for g, got in zip(groups, cache.evaluate(groups, "glsl330", "highp")):
+        kind = g.lights[0].kind
+        assert np.all(got > 0.5 * want), (kind, got, want)
+        if kind in QUAD_KINDS and kind.endswith("16"):
+            assert np.max(np.abs(got - want) / want) < 0.05, (kind, got, want)
