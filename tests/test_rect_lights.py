@@ -214,10 +214,12 @@ def test_two_sided_is_two_lights_back_to_back():
 # -- the GPU against the reference ------------------------------------------------------
 
 
-def _scaled_errors(gl, kind: str, mat, target="glsl330", prec="highp") -> np.ndarray:
+def _scaled_errors(gl, kind: str, mat, target="glsl330", prec="highp",
+                   near: bool = True) -> np.ndarray:
     """|GPU - reference| / (colour / area) over the accuracy samples: in units of the
-    emitter's radiance, the error of an integral over solid angle (sr)."""
-    gs = area.groups(mat, kind, 512)
+    emitter's radiance, the error of an integral over solid angle (sr); ``near``: with
+    the near-emitter fragments."""
+    gs = area.groups(mat, kind, 512, near=near)
     gpu = ProbeCache(gl).evaluate(gs, target, prec)
     p = precision_of(prec)
     out = []
@@ -241,10 +243,13 @@ def test_horizon_clipped_lambert_is_the_integral(gl):
 
 @pytest.mark.full  # the quadratures against the reference on the GPU (40 s)
 def test_quadrature_converges(gl):
-    """More samples, smaller error: the mean error falls from 4 to 16 points."""
+    """More samples, smaller error: the mean error falls from 4 to 16 points, away from
+    the emitter (beside it a fixed lattice does not converge: 1 cm under a 1 x 1 rectangle
+    rect_quad16 stays 5 % off; docs/lights.md's region table says where each holds)."""
     for mat in (material("lambert", None, kd=(1.0,) * 3),
                 material(None, "blinn_phong", ks=(1.0,) * 3)):
-        means = [float(np.mean(_scaled_errors(gl, f"rect_quad{n}", mat))) for n in (4, 16)]
+        means = [float(np.mean(_scaled_errors(gl, f"rect_quad{n}", mat, near=False)))
+                 for n in (4, 16)]
         assert means[0] > 2.0 * means[1], means
 
 

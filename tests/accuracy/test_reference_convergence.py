@@ -53,7 +53,9 @@ def _fragments(kind: str, brdf: str) -> list[Group]:
     emitter ranks first (the samples turn N towards L + V at grazing views: R then points
     at the emitter's centre)."""
     mat = dict(area.brdf_materials(DEFAULT_REGISTRY))[brdf]
-    gs = area.groups(mat, kind, N_TABLE)
+    # the far set only: its groups come radius by radius (the near-emitter groups after
+    # them, whose reference change the table reports in its own column)
+    gs = area.groups(mat, kind, N_TABLE, near=False)
     sets = len(gs) // len(area.RADII)
     out = []
     for size in SIZES:
@@ -122,7 +124,7 @@ def test_diffuse_rows_of_the_table_converge(kind: str) -> None:
     puts a pole near a phi panel of the rectangle's reference."""
     for brdf in _diffuse():
         mat = dict(area.brdf_materials(DEFAULT_REGISTRY))[brdf]
-        change = area.reference_change(area.groups(mat, kind, README_SAMPLES),
+        change = area.reference_change(area.groups(mat, kind, README_SAMPLES, near=False),
                                        precision_of("highp"))
         assert change < CONVERGED, (kind, brdf, change)
 
@@ -134,6 +136,6 @@ def test_half_the_phi_nodes_of_a_rectangle_do_not_converge(monkeypatch) -> None:
 
     monkeypatch.setattr(_rect, "PHI_SHARE", 2)
     mat = dict(area.brdf_materials(DEFAULT_REGISTRY))["minnaert"]
-    change = area.reference_change(area.groups(mat, "rect", README_SAMPLES),
+    change = area.reference_change(area.groups(mat, "rect", README_SAMPLES, near=False),
                                    precision_of("highp"))
     assert change > CONVERGED, change
