@@ -77,9 +77,10 @@ def test_validate_all_is_quiet_elsewhere(how):
     assert out.count("\n") == 1
 
 
-def test_steps_count_and_name_each_step_on_a_terminal():
+def test_steps_count_and_name_each_step_on_a_terminal(monkeypatch):
     """accuracy's bar (commands/_progress.Steps): a step per call of the measuring
     function's progress(), the one under way named, all of them done at the end."""
+    monkeypatch.delenv("CI", raising=False)  # a CI runner sets it, which hides every bar
     master, slave = _terminal()
     stream = os.fdopen(slave, "w", buffering=1)
     saved = sys.stderr
