@@ -10,7 +10,11 @@ STAGE_MAX_LEVELS = 3: two float32 pipelines (SwiftShader against llvmpipe) diffe
 an ulp or two before the encoding, whose slope (12.92 near 0, 1/2.4 x^-0.58 above the
 knee) magnifies them in the darks, where a rounding lands on the other side of a
 level. Measured on course.toml, aces + srgb, exposure 1.5: 2 of 58,280 pixels at 2
-levels, none beyond. The sabotage, the encoding left out of the reference, fails it.
+levels, none beyond. A pixel on an edge inside an object that the two rasterisers place
+a fraction of a pixel apart (helpers.displaced: its value lies within the reference's
+range over its 3x3 neighbourhood) is the same picture moved and is not held to these:
+toon steps (85 levels in toon.toml) and texel edges (10 in mesh_file.toml). The
+sabotage, the encoding left out of the reference, fails it.
 """
 
 from __future__ import annotations
@@ -27,7 +31,7 @@ from shadergen.cli import main
 from shadergen.output import Output
 
 from tiers import fast_first
-from .helpers import SCENES, browser_image, description, interior, size_of
+from .helpers import SCENES, browser_image, description, displaced, interior, size_of
 
 STAGE_LEVELS = 1
 STAGE_MAX_LEVELS = 3
@@ -70,10 +74,16 @@ def api_image(name: str, output: Output) -> np.ndarray:
 
 def agrees(image: np.ndarray, reference: np.ndarray, mask: np.ndarray) -> tuple[bool, str]:
     diff = np.abs(image.astype(int) - reference.astype(int)).max(axis=-1)[mask]
-    loose = float((diff > STAGE_LEVELS).mean())
-    ok = diff.max() <= STAGE_MAX_LEVELS and loose <= STAGE_LOOSE_FRACTION
-    return ok, (f"{diff.size} interior pixels: largest difference {diff.max()}/255, "
-                f"{100 * loose:.3f} % beyond {STAGE_LEVELS}/255")
+    # an edge inside an object that the other rasteriser samples a fraction of a pixel
+    # away (a toon step, a texel's edge: helpers.displaced) is the same picture moved,
+    # not the stage's error: 85 levels at a toon step, 10 at a texel of mesh_file
+    moved = displaced(image, reference)[mask]
+    loose = float(((diff > STAGE_LEVELS) & ~moved).mean())
+    far = int(((diff > STAGE_MAX_LEVELS) & ~moved).sum())
+    ok = far == 0 and loose <= STAGE_LOOSE_FRACTION
+    return ok, (f"{diff.size} interior pixels: largest difference {diff.max()}/255; off "
+                f"displaced edges, {100 * loose:.3f} % beyond {STAGE_LEVELS}/255 and {far} "
+                f"beyond {STAGE_MAX_LEVELS}/255")
 
 
 @pytest.mark.parametrize("name", fast_first(EXAMPLES, "course"))
