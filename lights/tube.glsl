@@ -6,7 +6,8 @@
 // atan(y, x) for y >= 0 that keeps its relative precision as y / x -> 0+ (GLSL leaves atan's
 // error unspecified; one driver is off by 5e-6 relative at 2e-6): t (1 - t^2 / 3 + t^4 / 5)
 // for x > 0 and t = y / x below 1/32 (relative error under t^6 / 7 = 1.3e-10), else atan:
-// x <= 0 is an angle past 90 degrees, where the series does not hold
+// x <= 0 is an angle past 90 degrees, where the series does not hold (max: x = 0 would
+// divide by 0; that t is not used)
 float tubeAtan(float y, float x)
 {
     float t = y / max(x, MIN_DIVISOR);
