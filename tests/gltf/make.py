@@ -183,16 +183,22 @@ def strip_and_fan(folder: Path, name: str = "strips.gltf") -> Path:
 
 
 def png_data_uri(pixels: np.ndarray = QUAD_PIXELS) -> str:
+    return "data:image/png;base64," + base64.b64encode(png_bytes(pixels)).decode()
+
+
+def png_bytes(pixels: np.ndarray = QUAD_PIXELS) -> bytes:
     out = io.BytesIO()
     Image.fromarray(pixels, "RGBA").save(out, "PNG")
-    return "data:image/png;base64," + base64.b64encode(out.getvalue()).decode()
+    return out.getvalue()
 
 
-def textured_quad(folder: Path, name: str = "quad.gltf", transform: bool = True) -> Path:
+def textured_quad(folder: Path, name: str = "quad.gltf", transform: bool = True,
+                  image_in_buffer: bool = False) -> Path:
     """A quad with normals, TEXCOORD_0 as normalized uint16, TEXCOORD_1 as float,
     COLOR_0 as normalized uint8 vec3, and a material whose base colour texture is
-    QUAD_PIXELS (an embedded PNG data URI, clamped, nearest) with TEXTURE_TRANSFORM
-    (texCoord 1) when ``transform``; its emissive has KHR_materials_emissive_strength 4."""
+    QUAD_PIXELS (an embedded PNG data URI, or a bufferView when ``image_in_buffer``;
+    clamped, nearest) with TEXTURE_TRANSFORM (texCoord 1) when ``transform``; its
+    emissive has KHR_materials_emissive_strength 4."""
     b = Builder()
     positions = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], np.float32)
     uv0 = np.array([[0, 0], [65535, 0], [65535, 65535], [0, 32768]])
@@ -203,7 +209,8 @@ def textured_quad(folder: Path, name: str = "quad.gltf", transform: bool = True)
         TEXCOORD_1=b.accessor(positions[:, :2] * 2),
         COLOR_0=b.accessor(colors, UBYTE, normalized=True)),
         indices=b.accessor(np.array([0, 1, 2, 0, 2, 3]), USHORT), material=0)
-    b.gltf.images.append(g.Image(uri=png_data_uri()))
+    b.gltf.images.append(g.Image(bufferView=b.view(png_bytes()), mimeType="image/png")
+                         if image_in_buffer else g.Image(uri=png_data_uri()))
     b.gltf.samplers.append(g.Sampler(wrapS=g.CLAMP_TO_EDGE, wrapT=g.MIRRORED_REPEAT,
                                      magFilter=g.NEAREST, minFilter=g.NEAREST))
     b.gltf.textures.append(g.Texture(source=0, sampler=0))
