@@ -55,7 +55,10 @@ def number(value: Any, where: str, default: float | None = None, low: float = -m
         raise GltfError(f"{where} is missing")
     if isinstance(value, bool) or not isinstance(value, (int, float)):
         raise GltfError(f"{where} = {show(value)} must be a number")
-    out = float(value)
+    try:
+        out = float(value)
+    except OverflowError:  # an integer of 400 digits
+        out = math.inf
     if not math.isfinite(out):
         raise GltfError(f"{where} = {show(value)} must be a finite number")
     if not low <= out <= high:

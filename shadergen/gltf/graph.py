@@ -29,7 +29,8 @@ def world_matrices(doc: Document) -> list[tuple[int, np.ndarray]]:
             raise GltfError(f"node {n} is listed twice in the scene's nodes (or is a root "
                             "and a child)")
         drawn.add(n)
-        world = parent @ local_matrix(doc, n)
+        with np.errstate(over="ignore", invalid="ignore"):  # checked on the next line
+            world = parent @ local_matrix(doc, n)
         if not np.isfinite(world).all():
             raise GltfError(f"node {n}'s world matrix overflows (scales too large)")
         out.append((n, world))

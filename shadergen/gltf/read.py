@@ -144,8 +144,8 @@ def read_file(path: object) -> Document:
             raise UserError(f"{shown}: glTF file not found")
         if not p.is_file():
             raise UserError(f"{shown}: not a regular file (a device, pipe or socket)")
-        with p.open("rb") as fh:
-            data = fh.read(MAX_FILE_BYTES + 1)
+        with p.open("rb") as fh:  # the size known first: read(n) allocates n bytes
+            data = fh.read(min(p.stat().st_size, MAX_FILE_BYTES) + 1)
     except OSError as exc:
         raise UserError(f"{shown}: cannot read the file: {exc.strerror}") from None
     if len(data) > MAX_FILE_BYTES:
@@ -228,6 +228,8 @@ def parse_json(json_text: str) -> pygltflib.GLTF2:
                         f"{exc.colno}") from None
     except RecursionError:
         raise GltfError("malformed JSON: arrays or objects nested too deeply") from None
+    except ValueError as exc:  # an integer past int's digit limit (sys.set_int_max_str_digits)
+        raise GltfError(f"malformed JSON: {escape_controls(str(exc))[:100]}") from None
     if not isinstance(raw, dict) or not isinstance(raw.get("asset"), dict):
         raise GltfError(f"{NOT_GLTF} (the JSON has no 'asset' object)")
     version = raw["asset"].get("version")

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import os
 
+import numpy as np
+
 from ..errors import UserError, one_line
 from .checks import GltfError, index
 from .extensions import check_extensions
@@ -43,5 +45,11 @@ def load(path: str | os.PathLike[str]) -> GltfScene:
     except GltfError as exc:
         raise UserError(one_line(f"{shown_name(path)}: {exc}")) from None
     notes = tuple(dict.fromkeys(one_line(note) for note in doc.notes))
-    return GltfScene(tuple(primitives), tuple(materials), tuple(found_lights), found_camera,
-                     notes)
+    scene = GltfScene(tuple(primitives), tuple(materials), tuple(found_lights), found_camera,
+                      notes)
+    with np.errstate(over="ignore", invalid="ignore"):  # checked on the next line
+        extent = scene.bounds()
+    if not (np.isfinite(extent[0]).all() and np.isfinite(extent[1]).all()):
+        raise UserError(f"{shown_name(path)}: the scene's extent overflows (positions "
+                        "placed by their world matrices are past float64's range)")
+    return scene

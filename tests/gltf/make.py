@@ -89,11 +89,12 @@ class Builder:
             data = raw.tobytes()
         else:
             data = stored.tobytes()
+        bounded = component == FLOAT and bool(np.isfinite(stored).all())
         self.gltf.accessors.append(g.Accessor(
             bufferView=self.view(data, stride), componentType=component,
             normalized=normalized or None, count=len(array), type=_TYPES[width],
-            min=stored.min(axis=0).tolist() if component == FLOAT else None,
-            max=stored.max(axis=0).tolist() if component == FLOAT else None))
+            min=stored.min(axis=0).tolist() if bounded else None,
+            max=stored.max(axis=0).tolist() if bounded else None))
         return len(self.gltf.accessors) - 1
 
     def mesh(self, primitives: list[g.Primitive], name: str | None = None) -> int:
