@@ -14,8 +14,8 @@ from ..errors import escape_controls
 from .checks import GltfError, integer, item
 from .read import Document
 
-#: the most pixels decoded from one image (16k x 16k, 1 GB as RGBA)
-MAX_PIXELS = 16384 * 16384
+#: the most pixels decoded from one image (8k x 8k, 256 MB as RGBA)
+MAX_PIXELS = 8192 * 8192
 
 
 def read_image(doc: Document, i: int, where: str) -> np.ndarray:
@@ -36,17 +36,20 @@ def read_image(doc: Document, i: int, where: str) -> np.ndarray:
 
 
 def decode(data: bytes, at: str) -> np.ndarray:
+    too_large = f"{at} has more than {MAX_PIXELS} pixels"
     try:
         with warnings.catch_warnings():
-            warnings.simplefilter("error", Image.DecompressionBombWarning)
+            # Pillow warns past 89 M pixels and refuses past 179 M; our own limit is lower
+            warnings.simplefilter("ignore", Image.DecompressionBombWarning)
             with Image.open(io.BytesIO(data)) as img:
                 width, height = img.size
                 if width * height > MAX_PIXELS:
-                    raise GltfError(f"{at} is {width} x {height} pixels: more than "
-                                    f"{MAX_PIXELS} pixels")
+                    raise GltfError(f"{too_large} ({width} x {height})")
                 pixels = np.asarray(img.convert("RGBA"), dtype=np.uint8).copy()
     except GltfError:
         raise
+    except Image.DecompressionBombError:
+        raise GltfError(too_large) from None
     except Exception as exc:  # noqa: BLE001 - Pillow raises many kinds on a bad image
         detail = escape_controls(str(exc))[:100]
         raise GltfError(f"{at} does not decode as an image ({type(exc).__name__}: "

@@ -31,13 +31,15 @@ def read_material(doc: Document, k: int) -> GltfMaterial:
     mat = doc.gltf.materials[k]
     where = f"material {k}"
     pbr = mat.pbrMetallicRoughness
-    base = numbers(getattr(pbr, "baseColorFactor", None), 4,
-                   f"{where}.pbrMetallicRoughness.baseColorFactor", (1, 1, 1, 1))
+    base = unit(numbers(getattr(pbr, "baseColorFactor", None), 4,
+                        f"{where}.pbrMetallicRoughness.baseColorFactor", (1, 1, 1, 1)),
+                f"{where}.pbrMetallicRoughness.baseColorFactor")
     metallic = number(getattr(pbr, "metallicFactor", None),
                       f"{where}.pbrMetallicRoughness.metallicFactor", 1.0, 0, 1)
     roughness = number(getattr(pbr, "roughnessFactor", None),
                        f"{where}.pbrMetallicRoughness.roughnessFactor", 1.0, 0, 1)
-    emissive = numbers(mat.emissiveFactor, 3, f"{where}.emissiveFactor", (0, 0, 0))
+    emissive = unit(numbers(mat.emissiveFactor, 3, f"{where}.emissiveFactor", (0, 0, 0)),
+                    f"{where}.emissiveFactor")
     strength_ext = table(table(mat.extensions, f"{where}.extensions").get(EMISSIVE_STRENGTH),
                          f"{where}.extensions.{EMISSIVE_STRENGTH}")
     strength = number(strength_ext.get("emissiveStrength"),
@@ -68,6 +70,13 @@ def read_material(doc: Document, k: int) -> GltfMaterial:
         alpha_cutoff=number(mat.alphaCutoff, f"{where}.alphaCutoff", 0.5, 0),
         double_sided=boolean(mat.doubleSided, f"{where}.doubleSided", False),
     )
+
+
+def unit(values: tuple[float, ...], where: str) -> tuple[float, ...]:
+    """``values``, each in [0, 1] as the spec requires of colour factors."""
+    if not all(0 <= v <= 1 for v in values):
+        raise GltfError(f"{where} = {list(values)} must hold numbers in [0, 1]")
+    return values
 
 
 def texture(doc: Document, info: Any, where: str) -> TextureRef | None:

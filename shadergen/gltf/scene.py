@@ -44,6 +44,8 @@ def load(path: str | os.PathLike[str]) -> GltfScene:
         found_lights = lights(doc, placed)
     except GltfError as exc:
         raise UserError(one_line(f"{shown_name(path)}: {exc}")) from None
+    if not primitives:
+        doc.notes.append("the scene draws no triangles")
     notes = tuple(dict.fromkeys(one_line(note) for note in doc.notes))
     scene = GltfScene(tuple(primitives), tuple(materials), tuple(found_lights), found_camera,
                       notes)

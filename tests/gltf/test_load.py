@@ -43,6 +43,13 @@ def test_triangle(tmp_path):
     assert scene.notes == ()
 
 
+def test_an_empty_scene_is_a_note(tmp_path):
+    scene = load(make.edit_json(make.triangle(tmp_path), lambda t: t["scenes"][0].update(
+        nodes=[])))
+    assert scene.primitives == () and scene.notes == ("the scene draws no triangles",)
+    assert [b.tolist() for b in scene.bounds()] == [[0, 0, 0], [0, 0, 0]]
+
+
 @pytest.mark.parametrize("builder", [make.box, make.glb])
 def test_box_indexed_with_material(tmp_path, builder):
     scene = load(builder(tmp_path))

@@ -380,7 +380,20 @@ def test_image_too_large(tmp_path):
         + chunk(b"IEND", b"")
     uri = "data:image/png;base64," + base64.b64encode(png).decode()
     refused(edited(tmp_path, lambda t: t["images"][0].update(uri=uri), make.textured_quad),
-            "image 0")
+            "image 0 has more than 67108864 pixels")
+    width, height = 9000, 9000  # past our limit, below Pillow's own
+    ihdr = struct.pack(">IIBBBBB", width, height, 8, 6, 0, 0, 0)
+    png = b"\x89PNG\r\n\x1a\n" + chunk(b"IHDR", ihdr) + chunk(b"IDAT", zlib.compress(b"")) \
+        + chunk(b"IEND", b"")
+    uri = "data:image/png;base64," + base64.b64encode(png).decode()
+    refused(edited(tmp_path, lambda t: t["images"][0].update(uri=uri), make.textured_quad),
+            "image 0 has more than 67108864 pixels (9000 x 9000)")
+
+
+def test_colour_factor_out_of_range(tmp_path):
+    refused(edited(tmp_path, lambda t: t["materials"][0]["pbrMetallicRoughness"].update(
+        baseColorFactor=[1, 2, 0, 1]), make.box),
+        "material 0.pbrMetallicRoughness.baseColorFactor", "[0, 1]")
 
 
 def test_texcoord_2(tmp_path):
