@@ -64,10 +64,10 @@ def read_accessor(doc: Document, i: int, semantic: str, where: str) -> np.ndarra
     if kind not in rule.types or not accepted:
         name = COMPONENT_NAMES[component] + (" normalized" if normalized else "")
         raise GltfError(f"{at}: {kind} of {name} is not valid for {semantic}")
-    if acc.sparse is not None:
-        raise GltfError(f"{at} is sparse (accessor.sparse): sparse accessors are not read")
     width, dtype = WIDTHS[kind], COMPONENTS[component]
     values = _values(doc, acc, at, count, width, dtype)
+    if acc.sparse is not None:
+        _substitute(doc, acc.sparse, f"{at}.sparse", values)
     if semantic == "indices":
         return values.reshape(count).astype(np.uint32)
     if component == 5126:
@@ -102,3 +102,40 @@ def _values(doc: Document, acc: object, at: str, count: int, width: int,
     out = np.ndarray((count, width), dtype, buffer=data, offset=offset,
                      strides=(stride, dtype.itemsize))
     return out.copy()
+
+
+def _substitute(doc: Document, sparse: object, at: str, values: np.ndarray) -> None:
+    """``values`` with a sparse accessor's elements put in: ``sparse.count`` indices
+    (strictly increasing, below the accessor's count) and as many tightly packed values."""
+    count = integer(getattr(sparse, "count", None), f"{at}.count", low=1)
+    if count > len(values):
+        raise GltfError(f"{at}.count = {count} is more than the accessor's {len(values)} "
+                        "elements")
+    indices, where = getattr(sparse, "indices", None), f"{at}.indices"
+    if indices is None or getattr(sparse, "values", None) is None:
+        raise GltfError(f"{at} needs both indices and values")
+    component = integer(indices.componentType, f"{where}.componentType")
+    if component not in (5121, 5123, 5125):
+        raise GltfError(f"{where}.componentType = {component} must be 5121, 5123 or 5125 "
+                        "(an unsigned integer)")
+    order = _packed(doc, indices, where, count, 1, COMPONENTS[component]).reshape(count)
+    order = order.astype(np.int64)
+    if (order >= len(values)).any() or (np.diff(order) <= 0).any():
+        raise GltfError(f"{where} must increase strictly and stay below the accessor's "
+                        f"{len(values)} elements")
+    width = values.shape[1]
+    values[order] = _packed(doc, sparse.values, f"{at}.values", count, width,  # type: ignore[attr-defined]
+                            values.dtype)
+
+
+def _packed(doc: Document, part: object, at: str, count: int, width: int,
+            dtype: np.dtype) -> np.ndarray:
+    """``count`` tightly packed elements from a sparse part's bufferView."""
+    view = integer(getattr(part, "bufferView", None), f"{at}.bufferView")
+    data = doc.buffer_view(view, f"{at}.bufferView")
+    offset = integer(getattr(part, "byteOffset", None), f"{at}.byteOffset", default=0)
+    size = count * width * dtype.itemsize
+    if offset + size > len(data):
+        raise GltfError(f"{at} ({count} elements from byte {offset}) runs past the end of "
+                        f"bufferView {view} ({len(data)} bytes)")
+    return np.frombuffer(data, dtype, count * width, offset).reshape(count, width).copy()

@@ -56,6 +56,8 @@ LIGHTS = [
 #: the perspective camera: its node's translation and its perspective object
 CAMERA = {"translation": [0, 1, 5],
           "perspective": {"yfov": 0.8, "znear": 0.1, "zfar": 50, "aspectRatio": 1.5}}
+#: the vertex a sparse accessor puts in (sparse_triangle)
+SPARSE_VALUE = [5.0, 6.0, 7.0]
 #: the textured quad's 2 x 2 image (RGBA rows, top first) and KHR_texture_transform
 QUAD_PIXELS = np.array([[[255, 0, 0, 255], [0, 255, 0, 255]],
                         [[0, 0, 255, 255], [255, 255, 255, 128]]], np.uint8)
@@ -185,6 +187,24 @@ def strip_and_fan(folder: Path, name: str = "strips.gltf") -> Path:
 
 def png_data_uri(pixels: np.ndarray = QUAD_PIXELS) -> str:
     return "data:image/png;base64," + base64.b64encode(png_bytes(pixels)).decode()
+
+
+def sparse_triangle(folder: Path, name: str = "sparse.gltf", base: bool = True) -> Path:
+    """TRIANGLE whose POSITION accessor is sparse: vertex 2 replaced by SPARSE_VALUE
+    (uint8 indices); without ``base`` the accessor has no bufferView (zeros below)."""
+    b = Builder()
+    positions = b.accessor(TRIANGLE)
+    indices = b.view(np.array([2], np.uint8).tobytes())
+    values = b.view(np.array([SPARSE_VALUE], np.float32).tobytes())
+    acc = b.gltf.accessors[positions]
+    acc.sparse = g.Sparse(count=1, indices=g.AccessorSparseIndices(
+        bufferView=indices, componentType=UBYTE), values=g.AccessorSparseValues(
+        bufferView=values))
+    acc.min = acc.max = None
+    if not base:
+        acc.bufferView = None
+    b.node(mesh=b.mesh([g.Primitive(attributes=g.Attributes(POSITION=positions))], "sparse"))
+    return b.save(folder / name)
 
 
 def png_bytes(pixels: np.ndarray = QUAD_PIXELS) -> bytes:

@@ -241,6 +241,14 @@ def test_interleaved_stride_and_offsets(tmp_path):
     np.testing.assert_array_equal(p.positions, make.TRIANGLE)
 
 
+@pytest.mark.parametrize("base", [True, False])
+def test_sparse_accessor(tmp_path, base):
+    (p,) = load(make.sparse_triangle(tmp_path, base=base)).primitives
+    expected = (make.TRIANGLE if base else np.zeros((3, 3), np.float32)).copy()
+    expected[2] = make.SPARSE_VALUE
+    np.testing.assert_array_equal(p.positions, expected)
+
+
 def test_scene_choice(tmp_path):
     """`scene` picks the scene; without scenes every root node is drawn."""
     path = make.hierarchy(tmp_path)

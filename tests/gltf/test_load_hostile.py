@@ -304,12 +304,26 @@ def test_float_indices(tmp_path):
             "accessor 0 (indices)", "not valid for indices")
 
 
-def test_sparse_accessor(tmp_path):
-    def change(tree):
-        tree["accessors"][0]["sparse"] = {"count": 1, "indices": {
-            "bufferView": 0, "componentType": 5121}, "values": {"bufferView": 0}}
+@pytest.mark.parametrize("change, words", [
+    (lambda s: s.update(count=5), ("accessor 0 (POSITION).sparse.count = 5", "3 elements")),
+    (lambda s: s["indices"].update(componentType=5126), ("sparse.indices.componentType",)),
+    (lambda s: s["indices"].update(byteOffset=3), ("sparse.indices", "runs past the end")),
+    (lambda s: s["values"].update(byteOffset=4), ("sparse.values", "runs past the end")),
+    (lambda s: s.update(values=None), ("needs both indices and values",)),
+])
+def test_bad_sparse_accessor(tmp_path, change, words):
+    refused(edited(tmp_path, lambda t: change(t["accessors"][0]["sparse"]),
+                   make.sparse_triangle), *words)
 
-    refused(edited(tmp_path, change), "accessor 0", "sparse")
+
+def test_sparse_index_past_the_count(tmp_path):
+    path = make.sparse_triangle(tmp_path, "s.glb")
+    tree, blob = make.glb_parts(path)
+    view = tree["bufferViews"][tree["accessors"][0]["sparse"]["indices"]["bufferView"]]
+    blob = bytearray(blob)
+    blob[view["byteOffset"]] = 3  # the one index: 3, past the 3 vertices
+    path.write_bytes(make.pack_glb(tree, bytes(blob)))
+    refused(path, "sparse.indices must increase strictly", "3 elements")
 
 
 @pytest.mark.parametrize("where, change, words", [
@@ -475,7 +489,8 @@ def test_damaged_bytes_are_user_errors_or_load(tmp_path_factory, data):
     """Any byte of a .glb or .gltf changed, or the file cut short: loaded, or refused
     with a UserError; no other exception type."""
     folder = tmp_path_factory.mktemp("fuzz")
-    source = data.draw(st.sampled_from([make.glb, make.textured_quad, make.lights]))(folder)
+    source = data.draw(st.sampled_from([make.glb, make.textured_quad, make.lights,
+                                         make.sparse_triangle]))(folder)
     raw = bytearray(source.read_bytes())
     for _ in range(data.draw(st.integers(1, 4))):
         at = data.draw(st.integers(0, len(raw) - 1))
