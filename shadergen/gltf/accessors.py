@@ -8,9 +8,11 @@ accessors are refused (none of the exporters we read writes them for meshes).
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
+from ..errors import show
 from .checks import GltfError, boolean, integer, item, text
 from .read import Document
 
@@ -55,8 +57,8 @@ def read_accessor(doc: Document, i: int, semantic: str, where: str) -> np.ndarra
     normalized = boolean(acc.normalized, f"{at}.normalized", False)
     count = integer(acc.count, f"{at}.count", low=1)
     if kind not in WIDTHS or component not in COMPONENTS:
-        raise GltfError(f"{at}: type {kind!r} with componentType {component} is not a glTF "
-                        "accessor type")
+        raise GltfError(f"{at}: type {show(kind)} with componentType {component} is not a "
+                        "glTF accessor type")
     rule = RULES[semantic]
     accepted = ((component == 5126 and rule.floats)
                 or (normalized and component in rule.normalized)
@@ -75,12 +77,12 @@ def read_accessor(doc: Document, i: int, semantic: str, where: str) -> np.ndarra
     return (values.astype(np.float32) / np.float32(np.iinfo(dtype).max)).astype(np.float32)
 
 
-def _values(doc: Document, acc: object, at: str, count: int, width: int,
+def _values(doc: Document, acc: Any, at: str, count: int, width: int,
             dtype: np.dtype) -> np.ndarray:
     """The ``(count, width)`` elements as stored, every byte range checked first."""
     element = width * dtype.itemsize
-    offset = integer(getattr(acc, "byteOffset", None), f"{at}.byteOffset", default=0)
-    view_index = getattr(acc, "bufferView", None)
+    offset = integer(acc.byteOffset, f"{at}.byteOffset", default=0)
+    view_index = acc.bufferView
     if view_index is None:  # the spec: no bufferView means zeros
         if count * element > MAX_ZERO_BYTES:
             raise GltfError(f"{at} has no bufferView and {count} elements: more than "
@@ -104,7 +106,7 @@ def _values(doc: Document, acc: object, at: str, count: int, width: int,
     return out.copy()
 
 
-def _substitute(doc: Document, sparse: object, at: str, values: np.ndarray) -> None:
+def _substitute(doc: Document, sparse: Any, at: str, values: np.ndarray) -> None:
     """``values`` with a sparse accessor's elements put in: ``sparse.count`` indices
     (strictly increasing, below the accessor's count) and as many tightly packed values."""
     count = integer(getattr(sparse, "count", None), f"{at}.count", low=1)
@@ -123,9 +125,8 @@ def _substitute(doc: Document, sparse: object, at: str, values: np.ndarray) -> N
     if (order >= len(values)).any() or (np.diff(order) <= 0).any():
         raise GltfError(f"{where} must increase strictly and stay below the accessor's "
                         f"{len(values)} elements")
-    width = values.shape[1]
-    values[order] = _packed(doc, sparse.values, f"{at}.values", count, width,  # type: ignore[attr-defined]
-                            values.dtype)
+    width, dtype = values.shape[1], values.dtype
+    values[order] = _packed(doc, sparse.values, f"{at}.values", count, width, dtype)
 
 
 def _packed(doc: Document, part: object, at: str, count: int, width: int,

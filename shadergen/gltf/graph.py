@@ -9,6 +9,7 @@ import math
 
 import numpy as np
 
+from ..errors import show
 from .checks import GltfError, index, indices, item, number, numbers, table, text
 from .model import GltfCamera, GltfLight
 from .read import Document, scene_nodes
@@ -110,7 +111,7 @@ def camera(doc: Document, placed: list[tuple[int, np.ndarray]]) -> GltfCamera | 
                              "cameras are read, it is left out")
             continue
         if kind != "perspective" or cam.perspective is None:
-            raise GltfError(f"{where}.type = {kind!r} must be 'perspective' or "
+            raise GltfError(f"{where}.type = {show(kind)} must be 'perspective' or "
                             "'orthographic' (with its object)")
         if found is not None:
             doc.notes.append(f"{where} (node {n}) is left out: the first perspective "
@@ -157,7 +158,7 @@ def lights(doc: Document, placed: list[tuple[int, np.ndarray]]) -> list[GltfLigh
 def _light(light: dict, where: str, world: np.ndarray) -> GltfLight | None:
     kind = text(light.get("type"), f"{where}.type", "")
     if kind not in ("directional", "point", "spot"):
-        raise GltfError(f"{where}.type = {kind!r} must be directional, point or spot")
+        raise GltfError(f"{where}.type = {show(kind)} must be directional, point or spot")
     color = numbers(light.get("color"), 3, f"{where}.color", (1, 1, 1))
     intensity = number(light.get("intensity"), f"{where}.intensity", default=1.0, low=0)
     range_ = light.get("range")

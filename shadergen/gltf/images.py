@@ -35,7 +35,7 @@ def read_image(doc: Document, i: int, where: str) -> np.ndarray:
     return doc.images[i]
 
 
-def decode(data: bytes, at: str) -> np.ndarray:
+def decode(data: bytes | memoryview, at: str) -> np.ndarray:
     too_large = f"{at} has more than {MAX_PIXELS} pixels"
     try:
         with warnings.catch_warnings():

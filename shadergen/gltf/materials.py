@@ -9,6 +9,7 @@ from typing import Any
 
 import numpy as np
 
+from ..errors import show
 from .checks import GltfError, boolean, integer, item, number, numbers, table, text
 from .images import read_image
 from .model import (CLAMP_TO_EDGE, LINEAR, MIRRORED_REPEAT, NEAREST, REPEAT, GltfMaterial,
@@ -46,7 +47,7 @@ def read_material(doc: Document, k: int) -> GltfMaterial:
                       f"{where}.extensions.{EMISSIVE_STRENGTH}.emissiveStrength", 1.0, 0)
     alpha_mode = text(mat.alphaMode, f"{where}.alphaMode", "OPAQUE")
     if alpha_mode not in ALPHA_MODES:
-        raise GltfError(f"{where}.alphaMode = {alpha_mode!r} must be OPAQUE, MASK or BLEND")
+        raise GltfError(f"{where}.alphaMode = {show(alpha_mode)} must be OPAQUE, MASK or BLEND")
     normal, occlusion = mat.normalTexture, mat.occlusionTexture
     return GltfMaterial(
         name=text(mat.name, f"{where}.name", "") or where,

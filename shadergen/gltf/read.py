@@ -27,7 +27,7 @@ from urllib.parse import unquote
 
 import pygltflib
 
-from ..errors import UserError, escape_controls, show, show_path, type_name
+from ..errors import UserError, escape_controls, one_line, show, show_path, type_name
 from .checks import GltfError, index, integer, item, text
 
 #: the largest file read (a .gltf, .glb, .bin or image), in bytes
@@ -47,7 +47,11 @@ def shown_name(path: object) -> str:
     """The path as messages begin with it: control characters and undecodable bytes
     escaped, so the message stays one printable line."""
     name = show_path(path)
-    return name.encode("utf-8", "surrogateescape").decode("utf-8", "backslashreplace")
+    try:
+        raw = name.encode("utf-8", "surrogateescape")  # a byte the file system kept
+    except UnicodeEncodeError:  # a lone surrogate written in a str
+        raw = name.encode("utf-8", "backslashreplace")
+    return raw.decode("utf-8", "backslashreplace")
 
 
 @dataclass
@@ -56,12 +60,12 @@ class Document:
 
     gltf: pygltflib.GLTF2
     folder: Path
-    bin_chunk: bytes | None
+    bin_chunk: memoryview | None
     notes: list[str] = field(default_factory=list)
     images: dict[int, Any] = field(default_factory=dict)  # decoded once (images.py)
-    _buffers: dict[int, bytes] = field(default_factory=dict)
+    _buffers: dict[int, memoryview] = field(default_factory=dict)
 
-    def buffer(self, i: int) -> bytes:
+    def buffer(self, i: int) -> memoryview:
         """Buffer ``i``'s bytes, ``byteLength`` of them."""
         if i not in self._buffers:
             where = f"buffer {i}"
@@ -71,16 +75,16 @@ class Document:
                 if i != 0 or self.bin_chunk is None:
                     raise GltfError(f"{where} has no uri and is not a GLB's BIN chunk "
                                     "(only buffer 0 of a .glb may leave uri out)")
-                data = self.bin_chunk
+                data: bytes | memoryview = self.bin_chunk
             else:
                 data = self.uri_bytes(buffer.uri, where)
             if len(data) < length:
                 raise GltfError(f"{where} holds {len(data)} bytes but its byteLength says "
                                 f"{length}")
-            self._buffers[i] = data[:length]
+            self._buffers[i] = memoryview(data)[:length]  # a view: no copy
         return self._buffers[i]
 
-    def buffer_view(self, i: int, where: str) -> bytes:
+    def buffer_view(self, i: int, where: str) -> memoryview:
         """The bytes of bufferView ``i``, checked against its buffer's end."""
         _, view = item(self.gltf.bufferViews, i, where, "bufferViews")
         at = f"bufferView {i}"
@@ -160,7 +164,7 @@ def read_file(path: object) -> Document:
             json_text, bin_chunk = decode_text(data), None
         return Document(parse_json(json_text), p.parent, bin_chunk)
     except GltfError as exc:
-        raise UserError(f"{shown}: {exc}") from None
+        raise UserError(one_line(f"{shown}: {exc}")) from None
 
 
 def _checked_path(path: object, shown: str) -> Path:
@@ -174,10 +178,14 @@ def _checked_path(path: object, shown: str) -> Path:
         raise UserError("'': a glTF file's path is empty")
     if "\0" in text_:
         raise UserError(f"{shown}: a path cannot hold a NUL byte")
+    try:
+        os.fsencode(text_)
+    except UnicodeEncodeError:
+        raise UserError(f"{shown}: the path is not valid text (a lone surrogate)") from None
     return Path(text_)
 
 
-def split_glb(data: bytes) -> tuple[str, bytes | None]:
+def split_glb(data: bytes) -> tuple[str, memoryview | None]:
     """A GLB's JSON text and its BIN chunk, every length checked."""
     if len(data) < 12:
         raise GltfError(f"truncated GLB: {len(data)} bytes, less than its 12-byte header")
@@ -187,7 +195,7 @@ def split_glb(data: bytes) -> tuple[str, bytes | None]:
     if length > len(data):
         raise GltfError(f"truncated GLB: its header says {length} bytes, the file has "
                         f"{len(data)}")
-    chunks: list[tuple[int, bytes]] = []
+    chunks: list[tuple[int, memoryview]] = []
     at = 12
     while at < length:
         if at + 8 > length:
@@ -197,7 +205,7 @@ def split_glb(data: bytes) -> tuple[str, bytes | None]:
         if at + 8 + size > length:
             raise GltfError(f"GLB chunk {len(chunks)}'s length ({size} bytes from byte "
                             f"{at + 8}) runs past the end of the file ({length} bytes)")
-        chunks.append((kind, data[at + 8:at + 8 + size]))
+        chunks.append((kind, memoryview(data)[at + 8:at + 8 + size]))  # no copy
         at += 8 + size
     if not chunks or chunks[0][0] != CHUNK_JSON:
         raise GltfError("the GLB's first chunk is not JSON (a GLB's JSON chunk comes "
@@ -206,7 +214,7 @@ def split_glb(data: bytes) -> tuple[str, bytes | None]:
     if kinds.count(CHUNK_JSON) > 1 or kinds.count(CHUNK_BIN) > 1:
         raise GltfError("the GLB has more than one JSON or BIN chunk")
     bins = [chunk for kind, chunk in chunks if kind == CHUNK_BIN]
-    return decode_text(chunks[0][1]), (bins[0] if bins else None)
+    return decode_text(bytes(chunks[0][1])), (bins[0] if bins else None)
 
 
 def decode_text(data: bytes) -> str:

@@ -183,6 +183,17 @@ def test_nul_in_the_path(tmp_path):
     refused(str(tmp_path / "a\0b.gltf"), "NUL")
 
 
+def test_lone_surrogate_in_the_path(tmp_path):
+    message = refused(str(tmp_path / "a\ud800b.gltf"), "not valid text")
+    assert message.isprintable()
+
+
+@pytest.mark.parametrize("path", [None, 3, ["a.gltf"], ""])
+def test_not_a_path(path):
+    with pytest.raises(UserError, match="path"):
+        load(path)  # type: ignore[arg-type]
+
+
 def test_numbers_past_every_range(tmp_path):
     refused(edited(tmp_path, lambda t: t["nodes"][0].update(translation=[10 ** 400, 0, 0])),
             "malformed glTF", "OverflowError")  # pygltflib's own float()
