@@ -288,3 +288,25 @@ def test_skins_morphs_points_unknown_extensions_are_notes(tmp_path):
 def test_bytes_path_and_pathlike(tmp_path):
     path = make.triangle(tmp_path)
     assert len(load(str(path)).primitives) == len(load(bytes(path)).primitives) == 1
+
+
+def test_a_file_trimesh_wrote(tmp_path):
+    """Another writer's .glb (trimesh's exporter): the same triangles in world space."""
+    trimesh = pytest.importorskip("trimesh")
+    scene = trimesh.Scene()
+    turned = trimesh.transformations.compose_matrix(translate=[1, 2, 3], angles=[0.3, 0.5, 0.1],
+                                                    scale=[1, 2, 1])
+    scene.add_geometry(trimesh.creation.box(extents=[1, 2, 3]), node_name="b",
+                       transform=turned)
+    scene.add_geometry(trimesh.creation.icosphere(subdivisions=1), node_name="s",
+                       transform=trimesh.transformations.translation_matrix([5, 0, 0]))
+    path = tmp_path / "trimesh.glb"
+    scene.export(str(path))
+    ours = load(path)
+    theirs = scene.dump()
+    assert len(ours.primitives) == len(theirs) == 2
+    for p, mesh in zip(ours.primitives, theirs):
+        world = (p.world @ np.c_[p.positions, np.ones(len(p.positions))].T).T[:, :3]
+        np.testing.assert_allclose(world[p.indices.reshape(-1, 3)],
+                                   mesh.vertices[mesh.faces], atol=1e-5)
+    np.testing.assert_allclose(np.array(ours.bounds()), scene.bounds, atol=1e-6)
