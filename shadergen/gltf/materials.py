@@ -103,14 +103,17 @@ def texture(doc: Document, info: Any, where: str) -> TextureRef | None:
 
 
 def uv_transform(ext: dict, where: str) -> np.ndarray:
-    """KHR_texture_transform's matrix: translation @ rotation @ scale, as the extension
-    writes it in GLSL (its mat3s are column-major; these rows are the same matrix)."""
+    """KHR_texture_transform's matrix, translation @ rotation @ scale as the extension
+    orders them. The rotation is the one the extension's example JSON needs and the
+    Khronos sample viewer builds: ``[[c, s], [-s, c]]``, counter-clockwise in glTF's uv
+    space, where v points down. The GLSL listing in the extension's README reads, as
+    GLSL's column-major mat3, as the opposite rotation (KhronosGroup/glTF issue #1563)."""
     ox, oy = numbers(ext.get("offset"), 2, f"{where}.offset", (0, 0))
     r = number(ext.get("rotation"), f"{where}.rotation", 0.0)
     sx, sy = numbers(ext.get("scale"), 2, f"{where}.scale", (1, 1))
     translation = np.array([[1, 0, ox], [0, 1, oy], [0, 0, 1]], dtype=np.float64)
     c, s = math.cos(r), math.sin(r)
-    rotation = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]], dtype=np.float64)
+    rotation = np.array([[c, s, 0], [-s, c, 0], [0, 0, 1]], dtype=np.float64)
     scale = np.diag([sx, sy, 1.0])
     out = translation @ rotation @ scale
     out.setflags(write=False)

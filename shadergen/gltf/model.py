@@ -29,7 +29,7 @@ class Sampler:
 class TextureRef:
     image: np.ndarray  # (h, w, 4) uint8 RGBA, row 0 the image's top (glTF's uv (0, 0))
     texcoord: int  # 0 or 1: TEXCOORD_0 or TEXCOORD_1 (KHR_texture_transform may set it)
-    transform: np.ndarray  # (3, 3) float64: uv' = transform @ [u, v, 1]
+    transform: np.ndarray  # (3, 3) float64: uv' = transform @ [u, v, 1] (KHR_texture_transform)
     sampler: Sampler
 
 

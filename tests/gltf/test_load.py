@@ -144,15 +144,28 @@ def test_texture_transform_is_the_extensions_formula(tmp_path):
     tex = load(make.textured_quad(tmp_path)).materials[0].base_color_texture
     t = make.TEXTURE_TRANSFORM
     (ox, oy), r, (sx, sy) = t["offset"], t["rotation"], t["scale"]
-    # the extension's GLSL, column by column (mat3 is column-major), as numpy rows
+    # T * R * S as the Khronos sample viewer writes them (gl-matrix, column by column)
+    c, s = math.cos(r), math.sin(r)
     translation = np.array([[1, 0, 0], [0, 1, 0], [ox, oy, 1]]).T
-    rotation = np.array([[math.cos(r), math.sin(r), 0], [-math.sin(r), math.cos(r), 0],
-                         [0, 0, 1]]).T
+    rotation = np.array([[c, -s, 0], [s, c, 0], [0, 0, 1]]).T
     scale = np.array([[sx, 0, 0], [0, sy, 0], [0, 0, 1]]).T
     np.testing.assert_allclose(tex.transform, translation @ rotation @ scale, atol=1e-15)
-    # a point: uv (1, 0) is scaled to (sx, 0), rotated counter-clockwise by r, offset
-    moved = tex.transform @ [1, 0, 1]
-    np.testing.assert_allclose(moved[:2], [ox + sx * math.cos(r), oy + sx * math.sin(r)])
+
+
+def test_texture_transform_does_the_extensions_example(tmp_path):
+    """The extension's example: offset [0, 1], rotation pi/2, scale 0.5 "utilizes only
+    the lower left quadrant of the source image" (uv (0, 0) is the image's top left)."""
+    example = {"offset": [0, 1], "rotation": math.pi / 2, "scale": [0.5, 0.5]}
+    path = make.edit_json(make.textured_quad(tmp_path), lambda tree: tree["materials"][0][
+        "pbrMetallicRoughness"]["baseColorTexture"]["extensions"].update(
+        KHR_texture_transform=example))
+    m = load(path).materials[0].base_color_texture.transform
+    corners = np.array([m @ [u, v, 1] for u in (0, 1) for v in (0, 1)])[:, :2]
+    np.testing.assert_allclose(corners.min(axis=0), [0, 0.5], atol=1e-12)  # left, lower
+    np.testing.assert_allclose(corners.max(axis=0), [0.5, 1], atol=1e-12)  # half
+    # rotated: the uv square's u axis runs up the image (v decreasing)
+    np.testing.assert_allclose((m @ [1, 0, 1])[:2] - (m @ [0, 0, 1])[:2], [0, -0.5],
+                               atol=1e-12)
 
 
 def test_no_texture_transform_is_identity_and_default_sampler(tmp_path):
