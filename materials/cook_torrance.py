@@ -52,6 +52,13 @@ class CookTorrance(BrdfModule):
     )
 
     @classmethod
+    def snippet_stems(cls, options: tuple[tuple[str, str], ...]) -> list[str]:
+        """The options' files, then GGX's view terms (cook_torrance_view.glsl, which the
+        metallic-roughness BRDF shares), then cookTorrance itself."""
+        return [f"cook_torrance_{option}" for _, option in options] + \
+            ["cook_torrance_view", "cook_torrance"]
+
+    @classmethod
     def alpha_floor(cls, precision: str) -> float:
         """The smallest GGX alpha of the model (Filament's floors, fp32 and fp16)."""
         return float(CONSTANTS_BY_NAME["MIN_GGX_ALPHA"].value(precision))

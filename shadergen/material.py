@@ -258,8 +258,9 @@ def material(
         param = COLOUR_PARAMS[name]
         colours[name] = param.check("material", param.default if given_value is None
                                     else given_value)
-    if d is None and kd_source != "uniform":
-        raise UserError(f"kd_source = '{kd_source}' needs a diffuse term")
+    if d is None and kd_source != "uniform" and not (s is not None and s.module.coloured()):
+        raise UserError(f"kd_source = '{kd_source}' needs a diffuse term (or a coloured "
+                        "specular term, as metallic_roughness, whose base colour Kd is)")
     return Material(d, s, q, qparams, colours, kd_source, texture, registry)
 
 

@@ -326,6 +326,16 @@ class BrdfModule(Module):
     departures: ClassVar[tuple[str, ...]] = ()
     #: a GGX alpha as a Call of params in ``<stem>_lobe.glsl``: takes specular incidences
     lobe_width: ClassVar[Call | None] = None
+    #: "float": a coefficient that the material's colour (Kd or Ks) multiplies; "vec3":
+    #: the coloured value itself, of the material's base colour (Kd, from its kd_source),
+    #: which ``function`` takes after its vectors and view (and ``reference`` as ``base=``,
+    #: (n, 3)): glTF's metallic-roughness BRDF, whose Fresnel is the base colour's
+    returns: ClassVar[str] = "float"
+
+    @classmethod
+    def coloured(cls) -> bool:
+        """The term returns its own colour (``returns == "vec3"``): no Kd or Ks multiplies it."""
+        return cls.returns == "vec3"
 
     @classmethod
     def requires(cls) -> frozenset[Need]:

@@ -145,7 +145,7 @@ def _check_functions(module: type[Module], sets: list[list[Path]]) -> None:
                   for call in module.calls() if isinstance(call, Call)]
     else:
         assert issubclass(module, BrdfModule)
-        wanted = [("float", module.function, paths) for paths in sets]
+        wanted = [(module.returns, module.function, paths) for paths in sets]
         if module.view_function:
             wanted += [(module.view_type, module.view_function, paths) for paths in sets]
     for returns, function, paths in wanted:

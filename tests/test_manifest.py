@@ -123,7 +123,8 @@ def test_departures_from_the_textbook_are_listed_and_hold():
     reg = s.DEFAULT_REGISTRY
     listed = {m.name: m.departures for m in [*reg.diffuse.values(), *reg.specular.values()]
               if m.departures}
-    assert set(listed) == {"phong", "blinn_phong", "cook_torrance", "oren_nayar", "minnaert"}
+    assert set(listed) == {"phong", "blinn_phong", "cook_torrance", "oren_nayar", "minnaert",
+                           "metallic_roughness"}
     N = np.array([[0.0, 0.0, 1.0]])
     # a light just behind the surface, the viewer mirrored about N: the textbook
     # (R.L)^ns and (N.H)^ns are > 0, the references give no highlight
@@ -140,6 +141,11 @@ def test_departures_from_the_textbook_are_listed_and_hold():
     value = ct.reference(N, Lf, below)[0]
     assert np.isfinite(value) and value >= 0.0
     assert on.reference(N, Lf, below)[0] == pytest.approx(on.reference(N, Lf, grazing)[0])
+    # glTF's BRDF at V = -L (a view below the horizon, the light above): no half vector, so
+    # V.H = 0, the dielectric's Fresnel is 1 and its diffuse 0, though N.L > 0
+    mr = reg.specular["metallic_roughness"]
+    assert (mr.reference(N, Lf, -Lf, metallic=0.0) == 0.0).all()
+    assert (mr.reference(N, Lf, Lf, metallic=0.0) > 0.0).all()
     # Minnaert at m = 0: x^1e-4 (the exponent floor, a listed guard) where x = N.L N.V > 0,
     # 0 at a grazing light
     mi = reg.diffuse["minnaert"]

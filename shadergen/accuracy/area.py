@@ -88,12 +88,17 @@ def area_kinds(registry: Registry = DEFAULT_REGISTRY) -> list[str]:
 
 
 def brdf_materials(registry: Registry = DEFAULT_REGISTRY) -> list[tuple[str, Material]]:
-    """Each diffuse and each specular model alone, in its default variant (Kd = Ks = 1)."""
+    """Each diffuse and each specular model alone, in its default variant (Kd = Ks = 1).
+
+    A coloured term (glTF's metallic-roughness) has no area rows yet: it declares no lobe
+    width (its diffuse is inside its one term, which a representative point would move
+    too), and glTF scenes have punctual lights only (KHR_lights_punctual)."""
     out = []
     for name in registry.diffuse:
         out.append((name, material(name, None, kd=(1.0, 1.0, 1.0), registry=registry)))
-    for name in registry.specular:
-        out.append((name, material(None, name, ks=(1.0, 1.0, 1.0), registry=registry)))
+    for name, module in registry.specular.items():
+        if not module.coloured():
+            out.append((name, material(None, name, ks=(1.0, 1.0, 1.0), registry=registry)))
     return out
 
 

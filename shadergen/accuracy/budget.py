@@ -44,15 +44,21 @@ from . import contract, hooks
 
 def own_error(module: type[BrdfModule], options: Mapping[str, str], N: np.ndarray,
               L: np.ndarray, V: np.ndarray, params: Mapping[str, Any], value: np.ndarray,
-              p: Precision, T: np.ndarray | None = None) -> np.ndarray:
+              p: Precision, T: np.ndarray | None = None,
+              kd: np.ndarray | None = None) -> np.ndarray:
     """Absolute error a model's own arithmetic adds to ``value`` (its D or S at exact
     inputs), beyond what its inputs' errors cause: the module's ``error_budget``
     (a clear UserError for a module that declares none). A module that needs the
     tangent is also given ``T=``, as its ``reference`` is."""
-    extra = {"T": T} if T is not None and Need.TANGENT in module.needs else {}
+    extra: dict[str, np.ndarray] = {"T": T} if T is not None and Need.TANGENT in module.needs \
+        else {}
+    coloured = module.coloured()
+    if coloured:  # its base colour, as its reference takes it
+        extra["base"] = np.broadcast_to(np.ones(3) if kd is None else kd, (len(N), 3))
     given = contract.call(module, "error_budget", hooks.error_budget(module), options, N, L, V,
                           params, value, p, **extra)
-    return contract.values(module, "error_budget", given, len(N), nonnegative=True)
+    return contract.values(module, "error_budget", given, len(N), 3 if coloured else None,
+                           nonnegative=True)
 
 
 def light_own_error(module: type[LightModule], params: Mapping[str, Any], P: np.ndarray,

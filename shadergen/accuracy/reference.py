@@ -29,7 +29,7 @@ class LightTerms:
     radiance: np.ndarray  # (n, 3)
     L: np.ndarray  # (n, 3)
     D: np.ndarray | None  # (n,) before any toon step
-    S: np.ndarray | None
+    S: np.ndarray | None  # (n,), or (n, 3) for a coloured term
 
 
 @dataclass
@@ -57,12 +57,26 @@ def tangent(module: type, T: np.ndarray) -> dict[str, np.ndarray]:
     return {"T": T} if Need.TANGENT in getattr(module, "needs", ()) else {}
 
 
+def base_colour(module: type, kd: np.ndarray, n: int) -> dict[str, np.ndarray]:
+    """``{"base": Kd per sample}`` for a coloured term (BrdfModule.returns "vec3"), whose
+    hooks take its base colour, else nothing."""
+    return {"base": np.broadcast_to(kd, (n, 3))} if coloured(module) else {}
+
+
+def coloured(module: type) -> bool:
+    return getattr(module, "returns", "float") == "vec3"
+
+
 def term_value(term: Term, N: np.ndarray, L: np.ndarray, V: np.ndarray,
-               precision: str, T: np.ndarray) -> np.ndarray:
+               precision: str, T: np.ndarray, kd: np.ndarray) -> np.ndarray:
+    """The term's D or S (n,), or its colour (n, 3) for a coloured term."""
     ref = reference_of(term.module)
+    n = len(N)
     value = contract.call(term.module, "reference", ref, N, L, V, options=dict(term.options),
-                          precision=precision, **tangent(term.module, T), **term.params)
-    return contract.values(term.module, "reference", value, len(N))
+                          precision=precision, **tangent(term.module, T),
+                          **base_colour(term.module, kd, n), **term.params)
+    return contract.values(term.module, "reference", value, n,
+                           3 if coloured(term.module) else None)
 
 
 def _incident(module: type, given: Any, n: int) -> tuple[np.ndarray, np.ndarray]:
@@ -95,6 +109,7 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
     m = group.material
     n = len(P)
     ka = np.asarray(m.colours["ka"], dtype=np.float64)
+    kd = np.asarray(m.colours["kd"], dtype=np.float64)
     ambient = np.zeros((n, 3))
     lights: list[LightTerms] = []
     for light in group.lights:
@@ -112,8 +127,8 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
                 light.module, "reference", ref, P, light.params), n)
             if dL is not None:
                 L = L + dL
-            D = term_value(m.diffuse, N, L, V, precision, T) if m.diffuse else None
-            S = term_value(m.specular, N, L, V, precision, T) if m.specular else None
+            D = term_value(m.diffuse, N, L, V, precision, T, kd) if m.diffuse else None
+            S = term_value(m.specular, N, L, V, precision, T, kd) if m.specular else None
         if precision == "mediump":
             # fp16 saturates: the guards stop radiance, D and S at 65504 (MAX_VALUE)
             radiance = np.minimum(radiance, MEDIUMP.max)
@@ -155,8 +170,11 @@ def _integrated(group: Group, nodes: tuple[np.ndarray, np.ndarray, np.ndarray], 
             return None
         params = {name: (np.repeat(v, k) if np.ndim(v) else v) for name, v in term.params.items()}
         ref = reference_of(term.module)
+        kd = np.asarray(m.colours["kd"], dtype=np.float64)
         value = ref(Nk, flat, Vk, options=dict(term.options), precision=precision,
-                    **tangent(term.module, Tk), **params)
+                    **tangent(term.module, Tk), **base_colour(term.module, kd, n * k), **params)
+        if coloured(term.module):
+            return np.einsum("nk,nkc->nc", w, np.asarray(value).reshape(n, k, 3))
         return np.einsum("nk,nk->n", w, np.asarray(value).reshape(n, k))
 
     return integral(m.diffuse), integral(m.specular), unit_or_zero(Lk.mean(axis=1)), radiance
@@ -180,7 +198,7 @@ def colour(group: Group, t: Terms, p: Precision) -> np.ndarray:
         if D is not None:
             shade += kd * D[:, None]
         if S is not None:
-            shade += ks * S[:, None]
+            shade += S if S.ndim == 2 else ks * S[:, None]  # a coloured term is its colour
         if m.diffuse is not None or m.specular is not None:
             out += lt.radiance * shade
     if p.name == "mediump":

@@ -36,6 +36,8 @@ PARAM_GRID: dict[str, dict[str, tuple[float, ...]]] = {
     "phong": {"ns": (1.0, 8.0, 32.0, 128.0)},
     "blinn_phong": {"ns": (1.0, 8.0, 32.0, 128.0)},
     "cook_torrance": {"roughness": (0.2, 0.5, 0.8, 1.0), "f0": (0.02, 0.04, 0.5, 0.95)},
+    # a dielectric, a metal and two mixes in between (the mix's weights are both read)
+    "metallic_roughness": {"roughness": (0.2, 0.5, 0.8, 1.0), "metallic": (0.0, 0.3, 0.7, 1.0)},
 }
 
 

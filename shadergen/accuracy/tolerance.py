@@ -95,14 +95,14 @@ def tolerance(group: Group, p: Precision) -> tuple[np.ndarray, np.ndarray]:
             if a.D is not None and b.D is not None:
                 dev_d[i] = np.abs(a.D.reshape(k, n) - b.D).max(axis=0)
             if a.S is not None and b.S is not None:
-                dev_s[i] = np.abs(a.S.reshape(k, n) - b.S).max(axis=0)
+                dev_s[i] = np.abs(a.S.reshape(k, n, *b.S.shape[1:]) - b.S).max(axis=0)
     m = group.material
     kd = np.asarray(m.colours["kd"], dtype=np.float64)
     ks = np.asarray(m.colours["ks"], dtype=np.float64)
     incident = [light for light in group.lights if not light.module.ambient]
     for i, (light, lt) in enumerate(zip(incident, base.lights)):
-        e_d = _own(m.diffuse, base, lt.L, lt.D, p)
-        e_s = _own(m.specular, base, lt.L, lt.S, p)
+        e_d = _own(m.diffuse, base, lt.L, lt.D, p, kd)
+        e_s = _own(m.specular, base, lt.L, lt.S, p, kd)
         D, S = lt.D, lt.S
         if m.quantizer is not None:
             D, S = quantize(m, D, S)
@@ -114,13 +114,17 @@ def tolerance(group: Group, p: Precision) -> tuple[np.ndarray, np.ndarray]:
         if D is not None:
             shade_err += kd * e_d[:, None]
             shade += kd * D[:, None]
-        if S is not None:
+        if S is not None and S.ndim == 2:  # a coloured term: its own colour
+            shade_err += e_s
+            shade += S
+        elif S is not None:
             shade_err += ks * e_s[:, None]
             shade += ks * S[:, None]
         rad_err = budget.light_own_error(light.module, light.params, base.P, lt.radiance, p)
         tol += np.abs(lt.radiance) * shade_err + rad_err * np.abs(shade)
         # a D or S below the smallest normal number may be flushed to 0 (GLSL allows it)
-        tol += p.tiny * np.abs(lt.radiance) * (np.abs(kd) + np.abs(ks))
+        tol += p.tiny * np.abs(lt.radiance) * (np.abs(kd) + np.abs(ks)
+                                               * (lt.S is None or lt.S.ndim == 1))
     # Kd D + Ks S, times the radiance, summed over lights, plus Ka x ambient; the
     # float32 rounding of every colour uniform: 6u per light on the colour
     tol += 6.0 * p.u * max(1, nl) * np.abs(ref) + p.tiny
@@ -128,8 +132,8 @@ def tolerance(group: Group, p: Precision) -> tuple[np.ndarray, np.ndarray]:
 
 
 def _own(term: Term | None, base: Terms, L: np.ndarray, value: np.ndarray | None,
-         p: Precision) -> np.ndarray:
+         p: Precision, kd: np.ndarray) -> np.ndarray:
     if term is None or value is None:
         return np.zeros(len(base.P))
     return budget.own_error(term.module, dict(term.options), base.N, L, base.V,
-                            term.params, value, p, base.T)
+                            term.params, value, p, base.T, kd)

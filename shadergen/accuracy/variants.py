@@ -25,7 +25,10 @@ PRECISIONS = (("glsl330", "highp"), ("es300", "mediump"))
 
 #: formula variants that approximate another one: (model, axis, option) -> exact option
 APPROXIMATES = {("cook_torrance", "fresnel", "schlick"): "exact",
-                ("blinn_phong", "normalization", "approx"): "exact"}
+                ("blinn_phong", "normalization", "approx"): "exact",
+                # glTF's implementation notes and three.js's form, against its definition
+                ("metallic_roughness", "combine", "lerp_f0"): "mix",
+                ("metallic_roughness", "combine", "three"): "mix"}
 
 
 @dataclass(frozen=True)
@@ -92,6 +95,12 @@ def no_reference_lines(registry: Registry = DEFAULT_REGISTRY) -> list[str]:
             for role, name in no_reference(registry)]
 
 
+#: the base colour of a coloured term's rows (BrdfModule.returns "vec3"): three different
+#: channels, so that a channel mixed up or a Fresnel left grey is an error (glTF's copper,
+#: the sample models' 0.955, 0.638, 0.538)
+COLOURED_KD = (0.955, 0.638, 0.538)
+
+
 def _base_diffuse(registry: Registry) -> str | None:
     """The diffuse term the light and quantizer rows shade with: Lambert where the
     registry has it, else its first diffuse BRDF with a reference (None: no such BRDF,
@@ -112,7 +121,8 @@ def variants(registry: Registry = DEFAULT_REGISTRY) -> list[Variant]:
                     chosen = dict(options) or None
                     diffuse = role == "diffuse"
                     mat = material(name if diffuse else None, None if diffuse else name,
-                                   kd=(1.0, 1.0, 1.0), ks=(1.0, 1.0, 1.0),
+                                   kd=COLOURED_KD if module.coloured() else (1.0, 1.0, 1.0),
+                                   ks=(1.0, 1.0, 1.0),
                                    diffuse_options=chosen if diffuse else None,
                                    specular_options=None if diffuse else chosen,
                                    registry=registry)

@@ -45,9 +45,10 @@ class Snippet:
 
 @dataclass(frozen=True)
 class Term:
-    """``colour * value`` in the sum the BRDF returns."""
+    """``colour * value`` in the sum the BRDF returns (``value`` alone without a colour:
+    a term that returns its own, BrdfModule.returns)."""
 
-    colour: Expr
+    colour: Expr | None
     value: Expr
     what: str  # "Lambert diffuse"
 

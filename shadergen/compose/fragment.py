@@ -97,7 +97,7 @@ def parameter_names(function: str, sources: list[str]) -> set[str] | None:
     return None
 
 
-def _brdf_call(mod: type[BrdfModule], loops: bool, sources: list[str]) -> Expr:
+def _brdf_call(mod: type[BrdfModule], loops: bool, sources: list[str], kd: Expr) -> Expr:
     # the vectors the module needs, in VECTOR_ORDER, but one its function does not take: a
     # module with a view function may read V there alone (Oren-Nayar's view holds the
     # view its lobe sees), and its function then has no V
@@ -106,6 +106,8 @@ def _brdf_call(mod: type[BrdfModule], loops: bool, sources: list[str]) -> Expr:
             and (takes is None or NAMES[n] in takes)]
     if mod.view_function:
         args.append(ref(f"view{mod.prefix()}") if loops else _view_call(mod))
+    if mod.coloured():
+        args.append(kd)  # its base colour
     in_view = set(mod.view_params)
     # each uniform by its declared name (a derived one has no parameter: it was u<Prefix>)
     args += [ref(f"u{mod.prefix()}{u.name}") for u in mod.uniforms()
@@ -119,12 +121,13 @@ def _terms(p: Plan, kd: Expr, sources: list[str]) -> tuple[Term, ...]:
     for mod, colour, part in ((p.diffuse, kd, "diffuse"), (p.specular, ref("uKs"), "specular")):
         if mod is None:
             continue
-        value = _brdf_call(mod, p.spec.light_loops, sources)
+        value = _brdf_call(mod, p.spec.light_loops, sources, kd)
         if q is not None:
             names = q.diffuse_params if part == "diffuse" else q.specular_params
             fn = q.diffuse_function if part == "diffuse" else q.specular_function
             value = call(fn, value, *(ref(q.uniform_name(n)) for n in names))
-        terms.append(Term(colour, value, f"{mod.title} {mod.role}"))
+        # a coloured term is its own colour: nothing multiplies it
+        terms.append(Term(None if mod.coloured() else colour, value, f"{mod.title} {mod.role}"))
     return tuple(terms)
 
 

@@ -140,7 +140,7 @@ def _fragment_uniforms(p: Plan) -> list[Variable]:
                             stage="fragment",
                             feed={"source": "material", "field": "texture", "how": "texture",
                                   "texture": 0}))
-    if p.lit and p.specular:
+    if p.lit and p.specular and not p.specular.coloured():
         out.append(_colour("uKs", "specular colour Ks (linear RGB)", "ks"))
     if p.lit:
         for mod in p.terms:

@@ -51,7 +51,9 @@ class Plan:
 
     @property
     def uses_kd(self) -> bool:
-        return self.lit and self.diffuse is not None
+        """A lit diffuse term, or a coloured term (its base colour is Kd)."""
+        return self.lit and (self.diffuse is not None
+                             or (self.specular is not None and self.specular.coloured()))
 
     @property
     def kd_source(self) -> str | None:
@@ -93,7 +95,8 @@ def plan(spec: PairSpec, registry: Registry) -> Plan:
                 needs |= term.requires()
         if quantizer is not None:
             needs |= quantizer.requires()
-        if diffuse is not None and m.kd_source == "texture":
+        reads_kd = diffuse is not None or (specular is not None and specular.coloured())
+        if reads_kd and m.kd_source == "texture":
             needs.add(Need.TEXCOORD)
     if Need.H in needs:
         needs |= {Need.L, Need.V}

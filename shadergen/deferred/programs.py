@@ -104,7 +104,8 @@ def layout_for(structures: list[MaterialStructure], counts: LightCounts, target:
         "P": format == "precise" and any(Need.POSITION in p.needs for p in plans),
         "N": any(Need.N in p.needs for p in plans),
         "Kd": any(p.uses_kd for p in plans),
-        "Ks": any(p.lit and p.specular is not None for p in plans),
+        "Ks": any(p.lit and p.specular is not None and not p.specular.coloured()
+                  for p in plans),
         "Ka": any(p.ambient for p in plans),
         "materialId": len(plans) > 1,
     }

@@ -165,7 +165,8 @@ def schlick_fp16(voh: np.ndarray, f0: np.float16) -> np.ndarray:
 
 def cook_torrance_fp16(N: np.ndarray, L: np.ndarray, V: np.ndarray, roughness: float,
                        f0: float, form: str) -> np.ndarray:
-    """materials/cook_torrance.glsl with Schlick's Fresnel, op by op in float16."""
+    """materials/cook_torrance.glsl (and cook_torrance_view.glsl's GGX view terms and
+    smithVisNoL) with Schlick's Fresnel, op by op in float16."""
     N, L, V = N.astype(h), L.astype(h), V.astype(h)
     H = safe_normalize_fp16((L + V).astype(h))
     r = h(roughness)
@@ -175,7 +176,7 @@ def cook_torrance_fp16(N: np.ndarray, L: np.ndarray, V: np.ndarray, roughness: f
     nov = saturate(dot16(N, V))
     smith_v = np.sqrt((((nov - (a2 * nov).astype(h)).astype(h) * nov).astype(h) + a2)
                       .astype(h)).astype(h)
-    # cookTorrance
+    # cookTorrance (smithVisNoL of cook_torrance_view.glsl for vis_nol)
     nol = saturate(dot16(N, L))
     noh = dot16(N, H)
     voh = dot16(V, H)
@@ -297,14 +298,15 @@ EMULATED = {
     "materials/blinn_phong.glsl": ("clamp(ns, MIN_EXPONENT, MAX_EXPONENT)",),
     "materials/blinn_phong_exact.glsl": (
         "float norm = (ns + 2.0) / (exp2(-0.5 * ns) + ns) * (ns + 4.0) * (INV_PI / 8.0);",),
-    "materials/cook_torrance.glsl": (
+    "materials/cook_torrance_view.glsl": (
         "float alpha = max(roughness * roughness, MIN_GGX_ALPHA);",
         "float a2 = alpha * alpha;",
         "float NoV = saturate(dot(N, V));",
         "return CookTorranceView(alpha, a2, NoV, sqrt((NoV - a2 * NoV) * NoV + a2));",
-        "float NoL = saturate(dot(N, L));",
         "float lambdaL = view.NoV * sqrt((NoL - view.a2 * NoL) * NoL + view.a2);",
-        "float visNoL = 0.5 * NoL / max(NoL * view.smithV + lambdaL, MIN_DIVISOR);",
+        "return 0.5 * NoL / max(NoL * view.smithV + lambdaL, MIN_DIVISOR);"),
+    "materials/cook_torrance.glsl": (
+        "float visNoL = smithVisNoL(saturate(dot(N, L)), view);",
         "float S = min(fresnel(saturate(VoH), f0) * visNoL * ggxPiD(N, H, view.alpha), "
         "MAX_VALUE);",
         "return min(NoH, VoH) > 0.0 ? S : 0.0;"),
