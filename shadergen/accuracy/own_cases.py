@@ -18,8 +18,9 @@ import numpy as np
 from shadergen.lightset import light
 from shadergen.lights.bounded import PositionalWindowed, SpotWindowed
 from shadergen.lights.spot import Spot
-from shadergen.material import material
+from shadergen.material import Material, material
 from shadergen.materials.cook_torrance import CookTorrance
+from shadergen.materials.metallic_roughness import MetallicRoughness
 from shadergen.materials.minnaert import Minnaert
 from shadergen.materials.oren_nayar import OrenNayar
 from shadergen.materials.toon import Toon
@@ -139,6 +140,31 @@ def cook_torrance_cases(cls: type[BrdfModule]) -> tuple[Case, ...]:
     )
 
 
+def metallic_roughness_cases(cls: type[BrdfModule]) -> tuple[Case, ...]:
+    """glTF's corners: metallic and roughness at 0 and 1, every form, a base colour of 0 and a
+    coloured one, at grazing and normal views and lights, the mirror direction included."""
+    def corners(r: Registry, base: tuple[float, float, float]) -> list[Material]:
+        return [material(None, cls.name, kd=base, specular_options={"combine": form},
+                         registry=r).with_params(metallic=m, roughness=rough)
+                for form in cls.options["combine"] for m in (0.0, 1.0) for rough in (0.0, 1.0)]
+
+    views = np.vstack([VIEWS, [[1.0, 0.0, 0.0]]])  # and a view along the surface (N.V = 0)
+    return (
+        Case("gltf-metallic-roughness-corners", "metallic 0 and 1 x roughness 0 and 1, each "
+             "form, base colour (0.955, 0.638, 0.538), 8 views x 6 lights (grazing ones too)",
+             "roughness 0: alpha = the GGX floor, the peak 1 / (pi alpha^2) times F; metallic "
+             "1: no diffuse; a grazing view: F -> 1",
+             "derived",
+             brdf_case(lambda r: corners(r, (0.955, 0.638, 0.538)), Z, views,
+                       [(1.0, 0.0, 0.0), *LIGHTS])),
+        Case("gltf-base-colour-0", "a base colour of 0, metallic and roughness at 0 and 1, "
+             "each form",
+             "a dielectric keeps its 0.04 Fresnel highlight, a metal only the grazing "
+             "(1 - V.H)^5 part; no diffuse", "derived",
+             brdf_case(lambda r: corners(r, (0.0, 0.0, 0.0)), Z, views, LIGHTS)),
+    )
+
+
 def minnaert_cases(cls: type[BrdfModule]) -> tuple[Case, ...]:
     return (
         Case("minnaert-m0", "m = 0, with N.L N.V = 0 (grazing light, grazing view) and > 0",
@@ -209,6 +235,7 @@ def _range_cases(cls: type[LightModule]) -> tuple[Case, ...]:
 #: each built-in class with cases of its own, and the function that makes them
 BUILTIN_CASES: dict[type[Module], Callable[[type], tuple[Case, ...]]] = {
     Spot: spot_cases, PositionalWindowed: _range_cases, SpotWindowed: _range_cases,
-    CookTorrance: cook_torrance_cases, Minnaert: minnaert_cases,
+    CookTorrance: cook_torrance_cases, MetallicRoughness: metallic_roughness_cases,
+    Minnaert: minnaert_cases,
     OrenNayar: oren_nayar_cases, Toon: toon_cases,
 }
