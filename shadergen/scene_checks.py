@@ -51,6 +51,14 @@ class PlacedObject(Protocol):
     def rotate(self) -> Vec3: ...
     @property
     def scale(self) -> Vec3: ...
+    @property
+    def matrix(self) -> np.ndarray | None: ...
+
+
+def object_matrix(obj: PlacedObject) -> np.ndarray:
+    """The object's matM: its matrix, else T R S."""
+    return obj.matrix if obj.matrix is not None else \
+        model_matrix(obj.translate, obj.rotate, obj.scale)
 
 
 class PlacedScene(Protocol):
@@ -142,7 +150,7 @@ def check_camera_space(camera: SceneCamera, lights: LightSet,
                                 "or the camera closer")
     for i, obj in enumerate(objects):
         with np.errstate(all="ignore"):
-            mat_vm = mat_v @ model_matrix(obj.translate, obj.rotate, obj.scale)
+            mat_vm = mat_v @ object_matrix(obj)
             try:
                 mat_n = normal_matrix(mat_vm)
             except np.linalg.LinAlgError:
@@ -188,6 +196,6 @@ def check_object_meshes(description: PlacedScene, meshes: Mapping[str, MeshPosit
     mat_v = look_at(camera.position, camera.look_at, camera.up)
     mat_p = perspective(camera.fov, 1.0, camera.near, camera.far)
     for i, obj in enumerate(description.objects):
-        check_mesh_in_camera_space(mat_v, model_matrix(obj.translate, obj.rotate, obj.scale),
+        check_mesh_in_camera_space(mat_v, object_matrix(obj),
                                    meshes[obj.mesh].positions, mat_p,
                                    f"objects[{i}] ({obj.name}, mesh {obj.mesh})")

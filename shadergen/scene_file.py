@@ -48,7 +48,6 @@ import math
 import re
 import tomllib
 from collections.abc import Iterator, Mapping
-from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
 
@@ -58,10 +57,11 @@ from .errors import UserError, show, show_path, unknown_name
 from .files import check_file_name, check_path_text
 from .lightset import Light, LightSet, light
 from .material import COLOUR_PARAMS, KD_SOURCES, Material, material, route_flat
-from .output import Output, output_from_table
+from .output import output_from_table
 from .params import Param
 from .registry import DEFAULT_REGISTRY, Registry
-from .scene_checks import check_camera_frame, check_camera_space, check_depth_range
+from .description import CAMERA_PARAMS, Camera, SceneDescription, SceneObject
+from .scene_checks import check_camera_space
 from .targets import DEFAULT_TARGET, get_target
 
 PRIMITIVES = ("sphere", "cube", "plane", "torus")
@@ -69,39 +69,6 @@ PRIMITIVES = ("sphere", "cube", "plane", "torus")
 MATERIAL_KEYS = ("diffuse", "specular", "toon", "ka", "kd", "ks", "texture", "kd_source",
                  "variants")
 
-
-@dataclass(frozen=True)
-class Camera:
-    position: tuple[float, float, float] = (0.0, 0.0, 5.0)
-    look_at: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    up: tuple[float, float, float] = (0.0, 1.0, 0.0)
-    fov: float = 45.0
-    near: float = 0.1
-    far: float = 100.0
-
-    def __post_init__(self) -> None:
-        """The checks of a scene file's [camera], for the runtime API's cameras too (a
-        UserError naming the field): a near plane past the depth buffer, or a camera at
-        its look-at point, drew a black image through Scene(camera=Camera(...))."""
-        values = {p.name: p.check("camera", getattr(self, p.name)) for p in CAMERA_PARAMS}
-        if values["near"] >= values["far"]:
-            raise UserError(f"camera.near ({values['near']:g}) must be < far "
-                            f"({values['far']:g})")
-        check_depth_range(values["near"], values["far"], "camera")  # type: ignore[arg-type]
-        check_camera_frame(values["position"], values["look_at"], values["up"],  # type: ignore[arg-type]
-                           "camera")
-        for name, value in values.items():  # floats and tuples of floats, as checked
-            object.__setattr__(self, name, value)
-
-
-CAMERA_PARAMS = (
-    Param("position", "vec3", Camera.position, -math.inf, math.inf, "eye position"),
-    Param("look_at", "vec3", Camera.look_at, -math.inf, math.inf, "point looked at"),
-    Param("up", "vec3", Camera.up, -math.inf, math.inf, "up direction"),
-    Param("fov", "float", Camera.fov, 0.0, 179.0, "vertical field of view", "°", open_low=True),
-    Param("near", "float", Camera.near, 0.0, math.inf, "near plane", open_low=True),
-    Param("far", "float", Camera.far, 0.0, math.inf, "far plane", open_low=True),
-)
 
 BACKGROUND = Param("background", "vec3", (0.0, 0.0, 0.0), 0.0, math.inf,
                    "colour behind the objects (linear RGB)")
@@ -111,31 +78,6 @@ TRANSFORM_PARAMS = {
     "rotate": Param("rotate", "vec3", (0.0, 0.0, 0.0), -math.inf, math.inf,
                     "rotation about x, y, z", "°"),
 }
-
-
-@dataclass(frozen=True)
-class SceneObject:
-    name: str
-    mesh: str  # a primitive name or a file path (resolved against the scene's folder)
-    translate: tuple[float, float, float]
-    rotate: tuple[float, float, float]
-    scale: tuple[float, float, float]
-    material: Material
-
-
-@dataclass(frozen=True)
-class SceneDescription:
-    name: str
-    target: str
-    camera: Camera
-    lights: LightSet
-    objects: tuple[SceneObject, ...]
-    folder: Path = field(default_factory=Path.cwd)
-    background: tuple[float, float, float] = (0.0, 0.0, 0.0)
-    #: how several lights of a kind are written (compose's light_form)
-    light_form: str = "auto"
-    #: the scene's [output] stage (docs/output.md); None: linear unclamped radiance
-    output: Output | None = None
 
 
 #: the largest scene file read, in bytes (a scene is a few kB; a mesh goes in its own file)

@@ -19,6 +19,7 @@ from pathlib import Path
 from typing import Any
 
 from ..errors import UserError, escape_controls, show, show_path
+from ..materials.metallic_roughness import MetallicRoughness
 from ..files import check_file_name, check_path_text
 from ..targets import DEFAULT_TARGET, PRECISIONS, TARGETS
 
@@ -270,3 +271,24 @@ def gbuffer_of(args: Any) -> str:
                         f"pipeline, {args.pipeline}, has no G-buffer)")
     return str(args.gbuffer or "precise")
 
+
+
+def add_gltf_flags(p: argparse.ArgumentParser) -> None:
+    """--gltf-brdf: how a glTF file's metallic-roughness materials are shaded."""
+    p.add_argument("--gltf-brdf", choices=MetallicRoughness.options["combine"], default="mix",
+                   help="a glTF file's metallic-roughness BRDF: mix (glTF 2.0's definition, "
+                   "Appendix B; default), lerp_f0 (its implementation notes, Khronos's "
+                   "Sample Viewer) or three (three.js's MeshStandardMaterial: no 1 - F on "
+                   "the diffuse)")
+
+
+def load_scene(path: str, gltf_brdf: str = "mix") -> Any:
+    """The scene of a TOML or glTF file (shadergen.scenes); a glTF file's notes, what it
+    draws without, go to stderr, one line each."""
+    # here, not at the top: reading glTF imports pygltflib (0.13 s), for glTF files only
+    from ..scenes import load
+
+    description = load(path, gltf_brdf=gltf_brdf)
+    for note in description.notes:
+        print(f"shadergen: note: {note}", file=sys.stderr)
+    return description

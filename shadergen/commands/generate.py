@@ -16,7 +16,7 @@ from ..material import Material
 from ..output import Output
 from ..registry import DEFAULT_REGISTRY
 from ._output import add_output_flags, output_of
-from ._common import (print_path, add_light_form_flags, add_target_flags, gbuffer_of, key_values,
+from ._common import (add_gltf_flags, load_scene, print_path, add_light_form_flags, add_target_flags, gbuffer_of, key_values,
                       light_form_of)
 
 
@@ -25,7 +25,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                        description="Write NAME.vert, NAME.frag and NAME.json (the interface "
                        "manifest) for a scene file or for the material and lights given as "
                        "flags.")
-    p.add_argument("scene", nargs="?", help="scene file (TOML); one pair per distinct material")
+    p.add_argument("scene", nargs="?", help="scene file (TOML) or glTF 2.0 file (.gltf, .glb); "
+                   "one pair per distinct material")
+    add_gltf_flags(p)
     p.add_argument("-o", "--output", default=".", metavar="DIR", help="output folder")
     p.add_argument("--name", help="base name of the files (default: from the structure)")
     p.add_argument("--diffuse", default=None, help="lambert, minnaert, oren_nayar or none")
@@ -142,7 +144,7 @@ def _from_scene(args: argparse.Namespace) -> Chosen:
         if getattr(args, flag):
             raise UserError(f"--{flag.replace('_', '-')} cannot be combined with a scene "
                             "file: set it in the scene")
-    scene = scene_file.load(args.scene)
+    scene = load_scene(args.scene, args.gltf_brdf)
     if not scene.objects:
         raise UserError(f"{args.scene}: no [[objects]]: nothing to generate")
     return Chosen(tuple(obj.material for obj in scene.objects), scene.lights, {},

@@ -9,7 +9,7 @@ from .. import scene_file
 from ..errors import UserError, show_path
 from ..files import write_all
 from ._output import add_output_flags, output_of
-from ._common import (print_path, add_light_form_flags, check_framebuffer, check_output_file, gbuffer_of,
+from ._common import (add_gltf_flags, load_scene, print_path, add_light_form_flags, check_framebuffer, check_output_file, gbuffer_of,
                       check_samples, check_size, light_form_of, whole_number, wxh)
 
 DEFAULT_SCENE_SIZE = (800, 600)
@@ -21,7 +21,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                        "(moderngl, headless EGL: Mesa llvmpipe needs no GPU or display) and "
                        "write a PNG. Without SCENE, the showcase: one row of spheres per "
                        "BRDF, a parameter sweep along each row.")
-    p.add_argument("scene", nargs="?", help="scene file (TOML); default: the showcase")
+    p.add_argument("scene", nargs="?", help="scene file (TOML) or glTF 2.0 file (.gltf, "
+                   ".glb); default: the showcase")
     p.add_argument("-o", "--output", metavar="PNG",
                    help="output file (default: NAME.png, NAME from the scene)")
     add_view_flags(p)
@@ -43,6 +44,7 @@ def add_view_flags(p: argparse.ArgumentParser) -> None:
                    help="the deferred G-buffer: precise (32-bit float channels) or compact "
                    "(16-bit channels, the position rebuilt from depth). Default: precise")
     add_light_form_flags(p, scene_default=True)
+    add_gltf_flags(p)
     add_output_flags(p)  # --exposure, --tone-map, --encoding, --gamma (docs/output.md)
 
 
@@ -91,13 +93,15 @@ def check_view_args(args: argparse.Namespace, default_size: tuple[int, int]
     return size
 
 
-def load(scene: str | None) -> tuple[scene_file.SceneDescription, tuple[int, int], bool]:
-    """The scene to draw, its default size, and whether it is the showcase."""
+def load(scene: str | None, gltf_brdf: str = "mix"
+         ) -> tuple[scene_file.SceneDescription, tuple[int, int], bool]:
+    """The scene to draw, its default size, and whether it is the showcase; a glTF file's
+    notes (what it leaves out) go to stderr."""
     if scene is None:
         from ..runtime import showcase
 
         return showcase.description(), showcase.DEFAULT_SIZE, True
-    return scene_file.load(scene), DEFAULT_SCENE_SIZE, False
+    return load_scene(scene, gltf_brdf), DEFAULT_SCENE_SIZE, False
 
 
 def run(args: argparse.Namespace) -> int:
@@ -109,7 +113,7 @@ def run(args: argparse.Namespace) -> int:
     if args.size is not None:
         check_size(args.size)
     output_of(args)  # contradicting output flags before the scene is read
-    description, default_size, is_showcase = load(args.scene)
+    description, default_size, is_showcase = load(args.scene, args.gltf_brdf)
     form = light_form_of(args, description.light_form)
     output = output_of(args, getattr(description, "output", None))
     if not description.objects:

@@ -14,7 +14,7 @@ from .. import scene_file
 from ..errors import UserError, show_path
 from ..files import TEMP_PREFIX, check_path_text, folder_lock, resolved
 from ..targets import PRECISIONS
-from ._common import add_light_form_flags, light_form_of, print_path
+from ._common import add_gltf_flags, add_light_form_flags, light_form_of, load_scene, print_path
 from ._output import add_output_flags, output_of
 
 
@@ -27,7 +27,9 @@ def register(sub: argparse._SubParsersAction) -> None:
                        "composed pairs, binding every uniform from the manifests, with orbit "
                        "(drag) and zoom (wheel). It opens from file:// or any static server. "
                        "Without SCENE, the showcase.")
-    p.add_argument("scene", nargs="?", help="scene file (TOML); default: the showcase")
+    p.add_argument("scene", nargs="?", help="scene file (TOML) or glTF 2.0 file (.gltf, "
+                   ".glb); default: the showcase")
+    add_gltf_flags(p)
     p.add_argument("-o", "--output", metavar="DIR",
                    help="output folder, replaced whole if it holds an earlier page and "
                    "nothing else (default: NAME-web, NAME from the scene)")
@@ -63,7 +65,7 @@ def run(args: argparse.Namespace) -> int:
 
         description = showcase.description()
     else:
-        description = scene_file.load(args.scene)
+        description = load_scene(args.scene, args.gltf_brdf)
     if not description.objects:
         raise UserError(f"{show_path(args.scene)}: no [[objects]]: nothing to draw")
     shown = Path(args.output) if args.output else Path(f"{description.name}-web")

@@ -4,14 +4,13 @@ from __future__ import annotations
 
 import moderngl
 
-from ..scene_checks import check_object_meshes
+from ..scene_checks import check_object_meshes, object_matrix
 from ..output import Output
-from ..scene_file import SceneDescription
+from ..description import MeshArrays, SceneDescription
 from ..targets import DEFAULT_TARGET, get_target
 from .loading import mesh_from_name
 from .mesh import Mesh
 from .scene import Scene
-from .transforms import model_matrix
 
 
 def runtime_target(target: str) -> str:
@@ -36,10 +35,25 @@ def build_scene(ctx: moderngl.Context, description: SceneDescription, *,
     meshes: dict[str, Mesh] = {}
     for obj in description.objects:
         if obj.mesh not in meshes:
-            meshes[obj.mesh] = mesh_from_name(obj.mesh, description.folder)
+            meshes[obj.mesh] = description_mesh(description, obj.mesh)
     check_object_meshes(description, meshes)
+    for name, rgba in description.images.items():
+        scene.resources.add_image(description.folder / name, rgba)
     for obj in description.objects:
-        scene.add(meshes[obj.mesh], obj.material,
-                  model_matrix(obj.translate, obj.rotate, obj.scale), obj.name)
+        scene.add(meshes[obj.mesh], obj.material, object_matrix(obj), obj.name)
     return scene
+
+
+def description_mesh(description: SceneDescription, name: str) -> Mesh:
+    """The mesh an object of ``description`` names: one it holds in memory (a glTF
+    primitive's), a primitive's name or a mesh file."""
+    held = description.meshes.get(name)
+    if held is None:
+        return mesh_from_name(name, description.folder)
+    return _held(name, held)
+
+
+def _held(name: str, arrays: MeshArrays) -> Mesh:
+    return Mesh(arrays.positions, arrays.indices, normals=arrays.normals,
+                texcoords=arrays.texcoords, colors=arrays.colors, name=name)
 

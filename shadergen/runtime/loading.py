@@ -344,8 +344,10 @@ def check_scene_files(description: Any) -> list[tuple[str, tuple[int, int]]]:
     from .primitives import PRIMITIVES
 
     textures: dict[Path, tuple[str, tuple[int, int]]] = {}
+    held = getattr(description, "meshes", {})
+    images = getattr(description, "images", {})
     for obj in description.objects:
-        if obj.mesh not in PRIMITIVES:
+        if obj.mesh not in PRIMITIVES and obj.mesh not in held:
             p = mesh_path(obj.mesh, description.folder)
             if p.exists() and not p.is_file():
                 raise UserError(f"mesh file {show_path(obj.mesh)} is not a regular file (a "
@@ -353,7 +355,10 @@ def check_scene_files(description: Any) -> list[tuple[str, tuple[int, int]]]:
             if not p.is_file():
                 raise UserError(f"mesh file not found: {show_path(obj.mesh)}")
         texture = obj.material.texture
-        if texture is not None:
+        if texture is not None and texture in images:  # held in memory: decoded and checked
+            height, width = images[texture].shape[:2]
+            textures[Path(description.folder) / texture] = (texture, (width, height))
+        elif texture is not None:
             t = check_path_text(texture, "texture")
             if not t.is_absolute():
                 t = Path(description.folder) / t

@@ -23,6 +23,7 @@ class Resources:
         self.ctx = ctx
         self._programs: dict[str, moderngl.Program] = {}
         self._textures: dict[Path, moderngl.Texture] = {}
+        self._images: dict[Path, np.ndarray] = {}  # held images by the path they stand at
         self.compilations = 0
 
     def program(self, pair: ShaderPair) -> moderngl.Program:
@@ -38,6 +39,11 @@ class Resources:
     def program_count(self) -> int:
         return len(self._programs)
 
+    def add_image(self, path: str | Path, rgba: np.ndarray) -> None:
+        """Hold an image (RGBA8 (h, w, 4), row 0 at the top) for :meth:`texture` to give
+        at ``path`` instead of reading a file there (a glTF file's images)."""
+        self._images[Path(path).resolve()] = rgba
+
     def texture(self, path: str | Path) -> moderngl.Texture:
         """An image file as an sRGB texture with mipmaps, loaded once per path.
 
@@ -51,7 +57,8 @@ class Resources:
             # the header's checks first, as the CLI's scene check: a missing file, a
             # folder, an unreadable image, one past Pillow's decoding budget or of 32-bit
             # pixels is one line, not a trace
-            rgba = texture_rgba(key, path)[::-1]
+            held = self._images.get(key)
+            rgba = (held if held is not None else texture_rgba(key, path))[::-1]
             tex = self.ctx.texture((rgba.shape[1], rgba.shape[0]), 4,
                                    np.ascontiguousarray(rgba).tobytes(),
                                    internal_format=GL_SRGB8_ALPHA8)

@@ -93,7 +93,7 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
         if manifest.get("textures") and obj.material.texture is not None:
             texture = textures.setdefault(_texture_path(obj.material, description.folder),
                                           len(textures))
-        m = _model(obj.translate, obj.rotate, obj.scale)
+        m = _model(obj)
         objects.append({"name": obj.name, "mesh": mesh_id, "translate": list(obj.translate),
                         "rotate": list(obj.rotate), "scale": list(obj.scale),
                         "matM": [float(x) for x in m.T.reshape(-1)], "pair": name,
@@ -107,7 +107,7 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
     meshes, mesh_data = _meshes(description, mesh_ids, streams)
     texture_list, texture_urls = [], []
     for path, i in textures.items():
-        png, (w, h) = _png(path)
+        png, (w, h) = _png(path, description.images.get(path.name))
         files[f"textures/texture{i}.png"] = png
         texture_list.append({"file": f"textures/texture{i}.png", "source": path.name,
                              "width": w, "height": h})
@@ -187,20 +187,20 @@ def material_values(material: Material, texture: int | None) -> dict[str, Any]:
     return out
 
 
-def _model(translate: Any, rotate: Any, scale: Any) -> np.ndarray:
-    from ..runtime.transforms import model_matrix
+def _model(obj: Any) -> np.ndarray:
+    from ..scene_checks import object_matrix
 
-    return model_matrix(translate, rotate, scale)
+    return object_matrix(obj)
 
 
 def _meshes(description: SceneDescription, ids: Mapping[str, str],
             streams: Mapping[str, set[str]]) -> tuple[dict[str, Any], dict[str, bytes]]:
     """Each mesh's layout (for scene.json) and its bytes: the streams its programs read,
     float32, then the indices, uint32, each block at a multiple of 4 bytes."""
-    from ..runtime.loading import mesh_from_name
+    from ..runtime.assemble import description_mesh
     from ..scene_checks import check_object_meshes
 
-    loaded = {name: mesh_from_name(name, description.folder) for name in ids}
+    loaded = {name: description_mesh(description, name) for name in ids}
     check_object_meshes(description, loaded)
     layouts, blobs = {}, {}
     for name, mesh_id in ids.items():
@@ -230,15 +230,16 @@ def _texture_path(material: Material, folder: Path) -> Path:
     return p if p.is_absolute() else Path(folder) / p
 
 
-def _png(path: Path) -> tuple[bytes, tuple[int, int]]:
+def _png(path: Path, held: np.ndarray | None = None) -> tuple[bytes, tuple[int, int]]:
     """The image as the renderer reads it (Pillow, converted to RGBA), as a PNG with no
-    colour profile: the browser decodes exactly these bytes."""
+    colour profile: the browser decodes exactly these bytes. ``held``: the image the
+    description holds at ``path`` (a glTF file's), read from no file."""
     from PIL import Image
 
     from ..runtime.loading import texture_rgba
 
     # missing, a folder, unreadable, too large, 32-bit pixels: one-line errors
-    rgba = Image.fromarray(texture_rgba(path), "RGBA")
+    rgba = Image.fromarray(held if held is not None else texture_rgba(path), "RGBA")
     out = io.BytesIO()
     rgba.save(out, format="PNG")
     return out.getvalue(), rgba.size

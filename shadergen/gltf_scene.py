@@ -1,0 +1,196 @@
+"""A glTF 2.0 file as a scene description (issue 25): one object per primitive, placed by
+its node's world matrix, shaded with glTF's metallic-roughness BRDF (materials/
+metallic_roughness.py) and lit by the file's KHR_lights_punctual lights, seen from its
+first perspective camera (else from one framed on the scene's bounds).
+
+What the file asks for and the description cannot give yet is drawn without it and said
+in ``notes``, one line each; what cannot be read at all is :func:`shadergen.gltf.load`'s
+one-line refusal.
+
+Units: KHR_lights_punctual's candela (point, spot) and lux (directional) are the radiance
+the lights bring, since glTF's BRDF carries the Lambert diffuse's 1/pi (the course's
+models do not). A light's colour is its ``color`` times its ``intensity``.
+"""
+
+from __future__ import annotations
+
+import math
+import os
+from collections.abc import Sequence
+from pathlib import Path
+
+import numpy as np
+
+from .gltf import GltfCamera, GltfLight, GltfMaterial, GltfScene, Primitive, TextureRef
+from .gltf import load as load_gltf
+from .lightset import Light, LightSet, light
+from .material import Material, material
+from .output.stages import srgb_exact
+from .scene_checks import check_camera_space
+from .description import Camera, MeshArrays, SceneDescription, SceneObject
+from .targets import DEFAULT_TARGET
+
+#: file name endings read as glTF
+GLTF_SUFFIXES = (".gltf", ".glb")
+#: glTF's default material (the specification's, for a primitive that names none)
+DEFAULT_MATERIAL = GltfMaterial("default", (1.0, 1.0, 1.0, 1.0), 1.0, 1.0, None, None, None,
+                                1.0, None, 1.0, (0.0, 0.0, 0.0), None, "OPAQUE", 0.5, False)
+#: the light of a file that has none: at the camera, pi lux, so that a white dielectric
+#: facing it shows its base colour (f N.L = 1 / pi there)
+HEADLIGHT_LUX = math.pi
+#: the framed camera's vertical field of view, degrees
+FRAMED_FOV = 45.0
+
+
+def is_gltf(path: str | os.PathLike[str]) -> bool:
+    return Path(path).suffix.lower() in GLTF_SUFFIXES
+
+
+def describe(path: str | os.PathLike[str], *, combine: str = "mix") -> SceneDescription:
+    """The scene of the glTF file at ``path``. ``combine``: the metallic-roughness form
+    (``mix``, glTF's definition; ``lerp_f0``; ``three``, three.js's)."""
+    p = Path(path)
+    scene = load_gltf(p)
+    notes = list(scene.notes)
+    folder = p.parent.resolve()
+    images: dict[str, np.ndarray] = {}
+    meshes: dict[str, MeshArrays] = {}
+    emissive = any(any(m.emissive) for m in scene.materials)
+    objects = []
+    for k, prim in enumerate(scene.primitives):
+        gm = scene.materials[prim.material] if prim.material is not None else DEFAULT_MATERIAL
+        mat, texture, notes_k = _material(gm, prim, p.name, combine, emissive, images)
+        notes += notes_k
+        key = f"{p.name}#{prim.name}"
+        if key in meshes and meshes[key].positions is not prim.positions:
+            key = f"{key}.{k}"  # two meshes of one name
+        meshes.setdefault(key, _arrays(prim, texture, gm))
+        objects.append(SceneObject(prim.name, key, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
+                                   (1.0, 1.0, 1.0), mat, matrix=prim.world))
+    camera = _camera(scene.camera, scene)
+    lights = [_light(lt) for lt in scene.lights]
+    if not lights:
+        toward_eye = np.subtract(camera.position, camera.look_at)
+        lights.append(light("directional", direction=tuple(toward_eye / np.linalg.norm(
+            toward_eye)), color=(HEADLIGHT_LUX,) * 3))
+        notes.append("no KHR_lights_punctual light: lit by a directional light from the "
+                     f"camera ({HEADLIGHT_LUX:.4g} lux)")
+    if emissive:
+        # emission is Ka x a white ambient light: added once, after the lights
+        lights.insert(0, light("ambient", color=(1.0, 1.0, 1.0)))
+    light_set = LightSet(tuple(lights))
+    where = str(path)
+    check_camera_space(camera, light_set, objects, where)
+    return SceneDescription(p.stem, DEFAULT_TARGET, camera, light_set, tuple(objects), folder,
+                            (0.0, 0.0, 0.0), "auto", None, meshes, images,
+                            tuple(dict.fromkeys(notes)))
+
+
+def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissive: bool,
+              images: dict[str, np.ndarray]) -> tuple[Material, TextureRef | None, list[str]]:
+    """The material of one primitive: base colour from the factor, times the texture
+    (baked into it) or the vertex colours, and the notes of what it leaves out."""
+    notes = []
+    base = np.asarray(gm.base_color[:3], np.float64)
+    texture = gm.base_color_texture
+    if texture is not None and texture.texcoord >= len(prim.texcoords):
+        notes.append(f"{prim.name}: its base colour texture reads TEXCOORD_{texture.texcoord}, "
+                     "which the primitive does not have: drawn with the factor alone")
+        texture = None
+    kd_source, name = "uniform", None
+    if texture is not None:
+        kd_source = "texture"
+        name = f"{file}#image{id(texture.image):x}-{_colour_key(base)}"
+        if name not in images:
+            images[name] = _baked(texture.image, base)
+        if prim.colors is not None:
+            notes.append(f"{prim.name}: COLOR_0 beside a base colour texture is not drawn")
+    elif prim.colors is not None:
+        kd_source = "vertex"
+    for field, label in (("metallic_roughness_texture", "metallicRoughnessTexture"),
+                         ("normal_texture", "normalTexture"),
+                         ("occlusion_texture", "occlusionTexture"),
+                         ("emissive_texture", "emissiveTexture")):
+        if getattr(gm, field) is not None:
+            notes.append(f"material {gm.name!r}: its {label} is not drawn yet (the factors are)")
+    if gm.alpha_mode != "OPAQUE":
+        notes.append(f"material {gm.name!r}: alphaMode {gm.alpha_mode} is drawn as OPAQUE")
+    mat = material(None, "metallic_roughness", kd=tuple(base), kd_source=kd_source,
+                   texture=name, ka=tuple(gm.emissive) if emissive else (0.0, 0.0, 0.0),
+                   specular_options={"combine": combine}, metallic=gm.metallic,
+                   roughness=gm.roughness)
+    return mat, texture, notes
+
+
+def _colour_key(base: np.ndarray) -> str:
+    return "-".join(f"{c:.9g}" for c in base)
+
+
+def _baked(image: np.ndarray, factor: np.ndarray) -> np.ndarray:
+    """The texture times the base colour factor, in linear RGB, encoded to sRGB bytes
+    again (the runtime samples Kd from one sRGB texture): within half an 8-bit level of
+    the product glTF takes per fragment. A white factor leaves it as it is."""
+    if np.all(factor == 1.0):
+        return image
+    out = image.copy()
+    srgb = image[..., :3].astype(np.float64) / 255.0
+    linear = np.where(srgb <= 0.04045, srgb / 12.92, ((srgb + 0.055) / 1.055) ** 2.4)
+    out[..., :3] = np.rint(srgb_exact(np.clip(linear * factor, 0.0, 1.0)) * 255.0)
+    return out
+
+
+def _arrays(prim: Primitive, texture: TextureRef | None, gm: GltfMaterial) -> MeshArrays:
+    """The primitive's streams: texcoords of the base colour texture's set, moved by its
+    KHR_texture_transform (affine in uv, so exact per vertex) and turned to GL's origin at
+    the bottom (the runtime's textures have row 0 at the bottom); vertex colours times the
+    base colour factor (glTF multiplies both)."""
+    n = len(prim.positions)
+    indices = prim.indices if prim.indices is not None else np.arange(n, dtype=np.uint32)
+    texcoords = None
+    if texture is not None:
+        uv = prim.texcoords[texture.texcoord].astype(np.float64)
+        moved = uv @ texture.transform[:2, :2].T + texture.transform[:2, 2]
+        texcoords = np.column_stack([moved[:, 0], 1.0 - moved[:, 1]]).astype(np.float32)
+    colors = None
+    if prim.colors is not None and texture is None:
+        colors = (prim.colors[:, :3] * np.asarray(gm.base_color[:3], np.float32))
+    return MeshArrays(prim.positions, np.asarray(indices, np.uint32).reshape(-1, 3),
+                      prim.normals, texcoords, colors)
+
+
+def _light(lt: GltfLight) -> Light:
+    """A KHR_lights_punctual light as the project's kind: directional (towards the light),
+    positional (a point light) or spot, with a range as their windowed (bounded) forms."""
+    color = tuple(float(c) * lt.intensity for c in lt.color)
+    bounded = {} if lt.range is None else {"range": lt.range}
+    if lt.kind == "directional":
+        return light("directional", direction=tuple(-float(d) for d in lt.direction),
+                     color=color)
+    if lt.kind == "point":
+        return light("positional", position=lt.position, color=color, **bounded)
+    return light("spot", position=lt.position, direction=lt.direction, color=color,
+                 angle_min=math.degrees(lt.inner_cone), angle_max=math.degrees(lt.outer_cone),
+                 **bounded)
+
+
+def _camera(found: GltfCamera | None, scene: GltfScene) -> Camera:
+    low, high = scene.bounds()
+    centre = 0.5 * (low + high)
+    radius = max(0.5 * float(np.linalg.norm(high - low)), 1e-3)
+    if found is not None:
+        w = found.world
+        position = w[:3, 3]
+        forward = -w[:3, 2] / np.linalg.norm(w[:3, 2])
+        up = w[:3, 1] / np.linalg.norm(w[:3, 1])
+        reach = float(np.linalg.norm(position - centre)) + radius
+        far = found.zfar if found.zfar is not None else max(2.0 * reach, 2.0 * found.znear)
+        return Camera(_vec(position), _vec(position + forward), _vec(up),
+                      math.degrees(found.yfov), found.znear, far)
+    distance = radius / math.sin(math.radians(FRAMED_FOV) / 2.0) * 1.1
+    position = centre + np.array([0.0, 0.0, distance])  # glTF's front faces +Z
+    return Camera(_vec(position), _vec(centre), (0.0, 1.0, 0.0), FRAMED_FOV,
+                  max(distance - radius, distance * 1e-3) * 0.5, (distance + radius) * 2.0)
+
+
+def _vec(v: Sequence[float] | np.ndarray) -> tuple[float, float, float]:
+    return (float(v[0]), float(v[1]), float(v[2]))
