@@ -1,0 +1,237 @@
+"""A glTF file as a scene (shadergen/gltf_scene.py): its lights in KHR_lights_punctual's
+units, its camera, its materials' factors and textures, and the commands that take it.
+Expectations are derived from the numbers tests/gltf/make.py writes."""
+
+from __future__ import annotations
+
+import math
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pygltflib as g
+import pytest
+
+from shadergen import gltf_scene
+from shadergen.output.stages import srgb_exact
+from shadergen.runtime.transforms import look_at, perspective
+
+from . import make
+
+
+def _unit(v):
+    v = np.asarray(v, np.float64)
+    return v / np.linalg.norm(v)
+
+
+def _rotate(q, v):
+    """v turned by the unit quaternion q = (x, y, z, w)."""
+    u, w = np.asarray(q[:3], np.float64), q[3]
+    return v + 2.0 * np.cross(u, np.cross(u, v) + w * v)
+
+
+def test_lights_in_the_extensions_units(tmp_path):
+    d = gltf_scene.describe(make.lights(tmp_path))
+    kinds = [lt.kind for lt in d.lights.lights]
+    assert kinds == ["positional_windowed", "spot", "directional"], kinds
+    for lt, (given, translation, rotation) in zip(d.lights.lights, make.LIGHTS):
+        colour = np.asarray(given.get("color", [1.0, 1.0, 1.0])) * given["intensity"]
+        np.testing.assert_allclose(lt.params["color"], colour, rtol=1e-7)
+        points = _rotate(rotation, np.array([0.0, 0.0, -1.0]))  # a light looks down -Z
+        if given["type"] == "directional":  # the project's direction is towards the light
+            np.testing.assert_allclose(lt.params["direction"], -points, atol=1e-7)
+            continue
+        np.testing.assert_allclose(lt.params["position"], translation, atol=1e-7)
+        if given["type"] == "spot":
+            np.testing.assert_allclose(lt.params["direction"], points, atol=1e-7)
+            assert lt.params["angle_min"] == pytest.approx(
+                math.degrees(given["spot"]["innerConeAngle"]))
+            assert lt.params["angle_max"] == pytest.approx(
+                math.degrees(given["spot"]["outerConeAngle"]))
+        if "range" in given:
+            assert lt.params["range"] == pytest.approx(given["range"])
+
+
+def test_the_files_camera(tmp_path):
+    d = gltf_scene.describe(make.camera(tmp_path))
+    # node 1 (the perspective camera) is a child of node 2, moved by [0, 0, 1]
+    eye = np.add(make.CAMERA["translation"], [0.0, 0.0, 1.0])
+    np.testing.assert_allclose(d.camera.position, eye)
+    np.testing.assert_allclose(_unit(np.subtract(d.camera.look_at, d.camera.position)),
+                               [0.0, 0.0, -1.0])
+    given = make.CAMERA["perspective"]
+    assert d.camera.fov == pytest.approx(math.degrees(given["yfov"]))
+    assert (d.camera.near, d.camera.far) == (pytest.approx(given["znear"]),
+                                             pytest.approx(given["zfar"]))
+    assert any("orthographic" in note for note in d.notes)
+
+
+def test_a_file_without_a_camera_is_framed_whole(tmp_path):
+    """Every corner of the scene's bounds lands inside the framed camera's view (NDC in
+    [-1, 1], depth inside the near and far planes) at a square frame."""
+    path = make.hierarchy(tmp_path)
+    d = gltf_scene.describe(path)
+    from shadergen.gltf import load
+
+    low, high = load(path).bounds()
+    corners = np.array([[x, y, z, 1.0] for x in (low[0], high[0]) for y in (low[1], high[1])
+                        for z in (low[2], high[2])])
+    c = d.camera
+    clip = corners @ (perspective(c.fov, 1.0, c.near, c.far)
+                      @ look_at(c.position, c.look_at, c.up)).T
+    ndc = clip[:, :3] / clip[:, 3:]
+    assert (clip[:, 3] > 0).all() and (np.abs(ndc) <= 1.0).all(), ndc
+
+
+def test_no_lights_gives_a_headlight_and_says_so(tmp_path):
+    d = gltf_scene.describe(make.box(tmp_path))
+    (lt,) = d.lights.lights
+    assert lt.kind == "directional"
+    towards_eye = _unit(np.subtract(d.camera.position, d.camera.look_at))
+    np.testing.assert_allclose(lt.params["direction"], towards_eye, atol=1e-7)
+    assert any("no KHR_lights_punctual light" in note for note in d.notes)
+
+
+def test_factors_reach_the_material_and_share_one_pair(tmp_path):
+    """Two materials that differ in factors only: one program (the key), each object its
+    own values."""
+    b = make.Builder()
+    mesh0 = b.triangle_mesh()
+    b.gltf.materials = [
+        g.Material(pbrMetallicRoughness=g.PbrMetallicRoughness(
+            baseColorFactor=[0.9, 0.5, 0.2, 1.0], metallicFactor=0.0, roughnessFactor=0.3)),
+        g.Material(pbrMetallicRoughness=g.PbrMetallicRoughness(
+            baseColorFactor=[0.1, 0.2, 0.3, 1.0], metallicFactor=1.0, roughnessFactor=0.8))]
+    b.gltf.meshes[mesh0].primitives[0].material = 0
+    mesh1 = b.triangle_mesh(make.TRIANGLE + 2.0, "other")
+    b.gltf.meshes[mesh1].primitives[0].material = 1
+    b.node(mesh=mesh0)
+    b.node(mesh=mesh1)
+    d = gltf_scene.describe(b.save(tmp_path / "two.gltf"))
+    a, c = (obj.material for obj in d.objects)
+    assert a.structure == c.structure
+    for m, given in zip((a, c), b.gltf.materials):
+        pbr = given.pbrMetallicRoughness
+        assert m.colours["kd"] == pytest.approx(tuple(pbr.baseColorFactor[:3]))
+        assert m.specular.params["metallic"] == pbr.metallicFactor
+        assert m.specular.params["roughness"] == pbr.roughnessFactor
+    from shadergen import compose
+
+    assert compose(a, d.lights).key == compose(c, d.lights).key
+
+
+def test_the_base_colour_texture_and_its_transform(tmp_path):
+    """The quad's texcoords (set 1, KHR_texture_transform's texCoord) moved by the
+    transform T R S and turned to GL's bottom origin, per vertex; emission becomes Ka under
+    a white ambient light."""
+    d = gltf_scene.describe(make.textured_quad(tmp_path))
+    (obj,) = d.objects
+    assert obj.material.kd_source == "texture" and obj.material.texture in d.images
+    # the image itself: a base colour factor of 1 bakes nothing in
+    np.testing.assert_array_equal(d.images[obj.material.texture], make.QUAD_PIXELS)
+    t = make.TEXTURE_TRANSFORM
+    c, s = math.cos(t["rotation"]), math.sin(t["rotation"])
+    given = np.array([[0, 0], [1, 0], [1, 1], [0, 1]], np.float64) * 2  # TEXCOORD_1
+    # T R S: scaled first, then turned ([[c, s], [-s, c]] in uv, v down), then moved
+    su, sv = t["scale"]
+    moved = np.array([[t["offset"][0] + c * su * u + s * sv * v,
+                       t["offset"][1] - s * su * u + c * sv * v] for u, v in given])
+    arrays = d.meshes[obj.mesh]
+    np.testing.assert_allclose(arrays.texcoords[:, 0], moved[:, 0], atol=1e-6)
+    np.testing.assert_allclose(arrays.texcoords[:, 1], 1.0 - moved[:, 1], atol=1e-6)
+    assert d.lights.lights[0].kind == "ambient"
+    assert obj.material.colours["ka"] == pytest.approx((0.5 * 4, 0.25 * 4, 0.0))
+    assert any("alphaMode MASK" in note for note in d.notes)
+
+
+def test_a_base_colour_factor_is_baked_within_half_a_level():
+    """The baked texel is the sRGB encoding of linear(texel) x factor, rounded: within
+    0.5/255 of the exact product, which glTF takes per fragment."""
+    rng = np.random.default_rng(3)
+    image = rng.integers(0, 256, (16, 16, 4), dtype=np.uint8)
+    factor = np.array([0.7, 0.35, 1.0])
+    baked = gltf_scene._baked(image, factor)
+    srgb = image[..., :3] / 255.0
+    linear = np.where(srgb <= 0.04045, srgb / 12.92, ((srgb + 0.055) / 1.055) ** 2.4)
+    exact = srgb_exact(linear * factor) * 255.0
+    assert np.abs(baked[..., :3] - exact).max() <= 0.5 + 1e-9
+    np.testing.assert_array_equal(baked[..., 3], image[..., 3])
+    assert not np.array_equal(baked, image)  # the check is not vacuous
+
+
+def test_vertex_colours_times_the_factor(tmp_path):
+    b = make.Builder()
+    colours = np.array([[1.0, 0.5, 0.25], [0.2, 0.4, 0.6], [0.0, 1.0, 0.0]], np.float32)
+    prim = g.Primitive(attributes=g.Attributes(POSITION=b.accessor(make.TRIANGLE),
+                                               COLOR_0=b.accessor(colours)), material=0)
+    b.gltf.materials = [g.Material(pbrMetallicRoughness=g.PbrMetallicRoughness(
+        baseColorFactor=[0.5, 0.5, 2.0 / 3.0, 1.0]))]
+    b.node(mesh=b.mesh([prim]))
+    d = gltf_scene.describe(b.save(tmp_path / "colours.gltf"))
+    (obj,) = d.objects
+    assert obj.material.kd_source == "vertex"
+    np.testing.assert_allclose(d.meshes[obj.mesh].colors, colours * [0.5, 0.5, 2.0 / 3.0],
+                               rtol=1e-6)
+
+
+def _shadergen(*args: str) -> subprocess.CompletedProcess:
+    return subprocess.run([sys.executable, "-m", "shadergen", *args], capture_output=True,
+                          text=True, timeout=300)
+
+
+def test_render_a_glb_and_its_forms(tmp_path):
+    """`shadergen render` draws a .glb (exit 0, lit pixels); the three.js form, without
+    glTF's 1 - F on the diffuse, is brighter on the box (metallic 0.25) by (1 - m) F_d
+    base / pi N.L, at most 1/0.96 of the definition's: its one light is the headlight,
+    along the view, so V.H >= cos(fov / 4) and F_d = 0.04 + 0.96 (1 - V.H)^5 < 0.0400001."""
+    path = make.glb(tmp_path)
+    from PIL import Image
+
+    out = {}
+    for form in ("mix", "three"):
+        png = tmp_path / f"{form}.png"
+        done = _shadergen("render", str(path), "-o", str(png), "--size", "64x48",
+                          "--gltf-brdf", form)
+        assert done.returncode == 0, done.stderr
+        out[form] = np.asarray(Image.open(png).convert("RGB"), np.float64)
+    lit = out["mix"].sum(axis=2) > 30
+    assert lit.mean() > 0.05
+    # 8-bit levels: the ratio of two roundings is within 1/0.96 plus a level over the value
+    mix, three = out["mix"][lit], out["three"][lit]
+    assert (three >= mix).all() and (three > mix).any()
+    assert (three <= mix / 0.96 + 1.0).all()
+
+
+def _truncated(tmp_path: Path) -> Path:
+    data = make.glb(tmp_path).read_bytes()
+    bad = tmp_path / "cut.glb"
+    bad.write_bytes(data[:len(data) // 2])
+    return bad
+
+
+def _not_base64(tmp_path: Path) -> Path:
+    return make.edit_json(make.box(tmp_path), lambda tree: tree["buffers"][0].update(
+        uri="data:application/octet-stream;base64,@@@@"), tmp_path / "bad64.gltf")
+
+
+def _draco(tmp_path: Path) -> Path:
+    return make.edit_json(make.box(tmp_path), lambda tree: tree.update(
+        extensionsUsed=["KHR_draco_mesh_compression"]), tmp_path / "draco.gltf")
+
+
+@pytest.mark.parametrize("bad, words", [(_truncated, "truncated"),
+                                        (_not_base64, "base64"),
+                                        (_draco, "KHR_draco_mesh_compression")])
+@pytest.mark.parametrize("command", ["render", "generate"])
+def test_a_bad_file_is_one_line_and_status_2(tmp_path, bad, words, command):
+    path = bad(tmp_path)
+    out = tmp_path / "out"
+    out.mkdir()
+    done = _shadergen(command, str(path), "-o", str(out / "x.png" if command == "render"
+                                                    else out))
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and path.name in lines[0] and words in lines[0], done.stderr
+    assert "Traceback" not in done.stderr
+    assert not any(out.iterdir())  # nothing half-written
