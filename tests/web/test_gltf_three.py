@@ -1,0 +1,274 @@
+"""Proof against a renderer nobody here wrote (issue 25): three.js (npm three 0.187.0,
+pinned in tests/web/npm) draws glTF files with its own GLTFLoader, MeshStandardMaterial
+and KHR_lights_punctual lights in headless Chromium (tests/web/pages/gltf_three.html);
+``shadergen render`` draws the same files with glTF's metallic-roughness BRDF. The two
+are compared on three.js's interior pixels (its object-id image eroded by ERODE px), in
+sRGB 8 bits, by the page tests' rule (helpers.compare).
+
+What three.js 0.187 computes for a punctual light (its shader chunks):
+``RE_Direct_Physical`` (lights_physical_pars_fragment) adds
+irradiance x BRDF_GGX x multiScatteringCompensation to the specular and
+irradiance x BRDF_Lambert(diffuseContribution) x (1 - F) to the diffuse, with
+F = F_Schlick(0.04, 1, V.H): the (1 - F) that glTF's Appendix B has (r170 had none; the
+`three` form of metallic_roughness is that older three.js). BRDF_GGX is F_Schlick of
+mix(0.04, base, metallic) x V_GGX_SmithCorrelated x D_GGX at alpha = roughness^2, the
+Appendix B specular term for term. Two departures remain, both of three.js's material,
+not of its lights:
+
+- ``multiScatteringCompensation`` (lights_fragment_begin): 1 + F0 (1 / Ess - 1), Ess
+  from its DFG table at (roughness, N.V): Turquin's energy compensation, on direct
+  light too. It brightens rough specular in proportion to F0: up to +70 % on the rough
+  metal, ~1 % on a dielectric (F0 = 0.04).
+- ``geometryRoughness`` (lights_physical_fragment): the largest screen-space derivative
+  of the normal added to roughness (after its 0.045 floor, which our smallest
+  roughness, 0.05, is above). On a grid sphere 46 px across it is ~0.05 to 0.1: a
+  roughness-0.05 highlight is widened and its peak drops by up to 174/255.
+
+Its lights follow Filament rather than KHR_lights_punctual's recommendation: the
+spot is getSpotAttenuation = smoothstep(cos outer, cos inner, cd), the range window
+getDistanceAttenuation's saturate(1 - (d/range)^4)^2, the falloff 1 / max(d^2, 0.01).
+shadergen's spot (lights/spot.glsl: t^2 (3 - 2t)) and range window
+(templates/library/range_window.glsl: squared) are the same, so these agree; turning
+three.js's into KHR's recommendation (t^2, an unsquared window) makes the comparison fail.
+
+The page can turn each departure off (gltf_three.html's NEUTRAL, which patches the chunk
+for its materials alone): with multiscatter and geometry_roughness off, every asset
+passes the page tests' rule against the `mix` form.
+"""
+
+from __future__ import annotations
+
+import functools
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from shadergen.cli import main
+
+from gltf import make, scenes  # tests/gltf (pytest puts tests/ on sys.path)
+from .gltf_three import eroded, three_ids, three_render
+from .helpers import ERODE, LOOSE_LEVELS, Comparison, compare
+
+pytestmark = pytest.mark.full  # every browser comparison is in the full tier (pyproject.toml)
+
+SIZE = (320, 240)
+#: three.js's two departures from glTF's BRDF (gltf_three.html's NEUTRAL)
+DEPARTURES = ("multiscatter", "geometry_roughness")
+GRIDS = tuple(f"grid-{light}" for light in scenes.GRID_LIGHTS)
+SPHERES = tuple(f"sphere-{kind}" for kind in scenes.SPHERES)
+#: a needle (see needles): within 12 % in linear light, at most MAX_NEEDLES an asset
+NEEDLE = 0.12
+MAX_NEEDLES = 3
+#: a needle stands at least this many levels above its 8 neighbours
+NEEDLE_STEP = 32
+
+
+@pytest.fixture(scope="module")
+def assets(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    """Every asset by name: the grid under each light alone, and each single sphere."""
+    folder = tmp_path_factory.mktemp("gltf-three")
+    made = {f"grid-{light}": scenes.sphere_grid(folder, [light]) for light in scenes.GRID_LIGHTS}
+    made.update({f"sphere-{kind}": scenes.single_sphere(folder, kind) for kind in scenes.SPHERES})
+    return made
+
+
+@functools.cache
+def render(path: Path, form: str = "mix", encoding: str = "srgb") -> np.ndarray:
+    """``shadergen render FILE --gltf-brdf FORM --encoding ENCODING --samples 0`` at SIZE
+    as uint8 RGB."""
+    with tempfile.TemporaryDirectory() as tmp:
+        png = Path(tmp) / "render.png"
+        assert main(["render", str(path), "-o", str(png), "--size", f"{SIZE[0]}x{SIZE[1]}",
+                     "--samples", "0", "--encoding", encoding, "--gltf-brdf", form]) == 0
+        with Image.open(png) as img:
+            return np.asarray(img.convert("RGB")).copy()
+
+
+_ids: dict[Path, tuple[np.ndarray, list[str]]] = {}
+
+
+def ids_of(page, path: Path) -> tuple[np.ndarray, list[str]]:
+    if path not in _ids:
+        _ids[path] = three_ids(page, path, SIZE)
+    return _ids[path]
+
+
+def interior_of(page, path: Path) -> np.ndarray:
+    return eroded(ids_of(page, path)[0], ERODE)
+
+
+def to_linear(srgb: np.ndarray) -> np.ndarray:
+    x = srgb.astype(float) / 255
+    return np.where(x <= 0.04045, x / 12.92, ((x + 0.055) / 1.055) ** 2.4)
+
+
+def needles(three: np.ndarray, ours: np.ndarray, ids: np.ndarray, names: list[str]) -> np.ndarray:
+    """The peak pixel of a roughness-0.05 highlight narrower than a pixel, where the two
+    drawings are within NEEDLE of each other in linear light. GGX at alpha = 0.0025
+    falls to half ~0.0016 rad off its peak (D ~ 1 / (alpha^2 + theta^2)^2), so its
+    value changes by up to 2 / alpha = 800 per radian there; on a grid sphere the normal
+    turns ~0.044 rad a pixel, so the two rasterisers' sub-pixel placement of the same
+    vertices (a few thousandths of a pixel) moves the peak pixel by ~10 %. That one
+    pixel, brighter than its 8 neighbours (~35/255 around 170/255), lies outside
+    helpers.displaced's reach. Only on the grid's bottom row (ROUGHNESS[0])."""
+    value = ours.astype(int).max(axis=-1)
+    padded = np.pad(value, 1, constant_values=0)
+    windows = np.lib.stride_tricks.sliding_window_view(padded, (3, 3)).reshape(*value.shape, 9)
+    around = np.delete(windows, 4, axis=-1).max(axis=-1)  # the 8 neighbours
+    peak = value >= around + NEEDLE_STEP
+    smooth = np.isin(ids, [i for i, n in enumerate(names) if n.endswith("_r0")])
+    a, b = to_linear(three), to_linear(ours)
+    near = (np.abs(a - b) <= NEEDLE * np.maximum(a, b)).all(axis=-1)
+    return peak & smooth & near
+
+
+def agreement(three: np.ndarray, ours: np.ndarray, mask: np.ndarray, ids: np.ndarray,
+              names: list[str]) -> tuple[Comparison, int]:
+    """helpers.compare on ``mask`` less the needles beyond LOOSE_LEVELS, and how many it
+    left out."""
+    apart = np.abs(three.astype(int) - ours.astype(int)).max(axis=-1) > LOOSE_LEVELS
+    left_out = mask & apart & needles(three, ours, ids, names)
+    result = compare(three, ours, mask & ~left_out)
+    count = int(left_out.sum())
+    return result, count
+
+
+def measured(three: np.ndarray, ours: np.ndarray, mask: np.ndarray) -> str:
+    diff = np.abs(three.astype(int) - ours.astype(int)).max(axis=-1)[mask]
+    signed = (three.astype(int) - ours.astype(int)).mean(axis=-1)[mask].mean()
+    return (f"largest {diff.max()}/255, {100 * (diff > LOOSE_LEVELS).mean():.2f} % over "
+            f"{LOOSE_LEVELS}/255, mean three.js - shadergen {signed:+.2f}/255")
+
+
+def test_three_draws_the_grid_lit_where_its_lights_are(page, assets):
+    """three.js's own drawing, before any comparison: 16 spheres in the mask, in grid
+    order, each lit by the sun on its upper right (the sun stands at +x +y +z); under
+    the spot alone the lower left corner, outside its 0.45 rad cone, is black."""
+    path = assets["grid-directional"]
+    ids, names = ids_of(page, path)
+    mask = interior_of(page, path)
+    assert names == [f"m{c}_r{r}" for r in range(4) for c in range(4)], names
+    image = three_render(page, path, SIZE).astype(int).max(axis=-1)
+    ys, xs = np.indices(ids.shape)
+    for i, name in enumerate(names):
+        where = mask & (ids == i)
+        assert where.sum() > 600, (name, int(where.sum()))
+        cy, cx = ys[where].mean(), xs[where].mean()
+        upper_right = where & (ys < cy) & (xs > cx)
+        lower_left = where & (ys > cy) & (xs < cx)
+        assert image[upper_right].mean() > image[lower_left].mean() + 10, name
+    spot = three_render(page, assets["grid-spot"], SIZE).astype(int).max(axis=-1)
+    assert spot[mask & (ids == names.index("m0_r0"))].max() == 0
+    assert spot[mask & (ids == names.index("m1_r1"))].mean() > 40
+
+
+@pytest.mark.parametrize("name", GRIDS + SPHERES)
+def test_three_without_its_two_departures_draws_what_render_draws(page, assets, name):
+    """With multiscatter and geometry_roughness turned off, three.js draws what
+    ``render --gltf-brdf mix`` draws: the page tests' rule (every interior pixel within
+    4/255 but a highlight displaced by a fraction of a pixel, at most 0.5 % beyond 2/255).
+    Measured: the spheres within 2/255; the grids within 2/255 but for 1 to 3 pixels an
+    asset on the roughness-0.05 highlights (up to 14/255), displaced by a fraction of a
+    pixel (helpers.displaced) or a needle (see needles)."""
+    path = assets[name]
+    ids, names = ids_of(page, path)
+    mask = interior_of(page, path)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    result, left_out = agreement(three, render(path), mask, ids, names)
+    print(f"{name}, three.js without {' and '.join(DEPARTURES)} against mix: "
+          f"{measured(three, render(path), mask)}; {result}; {left_out} needles left out")
+    assert result.passes and left_out <= MAX_NEEDLES, (str(result), left_out)
+
+
+@pytest.mark.parametrize("name", GRIDS + SPHERES)
+def test_three_as_it_stands_against_render(page, assets, name):
+    """Stock three.js against the `mix` form, the bound each asset meets and why.
+
+    - sphere-dielectric: the page tests' rule holds as is (largest 2/255): F0 = 0.04
+      makes the compensation ~1 + 0.04 (1/Ess - 1) on an already small specular, and the
+      1 px-per-0.01-unit sphere adds ~0.01 to roughness 0.5.
+    - sphere-metal: three.js brighter on average, by the compensation (F0 = base colour,
+      roughness 0.4: largest 14/255 from it alone) and the widened highlight (largest 19
+      with both); fails the rule, passes it with both off (the test above).
+    - the grids: fail the rule on the roughness-0.05 row (geometry_roughness, up to
+      174/255) and the rough metals (multiscatter); the roughness-1 row is untouched by
+      geometry_roughness (three.js clamps roughness to 1), so turning multiscatter off
+      alone makes that row pass."""
+    path = assets[name]
+    ids, names = ids_of(page, path)
+    mask = interior_of(page, path)
+    ours = render(path)
+    three = three_render(page, path, SIZE)
+    result = compare(three, ours, mask)
+    print(f"{name}, stock three.js against mix: {measured(three, ours, mask)}; {result}")
+    if name == "sphere-dielectric":
+        assert result.passes and result.max_levels <= 3, str(result)
+        return
+    assert not result.passes, str(result)
+    diff = three.astype(int) - ours.astype(int)
+    assert diff[mask].mean() > 0.5, "three.js is brighter: its compensation adds energy"
+    if name.startswith("grid"):
+        no_multiscatter = three_render(page, path, SIZE, neutral=["multiscatter"])
+        rough = mask & np.isin(ids, [names.index(f"m{c}_r3") for c in range(4)])
+        assert agreement(no_multiscatter, ours, rough, ids, names)[0].passes
+        assert not compare(three, ours, rough).passes
+        smooth = mask & np.isin(ids, [names.index(f"m{c}_r{r}") for c in range(4)
+                                      for r in (0, 1)])
+        no_widening = three_render(page, path, SIZE, neutral=["geometry_roughness"])
+        assert agreement(no_widening, ours, smooth, ids, names)[0].passes
+        assert not compare(three, ours, smooth).passes
+
+
+@pytest.mark.parametrize("name, light", [("grid-spot", "spot"), ("grid-point_range", "range")])
+def test_khr_recommendations_in_three_fail(page, assets, name, light):
+    """shadergen's spot cone and range window are three.js's (smoothstep, a squared
+    window), not KHR_lights_punctual's recommended t^2 and unsquared window: three.js
+    patched to the recommendation no longer matches."""
+    path = assets[name]
+    mask = interior_of(page, path)
+    three = three_render(page, path, SIZE, neutral=[*DEPARTURES, light])
+    result = compare(three, render(path), mask)
+    print(f"{name}, three.js with KHR's {light} against mix: {result}")
+    assert not result.passes, str(result)
+
+
+def test_the_three_form_fails_against_three_js(page, assets):
+    """three.js 0.187 has glTF's (1 - F) on the diffuse (RE_Direct_Physical), so the
+    `three` form (no 1 - F, three.js before its fresnel_mix change) is ~4 % too bright on
+    the dielectric's diffuse: measured largest 5/255, ~77 % of pixels beyond 2/255."""
+    path = assets["sphere-dielectric"]
+    mask = interior_of(page, path)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    result = compare(three, render(path, "three"), mask)
+    print(f"sphere-dielectric, three.js against the three form: {result}")
+    assert not result.passes, str(result)
+
+
+def test_a_doubled_light_fails(page, assets, tmp_path):
+    """The metal sphere with its light's intensity doubled, drawn by shadergen, against
+    three.js's drawing of the file as it is (both departures off): the comparison fails."""
+    path = assets["sphere-metal"]
+    tree, blob = make.glb_parts(path)
+    tree["extensions"]["KHR_lights_punctual"]["lights"][0]["intensity"] *= 2
+    doubled = tmp_path / "doubled.glb"
+    doubled.write_bytes(make.pack_glb(tree, blob))
+    mask = interior_of(page, path)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    assert compare(three, render(path), mask).passes
+    result = compare(three, render(doubled), mask)
+    print(f"sphere-metal, shadergen with the light doubled: {result}")
+    assert not result.passes, str(result)
+
+
+@pytest.mark.parametrize("name", ["sphere-dielectric", "grid-point"])
+def test_linear_output_matches_too(page, assets, name):
+    """outputColorSpace LinearSRGBColorSpace against --encoding linear: the same rule."""
+    path = assets[name]
+    mask = interior_of(page, path)
+    three = three_render(page, path, SIZE, encoding="linear", neutral=DEPARTURES)
+    result = compare(three, render(path, encoding="linear"), mask)
+    print(f"{name}, linear output: {result}")
+    assert result.passes, str(result)
