@@ -16,9 +16,10 @@ Appendix B specular term for term. Two departures remain, both of three.js's mat
 not of its lights:
 
 - ``multiScatteringCompensation`` (lights_fragment_begin): 1 + F0 (1 / Ess - 1), Ess
-  from its DFG table at (roughness, N.V): Turquin's energy compensation, on direct
-  light too. It brightens rough specular in proportion to F0: up to +70 % on the rough
-  metal, ~1 % on a dielectric (F0 = 0.04).
+  from its DFG table (DFGLUTData.js) at (roughness, N.V): Turquin's energy
+  compensation, on direct light too. It brightens specular in proportion to F0 and
+  to the energy single scattering loses: x 1.9 to 2.7 in red on the roughness-1 metal,
+  x 1.03 to 1.06 on the roughness-0.4 one, ~1 % on a dielectric (F0 = 0.04).
 - ``geometryRoughness`` (lights_physical_fragment): the largest screen-space derivative
   of the normal added to roughness (after its 0.045 floor, which our smallest
   roughness, 0.05, is above). On a grid sphere 46 px across it is ~0.05 to 0.1: a
@@ -39,6 +40,8 @@ passes the page tests' rule against the `mix` form.
 from __future__ import annotations
 
 import functools
+import math
+import re
 import tempfile
 from pathlib import Path
 
@@ -50,6 +53,7 @@ from shadergen.cli import main
 
 from gltf import make, scenes  # tests/gltf (pytest puts tests/ on sys.path)
 from .gltf_three import eroded, three_ids, three_render
+from .serve import npm_package
 from .helpers import ERODE, LOOSE_LEVELS, Comparison, compare
 
 pytestmark = pytest.mark.full  # every browser comparison is in the full tier (pyproject.toml)
@@ -272,3 +276,87 @@ def test_linear_output_matches_too(page, assets, name):
     result = compare(three, render(path, encoding="linear"), mask)
     print(f"{name}, linear output: {result}")
     assert result.passes, str(result)
+
+
+@functools.cache
+def dfg_table() -> np.ndarray:
+    """three.js's DFG table, (N.V rows, roughness columns, (scale, bias)), 16 x 16, read
+    from its DFGLUTData.js (half floats)."""
+    js = (npm_package("three") / "src" / "renderers" / "shaders" / "DFGLUTData.js").read_text()
+    body = js[js.index("new Uint16Array( ["):js.index("] );")]
+    halves = np.array([int(h, 16) for h in re.findall(r"0x[0-9a-f]{4}", body)], np.uint16)
+    return halves.view(np.float16).astype(float).reshape(16, 16, 2)
+
+
+def dfg(roughness: float, n_dot_v: np.ndarray) -> np.ndarray:
+    """The table as a LinearFilter, ClampToEdge texture samples it at
+    (roughness, n_dot_v): bilinear between texel centres."""
+    table = dfg_table()
+    s = np.clip(np.full_like(n_dot_v, roughness) * 16 - 0.5, 0, 15)
+    t = np.clip(n_dot_v * 16 - 0.5, 0, 15)
+    i0, j0 = np.floor(s).astype(int), np.floor(t).astype(int)
+    i1, j1 = np.minimum(i0 + 1, 15), np.minimum(j0 + 1, 15)
+    fs, ft = (s - i0)[..., None], (t - j0)[..., None]
+    return ((table[j0, i0] * (1 - fs) + table[j0, i1] * fs) * (1 - ft)
+            + (table[j1, i0] * (1 - fs) + table[j1, i1] * fs) * ft)
+
+
+def n_dot_v(camera: dict, centre: list[float], radius: float) -> tuple[np.ndarray, np.ndarray]:
+    """N.V at each pixel centre of SIZE for the (exact) sphere ``centre``, ``radius``
+    seen by the glTF ``camera`` (looking down -z), and where the sphere is hit."""
+    w, h = SIZE
+    tan = math.tan(camera["perspective"]["yfov"] / 2)
+    ys, xs = np.indices((h, w)) + 0.5
+    ray = np.stack([(2 * xs / w - 1) * tan * w / h, (1 - 2 * ys / h) * tan,
+                    -np.ones((h, w))], axis=-1)
+    ray /= np.linalg.norm(ray, axis=-1, keepdims=True)
+    eye = np.subtract(camera["translation"], centre)
+    b = ray @ eye
+    disc = b * b - (eye @ eye - radius * radius)
+    normal = eye + (-b - np.sqrt(np.maximum(disc, 0)))[..., None] * ray
+    normal /= np.linalg.norm(normal, axis=-1, keepdims=True)
+    return np.clip(-(normal * ray).sum(axis=-1), 0, 1), disc > 0
+
+
+@pytest.mark.parametrize("name, sphere, neutral", [
+    ("grid-point", "m3_r3", ()),  # roughness 1: geometryRoughness is clamped away
+    ("sphere-metal", "metal", ("geometry_roughness",))])
+def test_the_compensation_is_what_three_js_dfg_table_says(page, assets, name, sphere, neutral):
+    """On a metal (no diffuse) three.js's drawing is shadergen's times
+    multiScatteringCompensation = 1 + F0 (1 / (dfg.x + dfg.y) - 1), F0 the base colour,
+    dfg its table at (roughness, N.V), in linear light: each pixel within the two
+    sides' 8-bit rounding and 1 %, and within 1 % on average, where the factor itself is 1.9 to 2.7 (red,
+    roughness 1) or 1.03 to 1.06 (roughness 0.4)."""
+    path = assets[name]
+    ids, names = ids_of(page, path)
+    if name.startswith("grid"):
+        column, row = int(sphere[1]), int(sphere[4])
+        camera, centre, radius = scenes.GRID_CAMERA, scenes.grid_position(column, row), scenes.GRID_RADIUS
+        roughness = scenes.ROUGHNESS[row]
+    else:
+        camera, centre, radius = scenes.SPHERE_CAMERA, [0.0, 0.0, 0.0], scenes.SPHERE_RADIUS
+        roughness = scenes.SPHERES[sphere][1]
+    cos, hit = n_dot_v(camera, centre, radius)
+    table = dfg(roughness, cos)
+    factor = 1 + np.array(scenes.BASE_COLOR) * (1 / (table[..., 0] + table[..., 1]) - 1)[..., None]
+    ours8, three8 = render(path), three_render(page, path, SIZE, neutral=neutral)
+    ours, three = to_linear(ours8), to_linear(three8)
+    unclipped = (ours8.max(axis=-1) < 255) & (three8.max(axis=-1) < 255)
+    where = (interior_of(page, path) & (ids == names.index(sphere)) & hit & unclipped
+             & (ours.min(axis=-1) > 0.02))
+    predicted = ours[where] * factor[where]
+    # each side rounded to 8 bits (half a step each), and 1 % for N.V on the exact
+    # sphere instead of the 32 x 16 one's interpolated normal
+    steps = [to_linear(np.minimum(x[where].astype(int) + 1, 255)) - to_linear(x[where])
+             for x in (ours8, three8)]
+    allowed = 0.5 * (steps[0] * factor[where] + steps[1]) + 0.01 * predicted
+    off = three[where] / predicted - 1
+    print(f"{name} {sphere}: compensation {factor[where].min(axis=0).round(3)} to "
+          f"{factor[where].max(axis=0).round(3)}; three.js / (shadergen x it) - 1: mean "
+          f"{off.mean(axis=0).round(4)}, largest {np.abs(off).max(axis=0).round(4)} on "
+          f"{int(where.sum())} pixels; largest share of the allowance "
+          f"{(np.abs(three[where] - predicted) / allowed).max():.2f}")
+    assert where.sum() > 150
+    assert (np.abs(three[where] - predicted) <= allowed).all()
+    assert np.abs(off.mean(axis=0)).max() < 0.01
+    assert np.abs(three[where] / ours[where] - 1).mean() > 0.005  # the factor is there
