@@ -9,8 +9,9 @@ What three.js 0.187 computes for a punctual light (its shader chunks):
 ``RE_Direct_Physical`` (lights_physical_pars_fragment) adds
 irradiance x BRDF_GGX x multiScatteringCompensation to the specular and
 irradiance x BRDF_Lambert(diffuseContribution) x (1 - F) to the diffuse, with
-F = F_Schlick(0.04, 1, V.H): the (1 - F) that glTF's Appendix B has (r170 had none; the
-`three` form of metallic_roughness is that older three.js). BRDF_GGX is F_Schlick of
+F = F_Schlick(0.04, 1, V.H): the (1 - F) that glTF's Appendix B has ("glTF fresnel_mix",
+its comment says; DESIGN.md measured none in r170, and the `three` form of
+metallic_roughness is that older three.js). BRDF_GGX is F_Schlick of
 mix(0.04, base, metallic) x V_GGX_SmithCorrelated x D_GGX at alpha = roughness^2, the
 Appendix B specular term for term. Two departures remain, both of three.js's material,
 not of its lights:
@@ -19,10 +20,11 @@ not of its lights:
   from its DFG table (DFGLUTData.js) at (roughness, N.V): Turquin's energy
   compensation, on direct light too. It brightens specular in proportion to F0 and
   to the energy single scattering loses: x 1.9 to 2.7 in red on the roughness-1 metal,
-  x 1.03 to 1.06 on the roughness-0.4 one, ~1 % on a dielectric (F0 = 0.04).
+  x 1.03 to 1.07 on the roughness-0.4 one, ~1 % on a dielectric (F0 = 0.04).
 - ``geometryRoughness`` (lights_physical_fragment): the largest screen-space derivative
-  of the normal added to roughness (after its 0.045 floor, which our smallest
-  roughness, 0.05, is above). On a grid sphere 46 px across it is ~0.05 to 0.1: a
+  of the normal added to roughness (after its floor, 0.045 in 0.187, no longer r150's
+  0.0525; our smallest roughness, 0.05, is above both). A grid sphere's radius is ~21
+  px, so the normal turns ~0.047 a pixel at its centre, more towards its outline: a
   roughness-0.05 highlight is widened and its peak drops by up to 174/255.
 
 Its lights follow Filament rather than KHR_lights_punctual's recommendation: the
@@ -31,6 +33,8 @@ getDistanceAttenuation's saturate(1 - (d/range)^4)^2, the falloff 1 / max(d^2, 0
 shadergen's spot (lights/spot.glsl: t^2 (3 - 2t)) and range window
 (templates/library/range_window.glsl: squared) are the same, so these agree; turning
 three.js's into KHR's recommendation (t^2, an unsquared window) makes the comparison fail.
+The falloffs' floors differ (shadergen's d^2 >= 1e-4, lights/positional_highp.glsl; three's
+0.01) but only within 0.1 of a light, and no surface here is nearer than 2.5.
 
 The page can turn each departure off (gltf_three.html's NEUTRAL, which patches the chunk
 for its materials alone): with multiscatter and geometry_roughness off, every asset
@@ -114,7 +118,7 @@ def needles(three: np.ndarray, ours: np.ndarray, ids: np.ndarray, names: list[st
     drawings are within NEEDLE of each other in linear light. GGX at alpha = 0.0025
     falls to half ~0.0016 rad off its peak (D ~ 1 / (alpha^2 + theta^2)^2), so its
     value changes by up to 2 / alpha = 800 per radian there; on a grid sphere the normal
-    turns ~0.044 rad a pixel, so the two rasterisers' sub-pixel placement of the same
+    turns ~0.047 rad a pixel, so the two rasterisers' sub-pixel placement of the same
     vertices (a few thousandths of a pixel) moves the peak pixel by ~10 %. That one
     pixel, brighter than its 8 neighbours (~35/255 around 170/255), lies outside
     helpers.displaced's reach. Only on the grid's bottom row (ROUGHNESS[0])."""
@@ -193,7 +197,8 @@ def test_three_as_it_stands_against_render(page, assets, name):
 
     - sphere-dielectric: the page tests' rule holds as is (largest 2/255): F0 = 0.04
       makes the compensation ~1 + 0.04 (1/Ess - 1) on an already small specular, and the
-      1 px-per-0.01-unit sphere adds ~0.01 to roughness 0.5.
+      sphere's normal turns ~0.012 a pixel at its centre (radius 82 px), ~0.01 on
+      roughness 0.5.
     - sphere-metal: three.js brighter on average, by the compensation (F0 = base colour,
       roughness 0.4: largest 14/255 from it alone) and the widened highlight (largest 19
       with both); fails the rule, passes it with both off (the test above).
@@ -325,13 +330,14 @@ def test_the_compensation_is_what_three_js_dfg_table_says(page, assets, name, sp
     """On a metal (no diffuse) three.js's drawing is shadergen's times
     multiScatteringCompensation = 1 + F0 (1 / (dfg.x + dfg.y) - 1), F0 the base colour,
     dfg its table at (roughness, N.V), in linear light: each pixel within the two
-    sides' 8-bit rounding and 1 %, and within 1 % on average, where the factor itself is 1.9 to 2.7 (red,
-    roughness 1) or 1.03 to 1.06 (roughness 0.4)."""
+    sides' 8-bit rounding and 1 %, and within 1 % on average, where the factor itself is
+    1.9 to 2.7 (red, roughness 1) or 1.03 to 1.07 (roughness 0.4)."""
     path = assets[name]
     ids, names = ids_of(page, path)
     if name.startswith("grid"):
         column, row = int(sphere[1]), int(sphere[4])
-        camera, centre, radius = scenes.GRID_CAMERA, scenes.grid_position(column, row), scenes.GRID_RADIUS
+        camera, radius = scenes.GRID_CAMERA, scenes.GRID_RADIUS
+        centre = scenes.grid_position(column, row)
         roughness = scenes.ROUGHNESS[row]
     else:
         camera, centre, radius = scenes.SPHERE_CAMERA, [0.0, 0.0, 0.0], scenes.SPHERE_RADIUS
