@@ -256,6 +256,25 @@ def test_the_three_form_fails_against_three_js(page, assets):
     assert not result.passes, str(result)
 
 
+def test_the_lerp_f0_form_differs_between_metallic_0_and_1_only(page, assets):
+    """three.js mixes the dielectric and the metal as Appendix B defines (its diffuse
+    (1 - metallic) base x (1 - F(0.04)), its specular F(mix(0.04, base, metallic))):
+    the `lerp_f0` form, equal to `mix` at metallic 0 and 1, agrees there and fails on
+    the grid's metallic 1/3 and 2/3 columns, whose diffuse it darkens by 1 - F(F0)."""
+    path = assets["grid-directional"]
+    ids, names = ids_of(page, path)
+    mask = interior_of(page, path)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    ours = render(path, "lerp_f0")
+    ends = mask & np.isin(ids, [i for i, n in enumerate(names) if n[1] in "03"])
+    between = mask & ~ends
+    result, _ = agreement(three, ours, ends, ids, names)
+    assert result.passes, str(result)
+    result = compare(three, ours, between)
+    print(f"grid-directional, metallic 1/3 and 2/3, three.js against lerp_f0: {result}")
+    assert not result.passes, str(result)
+
+
 def test_a_doubled_light_fails(page, assets, tmp_path):
     """The metal sphere with its light's intensity doubled, drawn by shadergen, against
     three.js's drawing of the file as it is (both departures off): the comparison fails."""
