@@ -252,6 +252,9 @@ def material(
             raise UserError(f"{role} parameters given but the material has no {role} term")
     if q is None and toon_params:
         raise UserError("toon parameters given but the material has no toon")
+    if q is not None and s is not None and s.module.coloured():
+        raise UserError(f"{q.name} steps a float D and S, but {s.module.name} returns its "
+                        "own colour (vec3): use it without toon")
     qparams = q.resolve_params({**nested["toon"], **flat["toon"]}) if q else {}
     colours = {}
     for name, given_value in (("ka", ka), ("kd", kd), ("ks", ks)):

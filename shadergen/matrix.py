@@ -4,7 +4,8 @@ Diffuse choices are 'none' plus every diffuse model in each of its formula varia
 same for specular; toon on and off; every non-empty subset of the light kinds with 1 and
 with 3 lights of each kind present; every target. The light-loop form is checked on the
 pairs with 3 lights per kind (default formula variants), the mediump forms on the ES
-targets, the output stage's every tone map x encoding on one material (output_specs).
+targets, the output stage's every tone map x encoding on one material (output_specs), Kd
+from a texture and from vertex colours for each model that reads Kd (kd_source_specs).
 Pairs that would light nothing (no BRDF and no ambient light) are refused by the
 composer and counted apart.
 """
@@ -98,7 +99,9 @@ def specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] | None =
     quantizers: list[str | None] = [None, *registry.quantizers]
     for diffuse in term_choices(registry.diffuse, with_variants):
         for specular in term_choices(registry.specular, with_variants):
-            for quantizer in quantizers:
+            # a coloured term (its own colour) has no S for a quantizer to step
+            coloured = specular is not None and registry.specular[specular[0]].coloured()
+            for quantizer in [None] if coloured else quantizers:
                 structure = MaterialStructure(diffuse, specular, quantizer, "uniform")
                 for lights in light_subsets(registry, counts, lights_walked):
                     for target in targets or list(TARGETS):
@@ -142,6 +145,23 @@ def output_specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] |
             for form in itertools.product(TONE_MAPS, ENCODINGS):
                 yield PairSpec(structure, (("directional", 1),), target, precision,
                                output=form)
+
+
+def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
+                    targets: Sequence[str] | None = None) -> Iterator[PairSpec]:
+    """Kd from a texture and from vertex colours, on every target: each model that reads
+    Kd (each diffuse term, and each coloured specular term, whose base colour Kd is: glTF's
+    metallic-roughness) in its default variants, alone, under one directional light (the
+    source changes main()'s Kd line and the streams, not the lights' code)."""
+    readers = [("diffuse", n) for n in registry.diffuse] + \
+        [("specular", n) for n, m in registry.specular.items() if m.coloured()]
+    for role, name in readers:
+        term = (name, registry.brdf(role, name).resolve_options(None))
+        for source in ("texture", "vertex"):
+            structure = MaterialStructure(term if role == "diffuse" else None,
+                                          term if role == "specular" else None, None, source)
+            for target in targets or list(TARGETS):
+                yield PairSpec(structure, (("directional", 1),), target, "highp")
 
 
 def modules_of(spec: PairSpec, registry: Registry) -> list[type[Module]]:
@@ -359,7 +379,7 @@ def validate_all(jobs: int | None = None, progress: bool = False,
                disable=not progress, dynamic_ncols=True)
     bar.set_postfix_str("listing the pairs")
     highp = [*specs(registry, targets), *loop_specs(registry, targets),
-             *output_specs(registry, targets)]
+             *output_specs(registry, targets), *kd_source_specs(registry, targets)]
     mediump = [*mediump_specs(registry, targets), *output_specs(registry, targets, "mediump")]
     if keep:
         highp = [s for s in highp if keep.keeps(s, registry)]

@@ -176,11 +176,12 @@ def test_validate_all_passes_and_counts(capsys):
     # the counts follow from the registry, not from literals: every structure x light
     # set x target, the loop pairs, the output stage's pairs; refused are the structures
     # with no BRDF under light sets with no ambient light
-    from shadergen.matrix import light_subsets, loop_specs, output_specs, specs
+    from shadergen.matrix import kd_source_specs, light_subsets, loop_specs, output_specs, specs
     from shadergen.registry import DEFAULT_REGISTRY as r
     from shadergen.targets import TARGETS
 
-    every = len(list(specs())) + len(list(loop_specs())) + len(list(output_specs()))
+    every = len(list(specs())) + len(list(loop_specs())) + len(list(output_specs())) + \
+        len(list(kd_source_specs()))
     dark = [ls for ls in light_subsets(r) if not any(r.light(k).ambient for k, _ in ls)]
     refused = (1 + len(r.quantizers)) * len(dark) * len(TARGETS)
     lit = every - refused

@@ -124,3 +124,16 @@ def test_two_factor_sets_share_one_program():
     b = s.compose(s.material(None, "metallic_roughness", metallic=1.0, roughness=0.9,
                              kd=(0.1, 0.2, 0.3)), lights)
     assert a.key == b.key and a.fragment == b.fragment
+
+
+def test_toon_is_refused_with_a_coloured_term():
+    """toon steps a float S; glTF's BRDF returns its own colour: one line, from material()
+    and from a structure composed directly."""
+    with pytest.raises(s.UserError, match="returns its own colour"):
+        s.material(None, "metallic_roughness", toon="toon")
+    from shadergen.material import MaterialStructure
+
+    term = ("metallic_roughness", MetallicRoughness.resolve_options(None))
+    with pytest.raises(s.UserError, match="returns its own colour"):
+        s.compose(MaterialStructure(None, term, "toon", "uniform"),
+                  s.LightSet([s.light("directional")]))

@@ -66,6 +66,14 @@ class Plan:
         return count >= max(2, self.spec.light_step) and self.spec.light_loops
 
 
+def check_quantizer(quantizer: type[QuantizerModule] | None,
+                    specular: type[BrdfModule] | None) -> None:
+    """A quantizer steps a float D and S: a coloured term (its own colour) has no S."""
+    if quantizer is not None and specular is not None and specular.coloured():
+        raise UserError(f"{quantizer.name} steps a float D and S, but {specular.name} returns "
+                        "its own colour (vec3): use it without toon")
+
+
 def takes_specular(term: type[BrdfModule] | None) -> bool:
     """Whether a term takes an extended light's specular incidence (it has a lobe width)."""
     return term is not None and term.lobe_width is not None
@@ -78,6 +86,7 @@ def plan(spec: PairSpec, registry: Registry) -> Plan:
     quantizer = registry.quantizer(m.quantizer) if m.quantizer else None
     if not spec.lights:
         raise UserError("the light set is empty: add at least one light")
+    check_quantizer(quantizer, specular)
     every = [(registry.light(kind), count) for kind, count in spec.lights]
     lit = any(not mod.ambient for mod, _ in every) and (diffuse or specular) is not None
     if not lit and not any(mod.ambient for mod, _ in every):
