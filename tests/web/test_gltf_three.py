@@ -84,28 +84,30 @@ def assets(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
 
 
 @functools.cache
-def render(path: Path, form: str = "mix", encoding: str = "srgb") -> np.ndarray:
-    """``shadergen render FILE --gltf-brdf FORM --encoding ENCODING --samples 0`` at SIZE
-    as uint8 RGB."""
+def render(path: Path, form: str = "mix", encoding: str = "srgb",
+           size: tuple[int, int] = SIZE) -> np.ndarray:
+    """``shadergen render FILE --gltf-brdf FORM --encoding ENCODING --samples 0`` at
+    ``size`` as uint8 RGB."""
     with tempfile.TemporaryDirectory() as tmp:
         png = Path(tmp) / "render.png"
-        assert main(["render", str(path), "-o", str(png), "--size", f"{SIZE[0]}x{SIZE[1]}",
+        assert main(["render", str(path), "-o", str(png), "--size", f"{size[0]}x{size[1]}",
                      "--samples", "0", "--encoding", encoding, "--gltf-brdf", form]) == 0
         with Image.open(png) as img:
             return np.asarray(img.convert("RGB")).copy()
 
 
-_ids: dict[Path, tuple[np.ndarray, list[str]]] = {}
+_ids: dict[tuple[Path, tuple[int, int]], tuple[np.ndarray, list[str]]] = {}
 
 
-def ids_of(page, path: Path) -> tuple[np.ndarray, list[str]]:
-    if path not in _ids:
-        _ids[path] = three_ids(page, path, SIZE)
-    return _ids[path]
+def ids_of(page, path: Path, size: tuple[int, int] = SIZE) -> tuple[np.ndarray, list[str]]:
+    """three.js's object ids of ``path`` and its meshes' names, drawn once a process."""
+    if (path, size) not in _ids:
+        _ids[path, size] = three_ids(page, path, size)
+    return _ids[path, size]
 
 
-def interior_of(page, path: Path) -> np.ndarray:
-    return eroded(ids_of(page, path)[0], ERODE)
+def interior_of(page, path: Path, size: tuple[int, int] = SIZE) -> np.ndarray:
+    return eroded(ids_of(page, path, size)[0], ERODE)
 
 
 def to_linear(srgb: np.ndarray) -> np.ndarray:
@@ -254,6 +256,29 @@ def test_the_three_form_fails_against_three_js(page, assets):
     result = compare(three, render(path, "three"), mask)
     print(f"sphere-dielectric, three.js against the three form: {result}")
     assert not result.passes, str(result)
+
+
+def test_the_widening_is_screen_space(page, assets):
+    """geometryRoughness is a screen-space derivative: drawn at twice the size, the
+    roughness-0.05 metal's excess over shadergen (the linear energy of its interior
+    pixels, three.js / shadergen - 1; multiscatter off) falls by half or more (measured
+    3.3 at 320 x 240, 1.1 at 640 x 480), and with geometry_roughness off it is none at
+    either size, within 5 %: most of this black mirror's energy is in its one-pixel
+    highlight, which the two rasterisers sample up to NEEDLE apart (measured -1.8 %)."""
+    path = assets["grid-directional"]
+    excess = {}
+    for size in (SIZE, (2 * SIZE[0], 2 * SIZE[1])):
+        ids, names = ids_of(page, path, size)
+        where = interior_of(page, path, size) & (ids == names.index("m3_r0"))
+        ours = to_linear(render(path, size=size))[where].sum()
+        for neutral in (("multiscatter",), DEPARTURES):
+            three = to_linear(three_render(page, path, size, neutral=neutral))[where].sum()
+            excess[size, neutral] = three / ours - 1
+    print("roughness-0.05 metal, three.js's excess energy by size and what is off:",
+          {f"{w}x{h} {'+'.join(n)}": round(float(e), 3) for ((w, h), n), e in excess.items()})
+    small, large = (excess[size, ("multiscatter",)] for size in (SIZE, (2 * SIZE[0], 2 * SIZE[1])))
+    assert small > 1 and large < 0.5 * small
+    assert all(abs(e) < 0.05 for (_, n), e in excess.items() if n == DEPARTURES)
 
 
 def test_the_lerp_f0_form_differs_between_metallic_0_and_1_only(page, assets):
