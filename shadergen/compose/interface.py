@@ -133,10 +133,12 @@ def _fragment_uniforms(p: Plan) -> list[Variable]:
     kd = p.kd_source
     if p.ambient:
         out.append(_colour("uKa", "ambient colour Ka (linear RGB)", "ka"))
+    # a coloured term's Kd is its base colour (glTF's baseColor)
+    what = "base colour Kd" if p.diffuse is None else "diffuse colour Kd"
     if kd == "uniform":
-        out.append(_colour("uKd", "diffuse colour Kd (linear RGB)", "kd"))
+        out.append(_colour("uKd", f"{what} (linear RGB)", "kd"))
     if kd == "texture":
-        out.append(Variable("uKdMap", "sampler2D", "diffuse colour Kd texture (unit 0)",
+        out.append(Variable("uKdMap", "sampler2D", f"{what} texture (unit 0)",
                             stage="fragment",
                             feed={"source": "material", "field": "texture", "how": "texture",
                                   "texture": 0}))
