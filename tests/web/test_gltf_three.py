@@ -410,3 +410,14 @@ def test_the_compensation_is_what_three_js_dfg_table_says(page, assets, name, sp
     assert (np.abs(three[where] - predicted) <= allowed).all()
     assert np.abs(off.mean(axis=0)).max() < 0.01
     assert np.abs(three[where] / ours[where] - 1).mean() > 0.005  # the factor is there
+
+
+def test_both_take_the_image_aspect_not_the_files(page, assets):
+    """The file's camera says aspectRatio 4/3; drawn at 2:1, both use the image's
+    (three.js: the page sets camera.aspect; shadergen render the same) and agree."""
+    path, size = assets["sphere-dielectric"], (400, 200)
+    mask = interior_of(page, path, size)
+    three = three_render(page, path, size, neutral=DEPARTURES)
+    result = compare(three, render(path, size=size), mask)
+    print(f"sphere-dielectric at 400 x 200: {result}")
+    assert result.passes, str(result)
