@@ -65,6 +65,9 @@ class SceneObject:
     #: matM (4, 4), row-major, in place of translate, rotate and scale (a glTF node's
     #: world matrix, which may shear); None: T R S
     matrix: np.ndarray | None = field(default=None, compare=False)
+    #: back faces are drawn (True, a scene file's objects) or culled (a glTF material that
+    #: is not doubleSided)
+    double_sided: bool = True
 
 
 @dataclass(frozen=True)

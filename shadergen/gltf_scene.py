@@ -66,7 +66,8 @@ def describe(path: str | os.PathLike[str], *, combine: str = "mix") -> SceneDesc
             key = f"{key}.{k}"  # two meshes of one name
         meshes.setdefault(key, _arrays(prim, texture, gm))
         objects.append(SceneObject(prim.name, key, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
-                                   (1.0, 1.0, 1.0), mat, matrix=prim.world))
+                                   (1.0, 1.0, 1.0), mat, matrix=prim.world,
+                                   double_sided=gm.double_sided))
     camera = _camera(scene.camera, scene)
     lights = [_light(lt) for lt in scene.lights]
     if not lights:
@@ -113,6 +114,9 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
                          ("emissive_texture", "emissiveTexture")):
         if getattr(gm, field) is not None:
             notes.append(f"material {gm.name!r}: its {label} is not drawn yet (the factors are)")
+    if gm.double_sided:
+        notes.append(f"material {gm.name!r}: doubleSided: its back faces are drawn with the "
+                     "front's normal (not flipped yet)")
     if gm.alpha_mode != "OPAQUE":
         notes.append(f"material {gm.name!r}: alphaMode {gm.alpha_mode} is drawn as OPAQUE")
     mat = material(None, "metallic_roughness", kd=tuple(base), kd_source=kd_source,

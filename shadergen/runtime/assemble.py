@@ -40,7 +40,8 @@ def build_scene(ctx: moderngl.Context, description: SceneDescription, *,
     for name, rgba in description.images.items():
         scene.resources.add_image(description.folder / name, rgba)
     for obj in description.objects:
-        scene.add(meshes[obj.mesh], obj.material, object_matrix(obj), obj.name)
+        scene.add(meshes[obj.mesh], obj.material, object_matrix(obj), obj.name,
+                  cull_back=not obj.double_sided)
     return scene
 
 

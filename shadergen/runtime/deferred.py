@@ -26,7 +26,7 @@ from ..lightset import Light, LightSet
 from ..scene_file import Camera
 from ..templating import render
 from .binding import bind_object, write_sampler, write_uniforms
-from .frame import SceneObject, projection_matrix, view_matrix
+from .frame import SceneObject, cull_faces, projection_matrix, view_matrix
 from .mesh import Mesh
 from .primitives import uv_sphere
 from .resources import Resources
@@ -221,7 +221,9 @@ class DeferredRenderer:
                 obj.material.structure)])
             bind_object(prog, obj.material, mat_p, mat_v @ obj.matM, scene.resources,
                         scene.folder)
+            cull_faces(ctx, obj)
             obj.mesh.vertex_array(prog).render(moderngl.TRIANGLES)
+        ctx.disable(moderngl.CULL_FACE)
 
     def _lighting_pass(self, programs: DeferredSet, mat_v: np.ndarray, mat_p: np.ndarray,
                        size: tuple[int, int]) -> None:

@@ -5,6 +5,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import moderngl
 import numpy as np
 
 from ..material import Material
@@ -30,6 +31,8 @@ class SceneObject:
     mesh: Mesh
     binding: MaterialBinding
     matM: np.ndarray = field(default_factory=lambda: np.eye(4))
+    #: cull back faces (a glTF material that is not doubleSided); else both sides drawn
+    cull_back: bool = False
 
     @property
     def material(self) -> Material:
@@ -38,3 +41,14 @@ class SceneObject:
     @material.setter
     def material(self, material: Material) -> None:
         self.binding.material = material
+
+
+def cull_faces(ctx: moderngl.Context, obj: SceneObject) -> None:
+    """Back faces culled for an object that asks (a mirroring matM, a negative determinant,
+    turns its winding: its front faces are then clockwise, glTF's rule); else none."""
+    if not obj.cull_back:
+        ctx.disable(moderngl.CULL_FACE)
+        return
+    ctx.enable(moderngl.CULL_FACE)
+    ctx.cull_face = "back"
+    ctx.front_face = "cw" if np.linalg.det(obj.matM[:3, :3]) < 0 else "ccw"

@@ -23,7 +23,7 @@ from ..targets import DEFAULT_TARGET, get_target
 from ..deferred import check_format, check_pipeline
 from .binding import MaterialBinding
 from .deferred import DeferredRenderer
-from .frame import SceneObject, projection_matrix, view_matrix
+from .frame import SceneObject, cull_faces, projection_matrix, view_matrix
 from .mesh import Mesh
 from .output import display_background
 from .resources import Resources
@@ -127,7 +127,9 @@ class Scene:
         return self.resources.compilations
 
     def add(self, mesh: Mesh, material: Material, matM: np.ndarray | None = None,
-            name: str = "") -> SceneObject:
+            name: str = "", cull_back: bool = False) -> SceneObject:
+        """``cull_back``: draw front faces only (counter-clockwise ones, clockwise where
+        matM mirrors: glTF's rule for a negative determinant)."""
         if not isinstance(mesh, Mesh):
             raise UserError(f"Scene.add(mesh) = {show(mesh)} must be a Mesh, not a "
                             f"{type(mesh).__name__}")
@@ -135,7 +137,9 @@ class Scene:
         binding = MaterialBinding(self.resources, material, self.lights, target=self.target,
                                   folder=self.folder, light_form=self.light_form,
                                   output=self._output)
-        obj = SceneObject(name or f"object{len(self.objects)}", mesh, binding, model)
+        if not isinstance(cull_back, bool):
+            raise UserError(f"Scene.add(cull_back) = {show(cull_back)} must be True or False")
+        obj = SceneObject(name or f"object{len(self.objects)}", mesh, binding, model, cull_back)
         self.objects.append(obj)
         return obj
 
@@ -155,8 +159,10 @@ class Scene:
         mat_p = projection_matrix(self.camera, aspect)
         light_values = self.lights.uniform_values(mat_v)  # once per frame, on the CPU
         for obj in self.objects:
+            cull_faces(self.ctx, obj)
             obj.binding.set_lights(self.lights, light_values)
             obj.binding.draw(obj.mesh, mat_p, mat_v @ obj.matM)
+        self.ctx.disable(moderngl.CULL_FACE)
 
     def release(self) -> None:
         """Free every GPU object this scene made: its meshes' buffers and vertex arrays,

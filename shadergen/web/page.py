@@ -97,6 +97,7 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
         objects.append({"name": obj.name, "mesh": mesh_id, "translate": list(obj.translate),
                         "rotate": list(obj.rotate), "scale": list(obj.scale),
                         "matM": [float(x) for x in m.T.reshape(-1)], "pair": name,
+                        "cull_back": not obj.double_sided,
                         "material": material_values(obj.material, texture)})
     files: dict[str, bytes] = {}
     t = get_target(target)

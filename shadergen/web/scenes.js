@@ -48,7 +48,7 @@ export class Scene {
         values[field] = textures.get(key);
       }
       return { name: obj.name, mesh: meshes[obj.mesh], matM: Float64Array.from(obj.matM),
-               material: new Material(gl, pair, values, options) };
+               cullBack: Boolean(obj.cull_back), material: new Material(gl, pair, values, options) };
     });
     const out = new Scene(gl, scene, objects, options);
     out.textures = [...textures.values()];
@@ -73,14 +73,28 @@ export class Scene {
     const matV = this.viewMatrix(), matP = this.projectionMatrix(aspect);
     const frame = new LightFrame(this.lights, matV, this.options);
     for (const obj of this.objects) {
+      cull(gl, obj);
       obj.material.setLights(frame);
       obj.material.exposure = this.exposure;
       obj.mesh.draw(obj.material, matP, multiply4(matV, obj.matM));
     }
+    gl.disable(gl.CULL_FACE);
   }
 
   release() {
     for (const m of this.meshes) m.release();
     for (const t of this.textures) t.release();
   }
+}
+
+/** Back faces culled for an object that asks (a glTF material that is not doubleSided);
+ *  a mirroring matM (negative determinant) makes its front faces clockwise. */
+function cull(gl, obj) {
+  if (!obj.cullBack) { gl.disable(gl.CULL_FACE); return; }
+  const m = obj.matM;  // column-major
+  const det = m[0] * (m[5] * m[10] - m[9] * m[6]) - m[4] * (m[1] * m[10] - m[9] * m[2])
+    + m[8] * (m[1] * m[6] - m[5] * m[2]);
+  gl.enable(gl.CULL_FACE);
+  gl.cullFace(gl.BACK);
+  gl.frontFace(det < 0 ? gl.CW : gl.CCW);
 }

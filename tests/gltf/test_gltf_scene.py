@@ -235,3 +235,39 @@ def test_a_bad_file_is_one_line_and_status_2(tmp_path, bad, words, command):
     assert len(lines) == 1 and path.name in lines[0] and words in lines[0], done.stderr
     assert "Traceback" not in done.stderr
     assert not any(out.iterdir())  # nothing half-written
+
+
+def _emissive_quad(tmp_path: Path, double_sided: bool, camera_z: float,
+                   mirror: bool = False) -> Path:
+    """A quad in z = 0 facing +z (counter-clockwise seen from +z), emissive (seen whatever
+    its normal), and a camera on the z axis looking at it from ``camera_z``; ``mirror``:
+    its node scaled by -1 in x, which turns its winding."""
+    b = make.Builder()
+    quad = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], np.float32)
+    prim = g.Primitive(attributes=g.Attributes(
+        POSITION=b.accessor(quad), NORMAL=b.accessor(np.tile([0.0, 0.0, 1.0], (4, 1)))),
+        indices=b.accessor(np.array([0, 1, 2, 0, 2, 3]), make.USHORT), material=0)
+    b.gltf.materials = [g.Material(emissiveFactor=[1.0, 0.5, 0.25], doubleSided=double_sided)]
+    b.node(mesh=b.mesh([prim]), scale=[-1.0, 1.0, 1.0] if mirror else None)
+    b.gltf.cameras = [g.Camera(type="perspective", perspective=g.Perspective(
+        yfov=0.8, znear=0.1, zfar=20.0))]
+    behind = camera_z < 0  # looking along +z: the camera turned half a turn about y
+    b.node(camera=0, translation=[0.0, 0.0, camera_z],
+           rotation=[0.0, 1.0, 0.0, 0.0] if behind else None)
+    return b.save(tmp_path / f"quad-{double_sided}-{camera_z}-{mirror}.gltf")
+
+
+@pytest.mark.parametrize("double_sided, camera_z, mirror, seen", [
+    (False, 3.0, False, True), (False, -3.0, False, False), (True, -3.0, False, True),
+    (False, 3.0, True, True), (False, -3.0, True, False)])
+def test_single_sided_back_faces_are_culled(tmp_path, double_sided, camera_z, mirror, seen):
+    """glTF draws a material that is not doubleSided from the front only; a mirroring node
+    (negative determinant) keeps its front face (its winding turns with it)."""
+    from PIL import Image
+
+    path = _emissive_quad(tmp_path, double_sided, camera_z, mirror)
+    png = tmp_path / "q.png"
+    done = _shadergen("render", str(path), "-o", str(png), "--size", "32x32", "--samples", "0")
+    assert done.returncode == 0, done.stderr
+    centre = np.asarray(Image.open(png).convert("RGB"))[16, 16]
+    assert (centre.max() > 100) == seen, centre
