@@ -25,8 +25,9 @@ class MetallicRoughness(BrdfModule):
       F0 = lerp(0.04, base, metallic), f = (1 - F) c_diff / pi + F D Vis, c_diff = (1 -
       metallic) base. Equal to ``mix`` at metallic 0 and 1; between, its diffuse is (1 - F0) /
       0.96 of the definition's (0.6 at metallic 0.5, base 0.8);
-    - ``three``: three.js's MeshStandardMaterial and Filament, ``lerp_f0`` without the diffuse's
-      1 - F (4 % brighter on a dielectric at normal incidence).
+    - ``filament``: ``lerp_f0`` without the diffuse's 1 - F, as Filament's direct light (and
+      three.js's before it took glTF's fresnel_mix: the pinned 0.187 computes ``mix``,
+      tests/web/test_gltf_three.py); 4 % brighter on a dielectric at normal incidence.
 
     D and Vis the GGX distribution and height-correlated Smith visibility of Cook-Torrance
     (the same snippets: ggxPiD, cook_torrance_view.glsl), alpha = roughness^2. The base
@@ -48,7 +49,7 @@ class MetallicRoughness(BrdfModule):
     departures = CookTorrance.departures + (
         "at V = -L (no half vector) V.H = 0: the dielectric's Fresnel is 1 and its diffuse 0",)
     needs = frozenset({Need.N, Need.L, Need.V, Need.H})
-    options = {"combine": ("mix", "lerp_f0", "three")}
+    options = {"combine": ("mix", "lerp_f0", "filament")}
     params = (
         Param("roughness", "float", 1.0, 0.0, 1.0, "perceptual roughness (alpha = roughness^2)"),
         Param("metallic", "float", 1.0, 0.0, 1.0, "metalness: 0 a dielectric, 1 a metal"),
@@ -93,7 +94,7 @@ class MetallicRoughness(BrdfModule):
         f0 = 0.04 * (1.0 - m) + m * base
         F = f0 + (1.0 - f0) * s
         c_diff = (1.0 - m) * base
-        return (c_diff * diffuse if combine == "three" else (1.0 - F) * c_diff * diffuse) \
+        return (c_diff * diffuse if combine == "filament" else (1.0 - F) * c_diff * diffuse) \
             + F * specular
 
     @classmethod

@@ -48,7 +48,7 @@ def is_gltf(path: str | os.PathLike[str]) -> bool:
 
 def describe(path: str | os.PathLike[str], *, combine: str = "mix") -> SceneDescription:
     """The scene of the glTF file at ``path``. ``combine``: the metallic-roughness form
-    (``mix``, glTF's definition; ``lerp_f0``; ``three``, three.js's)."""
+    (``mix``, glTF's definition and three.js's; ``lerp_f0``; ``filament``)."""
     p = Path(path)
     scene = load_gltf(p)
     notes = list(scene.notes)

@@ -13,8 +13,8 @@ from .scene_file import SceneDescription
 def load(path: str | os.PathLike[str], *, gltf_brdf: str = "mix",
          registry: Registry = DEFAULT_REGISTRY) -> SceneDescription:
     """The scene of ``path``. ``gltf_brdf``: the metallic-roughness form of a glTF file's
-    materials (glTF's definition ``mix``, its implementation notes' ``lerp_f0``, or
-    three.js's ``three``)."""
+    materials (glTF's definition ``mix``, which three.js 0.187 computes too, its
+    implementation notes' ``lerp_f0``, or Filament's ``filament``)."""
     if gltf_scene.is_gltf(Path(path)):
         return gltf_scene.describe(path, combine=gltf_brdf)
     return scene_file.load(path, registry)

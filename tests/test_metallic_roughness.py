@@ -88,12 +88,12 @@ def test_the_definition_is_linear_in_metallic():
     assert not np.allclose(f("lerp_f0", m), mixed, rtol=1e-3)
 
 
-def test_three_leaves_out_only_the_diffuse_fresnel():
-    """three.js's form is the implementation notes' plus F c_diff / pi N.L: at normal
+def test_filament_leaves_out_only_the_diffuse_fresnel():
+    """Filament's form is the implementation notes' plus F c_diff / pi N.L: at normal
     incidence on a dielectric (V = H = N), F = 0.04 and its diffuse is 1 / 0.96 brighter."""
     N, L, V, base = _samples()
     three = MetallicRoughness.reference(N, L, V, roughness=0.6, metallic=0.0, base=base,
-                                        options={"combine": "three"})
+                                        options={"combine": "filament"})
     notes = MetallicRoughness.reference(N, L, V, roughness=0.6, metallic=0.0, base=base,
                                         options={"combine": "lerp_f0"})
     H = _unit(L + V)

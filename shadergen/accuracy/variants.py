@@ -26,9 +26,9 @@ PRECISIONS = (("glsl330", "highp"), ("es300", "mediump"))
 #: formula variants that approximate another one: (model, axis, option) -> exact option
 APPROXIMATES = {("cook_torrance", "fresnel", "schlick"): "exact",
                 ("blinn_phong", "normalization", "approx"): "exact",
-                # glTF's implementation notes and three.js's form, against its definition
+                # glTF's implementation notes and Filament's form, against its definition
                 ("metallic_roughness", "combine", "lerp_f0"): "mix",
-                ("metallic_roughness", "combine", "three"): "mix"}
+                ("metallic_roughness", "combine", "filament"): "mix"}
 
 
 @dataclass(frozen=True)

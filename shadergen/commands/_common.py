@@ -277,9 +277,9 @@ def add_gltf_flags(p: argparse.ArgumentParser) -> None:
     """--gltf-brdf: how a glTF file's metallic-roughness materials are shaded."""
     p.add_argument("--gltf-brdf", choices=MetallicRoughness.options["combine"], default="mix",
                    help="a glTF file's metallic-roughness BRDF: mix (glTF 2.0's definition, "
-                   "Appendix B; default), lerp_f0 (its implementation notes, Khronos's "
-                   "Sample Viewer) or three (three.js's MeshStandardMaterial: no 1 - F on "
-                   "the diffuse)")
+                   "Appendix B, as three.js computes it; default), lerp_f0 (its "
+                   "implementation notes, Khronos's Sample Viewer) or filament (no 1 - F on "
+                   "the diffuse, Filament's direct light)")
 
 
 def load_scene(path: str, gltf_brdf: str = "mix") -> Any:

@@ -181,7 +181,7 @@ def _shadergen(*args: str) -> subprocess.CompletedProcess:
 
 
 def test_render_a_glb_and_its_forms(tmp_path):
-    """`shadergen render` draws a .glb (exit 0, lit pixels); the three.js form, without
+    """`shadergen render` draws a .glb (exit 0, lit pixels); the filament form, without
     glTF's 1 - F on the diffuse, is brighter on the box (metallic 0.25) by (1 - m) F_d
     base / pi N.L, at most 1/0.96 of the definition's: its one light is the headlight,
     along the view, so V.H >= cos(fov / 4) and F_d = 0.04 + 0.96 (1 - V.H)^5 < 0.0400001."""
@@ -189,7 +189,7 @@ def test_render_a_glb_and_its_forms(tmp_path):
     from PIL import Image
 
     out = {}
-    for form in ("mix", "three"):
+    for form in ("mix", "filament"):
         png = tmp_path / f"{form}.png"
         done = _shadergen("render", str(path), "-o", str(png), "--size", "64x48",
                           "--gltf-brdf", form)
@@ -198,9 +198,9 @@ def test_render_a_glb_and_its_forms(tmp_path):
     lit = out["mix"].sum(axis=2) > 30
     assert lit.mean() > 0.05
     # 8-bit levels: the ratio of two roundings is within 1/0.96 plus a level over the value
-    mix, three = out["mix"][lit], out["three"][lit]
-    assert (three >= mix).all() and (three > mix).any()
-    assert (three <= mix / 0.96 + 1.0).all()
+    mix, filament = out["mix"][lit], out["filament"][lit]
+    assert (filament >= mix).all() and (filament > mix).any()
+    assert (filament <= mix / 0.96 + 1.0).all()
 
 
 def _truncated(tmp_path: Path) -> Path:

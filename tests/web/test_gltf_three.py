@@ -10,8 +10,8 @@ What three.js 0.187 computes for a punctual light (its shader chunks):
 irradiance x BRDF_GGX x multiScatteringCompensation to the specular and
 irradiance x BRDF_Lambert(diffuseContribution) x (1 - F) to the diffuse, with
 F = F_Schlick(0.04, 1, V.H): the (1 - F) that glTF's Appendix B has ("glTF fresnel_mix",
-its comment says; DESIGN.md measured none in r170, and the `three` form of
-metallic_roughness is that older three.js). BRDF_GGX is F_Schlick of
+its comment says; earlier releases had none, and the `filament` form of
+metallic_roughness leaves it out as they and Filament do). BRDF_GGX is F_Schlick of
 mix(0.04, base, metallic) x V_GGX_SmithCorrelated x D_GGX at alpha = roughness^2, the
 Appendix B specular term for term. Two departures remain, both of three.js's material,
 not of its lights:
@@ -246,15 +246,15 @@ def test_khr_recommendations_in_three_fail(page, assets, name, light):
     assert not result.passes, str(result)
 
 
-def test_the_three_form_fails_against_three_js(page, assets):
+def test_the_filament_form_fails_against_three_js(page, assets):
     """three.js 0.187 has glTF's (1 - F) on the diffuse (RE_Direct_Physical), so the
-    `three` form (no 1 - F, three.js before its fresnel_mix change) is ~4 % too bright on
-    the dielectric's diffuse: measured largest 5/255, ~77 % of pixels beyond 2/255."""
+    `filament` form (no 1 - F, as three.js before its fresnel_mix change) is ~4 % too bright
+    on the dielectric's diffuse: measured largest 5/255, ~77 % of pixels beyond 2/255."""
     path = assets["sphere-dielectric"]
     mask = interior_of(page, path)
     three = three_render(page, path, SIZE, neutral=DEPARTURES)
-    result = compare(three, render(path, "three"), mask)
-    print(f"sphere-dielectric, three.js against the three form: {result}")
+    result = compare(three, render(path, "filament"), mask)
+    print(f"sphere-dielectric, three.js against the filament form: {result}")
     assert not result.passes, str(result)
 
 

@@ -1,7 +1,7 @@
-// three.js's MeshStandardMaterial (and Filament) for direct light: the specular's Fresnel as
-// the implementation notes', F = F0 + (1 - F0) schlick with F0 = lerp(0.04, base, metallic),
-// and a diffuse c_diff / pi with no 1 - F factor (up to 4 % brighter than glTF's at normal
-// incidence on a dielectric)
+// Filament's direct light (and older three.js's): the specular's Fresnel as the
+// implementation notes', F = F0 + (1 - F0) schlick with F0 = lerp(0.04, base, metallic), and a
+// diffuse c_diff / pi with no 1 - F factor (4 % brighter than glTF's at normal incidence on a
+// dielectric)
 vec3 metallicRoughnessCombine(vec3 base, float metallic, float diffuse, float specular,
                               float schlick)
 {
