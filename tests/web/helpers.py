@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from shadergen import scene_file
+from shadergen import scene_file, scenes
 from shadergen.cli import main
 
 HERE = Path(__file__).resolve().parent
@@ -36,6 +36,9 @@ SCENES: dict[str, Path | None] = {
     **{p.stem: p for p in sorted((ROOT / "examples").glob("*.toml"))},
     "textured": HERE / "scenes" / "textured.toml",
     "vertex_colors": HERE / "scenes" / "vertex_colors.toml",
+    # glTF files, Khronos's samples (tests/gltf/samples): a base colour texture, COLOR_0
+    **{f"gltf_{name.lower()}": ROOT / "tests" / "gltf" / "samples" / name / f"{name}.gltf"
+       for name in ("BoxTextured", "BoxVertexColors")},
 }
 SIZE = (320, 240)
 SHOWCASE_SIZE = (256, 320)  # the showcase's own 4:5: its 35 spheres ~ 40 px wide
@@ -57,7 +60,7 @@ def description(name: str) -> scene_file.SceneDescription:
         from shadergen.runtime import showcase
 
         return showcase.description()
-    return scene_file.load(path)
+    return scenes.load(path)
 
 
 def has_several_of_a_kind(name: str) -> bool:

@@ -1,6 +1,8 @@
 """One image everywhere (issue 24): the same scene with the same output stage gives the
 same 8-bit picture from ``shadergen render``, the Python API, ``view --screenshot`` and
-``shadergen web`` on WebGL2 and WebGL1.
+``shadergen web`` on WebGL2 and WebGL1, for every example scene and on the glTF path (two
+Khronos samples: a base colour texture, vertex colours; measured within 1/255 off texel
+edges, which move by up to 3 levels).
 
 Each side runs the stage in its own fragment shader (float32) and its own framebuffer
 rounds to 8 bits; render is the reference. The rule, on the interior pixels of
@@ -40,9 +42,10 @@ STAGE_LOOSE_FRACTION = 0.001
 #: the stage every side draws with, as flags and as the API's value
 FLAGS = ["--tone-map", "aces", "--encoding", "srgb", "--exposure", "1.5"]
 OUTPUT = Output("aces", "srgb", 1.5)
-#: the example scenes (the showcase and the test scenes are the browser tests' own)
+#: the example scenes (the showcase and the test scenes are the browser tests' own), and
+#: the glTF path: Khronos's samples with a base colour texture and vertex colours
 EXAMPLES = [name for name, path in SCENES.items() if path is not None
-            and path.parent.name == "examples"]
+            and (path.parent.name == "examples" or name.startswith("gltf_"))]
 
 
 def read_png(path: Path) -> np.ndarray:
