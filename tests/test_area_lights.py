@@ -216,7 +216,10 @@ def test_radius_to_zero_is_the_point_light(gl, kind):
         assert np.max(np.abs(reference(g, p) - ref_point) / scale) < 1e-6
         gpu, gpu_point = cache.evaluate([g, point], "glsl330", "highp")
         own = 0.0
-        if mat.specular is not None and g.lights[0].module.specular_to_light is not None:
+        # the representative point's widening, on a term that takes it (a lobe width:
+        # metallic-roughness, whose diffuse is inside its one term, takes none)
+        if mat.specular is not None and mat.specular.module.lobe_width is not None \
+                and g.lights[0].module.specular_to_light is not None:
             d = np.linalg.norm(position - P, axis=1)
             alpha = _alpha(mat)
             widen = alpha / np.minimum(alpha + 0.5e-6 / d, 1.0)

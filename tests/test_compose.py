@@ -157,7 +157,9 @@ def _defined_functions(source: str) -> set[str]:
     (d, sp) for d in [None, *s.DEFAULT_REGISTRY.diffuse] for sp in [None, *s.DEFAULT_REGISTRY.specular]
     if d or sp])
 def test_every_function_and_varying_is_used(diffuse, specular):
-    pair = compose(s.material(diffuse, specular, toon=True), ALL_KINDS)
+    # toon on every term it can step (not a coloured one, which returns its own colour)
+    toon = not (specular and s.DEFAULT_REGISTRY.specular[specular].coloured())
+    pair = compose(s.material(diffuse, specular, toon=toon), ALL_KINDS)
     body = pair.fragment
     for fn in _defined_functions(body):
         assert len(re.findall(rf"\b{fn}\(", body)) >= 2, f"{fn} defined but never called"

@@ -21,10 +21,12 @@ ROLES = ("diffuse", "specular", "toon")
 
 
 def _pairs():
-    """Every built-in (diffuse, specular, toon) choice, None standing for no term."""
+    """Every built-in (diffuse, specular, toon) choice, None standing for no term; toon
+    never steps a coloured term (it has no float S: material() refuses it)."""
     reg = DEFAULT_REGISTRY
-    return list(itertools.product([None, *reg.diffuse], [None, *reg.specular],
-                                  [False, *reg.quantizers]))
+    return [(d, sp, q) for d, sp, q in itertools.product(
+                [None, *reg.diffuse], [None, *reg.specular], [False, *reg.quantizers])
+            if not (q and sp is not None and reg.specular[sp].coloured())]
 
 
 def _modules(diffuse, specular, toon):

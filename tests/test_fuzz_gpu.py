@@ -59,7 +59,8 @@ def lit_groups(draw):
     for role, name in (("diffuse", diffuse), ("specular", specular)):
         if name:
             params[role] = {p.name: _value(draw, p) for p in R.brdf(role, name).params}
-    toon = draw(st.booleans())
+    # toon steps a float S: never a coloured term (material() refuses it)
+    toon = draw(st.booleans()) and not (specular and R.specular[specular].coloured())
     mat = s.material(diffuse, specular, toon=toon,
                      kd=_value(draw, s.Param("kd", "vec3", (0, 0, 0), 0, 1, "")),
                      ks=_value(draw, s.Param("ks", "vec3", (0, 0, 0), 0, 1, "")),

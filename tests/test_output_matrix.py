@@ -24,7 +24,7 @@ def test_every_tone_map_and_encoding_on_every_target():
 def test_validate_all_checks_them_on_es100(monkeypatch):
     """validate_all lists the output pairs (the rest of the matrix left out here) and
     glslang passes each, highp and mediump, on es100."""
-    for name in ("specs", "loop_specs", "mediump_specs"):
+    for name in ("specs", "loop_specs", "mediump_specs", "kd_source_specs"):
         monkeypatch.setattr(matrix, name, lambda *args, **kwargs: iter(()))
     summary = matrix.validate_all(jobs=1, targets=["es100"])
     assert summary.failures == []

@@ -7,7 +7,7 @@ import textwrap
 
 import pytest
 
-from shadergen import matrix
+from shadergen import matrix, matrix_filter
 from shadergen.cli import main
 from shadergen.errors import UserError
 from shadergen.registry import DEFAULT_REGISTRY as R
@@ -31,7 +31,7 @@ WRAP_GLSL = '''
 
 
 def _kept(**names: list[str]) -> list:
-    keep = matrix.only(R, **names)
+    keep = matrix_filter.only(R, **names)
     return [s for s in matrix.specs(R, ["glsl330"]) if keep.keeps(s, R)]
 
 
@@ -70,7 +70,7 @@ def test_aliases_filter_as_their_modules():
 ])
 def test_an_unknown_name_names_the_flag(names, said):
     with pytest.raises(UserError) as exc:
-        matrix.only(R, **names)
+        matrix_filter.only(R, **names)
     assert said in str(exc.value)
 
 
@@ -83,9 +83,10 @@ def test_a_loaded_module_is_counted_and_narrowed_to(tmp_path, capsys):
     assert main(["validate", "--all", "--module", str(tmp_path / "wrap.py"), *flags,
                  "--target", "es300", "--no-progress"]) == 0
     line = capsys.readouterr().out.strip().splitlines()[-1]
-    keep = matrix.only(R, uses=["wrap"], specular=["none"], light=["directional"])
+    keep = matrix_filter.only(R, uses=["wrap"], specular=["none"], light=["directional"])
     pairs = [s for s in [*matrix.specs(R, ["es300"]), *matrix.loop_specs(R, ["es300"]),
-                         *matrix.mediump_specs(R, ["es300"])] if keep.keeps(s, R)]
+                         *matrix.mediump_specs(R, ["es300"]),
+                         *matrix.kd_source_specs(R, ["es300"])] if keep.keeps(s, R)]
     assert pairs and all(s.material.diffuse[0] == "wrap" for s in pairs)
     assert line.startswith("validate --all --specular none --light directional --uses wrap: ")
     assert f"; {len(pairs)} pairs of every form use a loaded module (wrap) in " in line

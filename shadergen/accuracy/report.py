@@ -202,7 +202,8 @@ def figure(report: Report) -> Figure:
     fig = Figure(figsize=(16, 10), dpi=110)
     FigureCanvasAgg(fig)
     renderer = fig.canvas.get_renderer()  # type: ignore[attr-defined]
-    grid = fig.add_gridspec(len(PANELS), 4, width_ratios=(3, 1.5, 3, 1.5), left=0.05,
+    # the keys wide enough for "glTF metallic-roughness filament" beside the next panel
+    grid = fig.add_gridspec(len(PANELS), 4, width_ratios=(3, 1.8, 3, 1.8), left=0.05,
                             right=0.995, bottom=0.07, top=0.9, wspace=0.2, hspace=0.3)
     models = sorted({r.model for r in report.rows})
     colours = {m: _colour(i) for i, m in enumerate(models)}

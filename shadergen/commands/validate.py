@@ -64,7 +64,8 @@ def run(args: argparse.Namespace) -> int:
 
 def _run(args: argparse.Namespace) -> int:
     from ..glslang import validate_files, validator
-    from ..matrix import only, validate_all
+    from ..matrix import validate_all
+    from ..matrix_filter import only
     from ..registry import DEFAULT_REGISTRY
 
     if args.all == bool(args.files):
