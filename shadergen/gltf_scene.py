@@ -114,13 +114,11 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
                          ("emissive_texture", "emissiveTexture")):
         if getattr(gm, field) is not None:
             notes.append(f"material {gm.name!r}: its {label} is not drawn yet (the factors are)")
-    if gm.double_sided:
-        notes.append(f"material {gm.name!r}: doubleSided: its back faces are drawn with the "
-                     "front's normal (not flipped yet)")
     if gm.alpha_mode != "OPAQUE":
         notes.append(f"material {gm.name!r}: alphaMode {gm.alpha_mode} is drawn as OPAQUE")
     mat = material(None, "metallic_roughness", kd=tuple(base), kd_source=kd_source,
                    texture=name, ka=tuple(gm.emissive) if emissive else (0.0, 0.0, 0.0),
+                   double_sided=gm.double_sided,
                    specular_options={"combine": combine}, metallic=gm.metallic,
                    roughness=gm.roughness)
     return mat, texture, notes

@@ -43,6 +43,8 @@ class MaterialStructure:
     specular: tuple[str, tuple[tuple[str, str], ...]] | None
     quantizer: str | None
     kd_source: str
+    #: back faces shaded with the normal turned towards them (glTF's doubleSided)
+    double_sided: bool = False
 
 
 @dataclass(frozen=True)
@@ -56,6 +58,9 @@ class Material:
     colours: Mapping[str, Value]
     kd_source: str = "uniform"
     texture: str | None = None
+    #: back faces shaded with the normal turned towards them (glTF's doubleSided); the
+    #: runtime draws both sides of every object unless told to cull (Scene.add)
+    double_sided: bool = False
     registry: Registry = field(default=DEFAULT_REGISTRY, compare=False, repr=False)
 
     @property
@@ -65,6 +70,7 @@ class Material:
             self.specular.structure if self.specular else None,
             self.quantizer.name if self.quantizer else None,
             self.kd_source,
+            self.double_sided,
         )
 
     def uniform_values(self) -> dict[str, Any]:
@@ -100,7 +106,7 @@ class Material:
         if self.quantizer:
             qparams = self.quantizer.resolve_params({**qparams, **routed["toon"]})
         return Material(diffuse, specular, self.quantizer, qparams, colours, self.kd_source,
-                        self.texture, self.registry)
+                        self.texture, self.double_sided, self.registry)
 
     def chosen(self) -> list[tuple[str, type[Module]]]:
         """The chosen terms by role ("diffuse", "specular", "toon"), as :func:`route_flat`
@@ -191,6 +197,7 @@ def material(
     ks: object = None,
     kd_source: str = "uniform",
     texture: str | None = None,
+    double_sided: bool = False,
     diffuse_params: Mapping[str, object] | None = None,
     specular_params: Mapping[str, object] | None = None,
     toon_params: Mapping[str, object] | None = None,
@@ -207,7 +214,8 @@ def material(
     ``specular_params`` and ``toon_params`` (the older, nested shape) are accepted too;
     a name given both ways, in no chosen model, or in two of them is a UserError that
     shows the shape this material takes. ``texture`` is an image path and implies
-    ``kd_source="texture"``.
+    ``kd_source="texture"``. ``double_sided``: a back face is shaded with its normal
+    turned towards it (glTF's doubleSided), else with the front's.
     """
     # argument checks: a wrong type is a UserError naming the argument
     diffuse = api_checks.check_name_argument(diffuse, "material(diffuse)")
@@ -217,6 +225,7 @@ def material(
     kd_source = api_checks.check_name_argument(kd_source, "material(kd_source)",
                                                allow_none=False) or "uniform"
     texture = api_checks.check_texture_argument(texture, "material(texture)")
+    double_sided = api_checks.check_bool_argument(double_sided, "material(double_sided)")
     diffuse_params, specular_params, toon_params, diffuse_options, specular_options = (
         api_checks.check_mapping_argument(value, f"material({name})") for name, value in (
             ("diffuse_params", diffuse_params), ("specular_params", specular_params),
@@ -264,7 +273,7 @@ def material(
     if d is None and kd_source != "uniform" and not (s is not None and s.module.coloured()):
         raise UserError(f"kd_source = '{kd_source}' needs a diffuse term (or a coloured "
                         "specular term, as metallic_roughness, whose base colour Kd is)")
-    return Material(d, s, q, qparams, colours, kd_source, texture, registry)
+    return Material(d, s, q, qparams, colours, kd_source, texture, double_sided, registry)
 
 
 def check_material_argument(material: object, argument: str = "material"

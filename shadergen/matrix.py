@@ -5,7 +5,8 @@ same for specular; toon on and off; every non-empty subset of the light kinds wi
 with 3 lights of each kind present; every target. The light-loop form is checked on the
 pairs with 3 lights per kind (default formula variants), the mediump forms on the ES
 targets, the output stage's every tone map x encoding on one material (output_specs), Kd
-from a texture and from vertex colours for each model that reads Kd (kd_source_specs).
+from a texture and from vertex colours, and double-sided, for each model that reads Kd
+(kd_source_specs).
 Pairs that would light nothing (no BRDF and no ambient light) are refused by the
 composer and counted apart.
 """
@@ -149,17 +150,20 @@ def output_specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] |
 
 def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
                     targets: Sequence[str] | None = None) -> Iterator[PairSpec]:
-    """Kd from a texture and from vertex colours, on every target: each model that reads
-    Kd (each diffuse term, and each coloured specular term, whose base colour Kd is: glTF's
-    metallic-roughness) in its default variants, alone, under one directional light (the
-    source changes main()'s Kd line and the streams, not the lights' code)."""
+    """Kd from a texture and from vertex colours, and a double-sided material (the normal
+    turned towards a back face), on every target: each model that reads Kd (each diffuse
+    term, and each coloured specular term, whose base colour Kd is: glTF's
+    metallic-roughness) in its default variants, alone, under one directional light (these
+    change main()'s Kd and N lines and the streams, not the lights' code)."""
     readers = [("diffuse", n) for n in registry.diffuse] + \
         [("specular", n) for n, m in registry.specular.items() if m.coloured()]
     for role, name in readers:
         term = (name, registry.brdf(role, name).resolve_options(None))
-        for source in ("texture", "vertex"):
+        for source, double_sided in (("texture", False), ("vertex", False),
+                                     ("uniform", True)):
             structure = MaterialStructure(term if role == "diffuse" else None,
-                                          term if role == "specular" else None, None, source)
+                                          term if role == "specular" else None, None, source,
+                                          double_sided)
             for target in targets or list(TARGETS):
                 yield PairSpec(structure, (("directional", 1),), target, "highp")
 

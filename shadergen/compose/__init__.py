@@ -195,6 +195,7 @@ def _compose(p: Plan, registry: Registry) -> ShaderPair:
         "f": f,
         "read": read_snippet,
         "needs_normal": Need.N in p.needs,
+        "double_sided": p.spec.material.double_sided,
         "needs_view": Need.V in p.needs,
         "needs_tangent": Need.TANGENT in p.needs,
         "ka": "uKa",

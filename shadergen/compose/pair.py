@@ -119,6 +119,7 @@ class ShaderPair:
                                        self.departures.get("specular", ())),
                 "quantizer": m.quantizer,
                 "kd_source": m.kd_source,
+                "double_sided": m.double_sided,
             },
             "lights": {kind: count for kind, count in self.spec.lights},
             "light_kinds": {name: dict(entry) for name, entry in self.light_kinds.items()},

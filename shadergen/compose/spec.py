@@ -54,6 +54,8 @@ class PairSpec:
             del fields["light_step"]
         if self.output is None:
             del fields["output"]
+        if not self.material.double_sided:
+            del fields["material"]["double_sided"]
         canonical = json.dumps(fields, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
@@ -107,6 +109,8 @@ def pair_name(spec: PairSpec, registry: Registry) -> str:
         terms.append(m.quantizer)
     if m.kd_source != "uniform":
         terms.append(f"kd{m.kd_source}")
+    if m.double_sided:
+        terms.append("twosided")
     lights = "+".join(f"{kind}{count}" for kind, count in spec.lights)
     precision = "" if spec.precision == "highp" else f"-{spec.precision}"
     loops = ""

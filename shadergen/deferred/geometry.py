@@ -44,7 +44,9 @@ def geometry_program(structure: MaterialStructure, index: int, counts: LightCoun
     values: dict[str, str] = {}  # field name -> the GLSL expression of its value
     lines: list[str] = []
     if Need.N in needs:
-        lines.append("vec3 N = safeNormalize(vNormal);")
+        # double-sided: a back face's normal turned towards it
+        lines.append("vec3 N = safeNormalize(gl_FrontFacing ? vNormal : -vNormal);"
+                     if p.spec.material.double_sided else "vec3 N = safeNormalize(vNormal);")
         # a unorm channel holds [0, 1]: the square [-1, 1]^2 is moved there
         values["N"] = "octEncode(N) * 0.5 + 0.5" if layout.format == "compact" else \
             "octEncode(N)"

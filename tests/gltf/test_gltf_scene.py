@@ -271,3 +271,47 @@ def test_single_sided_back_faces_are_culled(tmp_path, double_sided, camera_z, mi
     assert done.returncode == 0, done.stderr
     centre = np.asarray(Image.open(png).convert("RGB"))[16, 16]
     assert (centre.max() > 100) == seen, centre
+
+
+def test_a_double_sided_back_face_is_lit_from_behind(tmp_path):
+    """A doubleSided quad seen from behind, lit from behind (the headlight): its normal is
+    turned towards the back face (glTF), so it is lit; the same quad through the API with
+    double_sided off and no culling keeps the front's normal, facing away: unlit."""
+    from PIL import Image
+
+    b = make.Builder()
+    quad = np.array([[-1, -1, 0], [1, -1, 0], [1, 1, 0], [-1, 1, 0]], np.float32)
+    prim = g.Primitive(attributes=g.Attributes(
+        POSITION=b.accessor(quad), NORMAL=b.accessor(np.tile([0.0, 0.0, 1.0], (4, 1)))),
+        indices=b.accessor(np.array([0, 1, 2, 0, 2, 3]), make.USHORT), material=0)
+    b.gltf.materials = [g.Material(doubleSided=True, pbrMetallicRoughness=g.PbrMetallicRoughness(
+        metallicFactor=0.0, roughnessFactor=1.0))]
+    b.node(mesh=b.mesh([prim]))
+    b.gltf.cameras = [g.Camera(type="perspective", perspective=g.Perspective(
+        yfov=0.8, znear=0.1, zfar=20.0))]
+    b.node(camera=0, translation=[0.0, 0.0, -3.0], rotation=[0.0, 1.0, 0.0, 0.0])
+    path = b.save(tmp_path / "back.gltf")
+    png = tmp_path / "back.png"
+    done = _shadergen("render", str(path), "-o", str(png), "--size", "32x32", "--samples", "0")
+    assert done.returncode == 0, done.stderr
+    assert np.asarray(Image.open(png).convert("RGB"))[16, 16].min() > 100
+
+    from dataclasses import replace
+
+    from shadergen import compose
+    from shadergen.runtime.assemble import build_scene
+    from shadergen.runtime.context import shared_headless
+    from shadergen.runtime.render import render_linear
+
+    d = gltf_scene.describe(path)
+    (obj,) = d.objects
+    assert obj.material.double_sided
+    assert "vec3 N = safeNormalize(gl_FrontFacing" in compose(obj.material, d.lights).fragment
+    one_sided = replace(d, objects=(replace(obj, material=replace(obj.material,
+                                                                  double_sided=False)),))
+    scene = build_scene(shared_headless(), one_sided)
+    scene.objects[0].cull_back = False  # drawn from behind, with the front's normal
+    try:
+        assert render_linear(scene, (32, 32), 0)[16, 16].max() < 1e-3
+    finally:
+        scene.release()
