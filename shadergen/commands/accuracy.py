@@ -10,7 +10,7 @@ from pathlib import Path
 from ..errors import UserError, show_path
 from ..registry import DEFAULT_REGISTRY
 from ._common import (MAX_ACCURACY_SAMPLES, check_count, check_frames, check_framebuffer,
-                      check_output_file, check_size, whole_number)
+                      check_output_file, check_size, load_scene, whole_number)
 from ._progress import Steps, wanted
 
 CASE_SETS = ("random", "stiff", "all", "area", "deferred")
@@ -47,7 +47,8 @@ def register(sub: argparse._SubParsersAction) -> None:
                    "reference, with both pipelines' frame times, on the showcase and the "
                    "--scene files)")
     p.add_argument("--scene", action="extend", nargs="+", default=[], metavar="FILE",
-                   help="with --cases deferred: scene files measured after the showcase")
+                   help="with --cases deferred: scene files (TOML or glTF) measured after the "
+                   "showcase")
     p.add_argument("--light", action="append", default=[], metavar="KIND",
                    help="with --cases area: only this area light kind, or every kind of "
                    "this shape (sphere, rect, tube); repeatable")
@@ -170,7 +171,7 @@ def _deferred(args: argparse.Namespace) -> int:
     frames = _positive("frames", args.frames, 5, 0)
     check_output_file(args.json, "--json", (), "")
     # every scene file is read before anything is drawn: a bad one costs no GL time
-    scenes = [(Path(f).name, scene_file.load(Path(f))) for f in args.scene]
+    scenes = [(Path(f).name, load_scene(f)) for f in args.scene]
     for f, (_, description) in zip(args.scene, scenes):
         if not description.objects:  # 0 pixels compared: a row that passed vacuously
             raise UserError(f"--scene {show_path(f)}: no [[objects]]: nothing to compare")

@@ -315,3 +315,16 @@ def test_a_double_sided_back_face_is_lit_from_behind(tmp_path):
         assert render_linear(scene, (32, 32), 0)[16, 16].max() < 1e-3
     finally:
         scene.release()
+
+
+def test_deferred_accuracy_takes_a_gltf_file(tmp_path):
+    """accuracy --cases deferred --scene FILE.glb: the glTF scene's G-buffers against its
+    forward pair and the float64 reference, each within its bound (the command's exit 0)."""
+    path = make.glb(tmp_path)
+    done = _shadergen("accuracy", "--cases", "deferred", "--scene", str(path), "--frames", "0",
+                      "--size", "64", "--no-progress")
+    assert done.returncode == 0, done.stdout[-2000:] + done.stderr[-2000:]
+    rows = [line.split() for line in done.stdout.splitlines() if line.startswith(path.name)]
+    assert [r[1] for r in rows] == ["precise", "compact"], done.stdout
+    for r in rows:
+        assert float(r[6]) <= 1.0 and r[7] == "0", r  # within the bound, no NaN/Inf
