@@ -1024,9 +1024,11 @@ def _light_forms() -> list[Case]:
 from .cases_commands import CASES as COMMAND_CASES  # noqa: E402 - it imports Case from here
 from .cases_round3 import API_CASES as ROUND3_API_CASES  # noqa: E402 - it imports Case
 from .cases_round3 import CLI_CASES as ROUND3_CLI_CASES  # noqa: E402
+from .cases_gltf import CLI_CASES as GLTF_CLI_CASES  # noqa: E402 - it imports Case from here
 
 CLI_CASES: list[Case] = README_CASES + _numbers() + _strings() + _scenes() + _limits() + \
-    _files() + _deferred() + _light_forms() + COMMAND_CASES + ROUND3_CLI_CASES
+    _files() + _deferred() + _light_forms() + COMMAND_CASES + ROUND3_CLI_CASES + \
+    GLTF_CLI_CASES
 
 
 # -- the Python API cases ----------------------------------------------------------------
