@@ -18,14 +18,17 @@ from tiers import targets
 def expected_lit(with_variants: bool = True, counts: tuple[int, ...] = (1, 3)) -> int:
     """The pairs of one target's matrix that light something, derived from the registry:
     every structure x light set, less the structures with no BRDF under light sets with
-    no ambient light (the composer refuses those as unlit)."""
+    no ambient light (the composer refuses those as unlit); a coloured specular term
+    (metallic-roughness) has no toon form."""
     r = DEFAULT_REGISTRY
     diffuse, specular = term_choices(r.diffuse, with_variants), term_choices(r.specular,
                                                                              with_variants)
     toon = 1 + len(r.quantizers)
+    coloured = sum(1 for t in specular if t is not None and r.specular[t[0]].coloured())
+    structures = len(diffuse) * ((len(specular) - coloured) * toon + coloured)
     sets = light_subsets(r, counts)
     dark = [ls for ls in sets if not any(r.light(k).ambient for k, _ in ls)]
-    return len(diffuse) * len(specular) * toon * len(sets) - toon * len(dark)
+    return structures * len(sets) - toon * len(dark)
 
 
 # the whole matrix, linked in GL: full tier (the fast tier links every module's set:
@@ -107,8 +110,11 @@ def test_light_loop_pairs_declare_only_what_is_active(gl, composed_matrix):
         checked += 1
     assert not problems, "\n".join(problems[:20])
     # (diffuse x specular choices in their default variants, less none + none) x toon on
-    # and off x the light subsets at 3 per kind x 2 targets, from the registry
+    # and off (a coloured specular term: off only) x the light subsets at 3 per kind x 2
+    # targets, from the registry
     r = DEFAULT_REGISTRY
-    structures = (len(term_choices(r.diffuse, False)) * len(term_choices(r.specular, False))
-                  - 1) * (1 + len(r.quantizers))
+    diffuse, specular = term_choices(r.diffuse, False), term_choices(r.specular, False)
+    coloured = sum(1 for t in specular if t is not None and r.specular[t[0]].coloured())
+    structures = (len(diffuse) * (len(specular) - coloured) - 1) * (1 + len(r.quantizers)) \
+        + len(diffuse) * coloured
     assert checked == structures * len(light_subsets(r, (3,))) * 2
