@@ -43,8 +43,9 @@ class MaterialStructure:
     specular: tuple[str, tuple[tuple[str, str], ...]] | None
     quantizer: str | None
     kd_source: str
-    #: back faces shaded with the normal turned towards them (glTF's doubleSided)
-    double_sided: bool = False
+    #: back faces shaded with the normal turned towards them (glTF's doubleSided); out of
+    #: the repr, which area.groups seeds its samples from: one-sided structures keep theirs
+    double_sided: bool = field(default=False, repr=False)
 
 
 @dataclass(frozen=True)

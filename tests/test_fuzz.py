@@ -32,7 +32,9 @@ def materials(draw):
             continue
         module = R.brdf(role, name)
         options[role] = {axis: draw(st.sampled_from(opts)) for axis, opts in module.options.items()}
-    return s.material(diffuse, specular, toon=draw(st.booleans()),
+    # toon steps a float S: never a coloured term (material() refuses it)
+    toon = draw(st.booleans()) and not (specular and R.specular[specular].coloured())
+    return s.material(diffuse, specular, toon=toon,
                       kd_source=draw(st.sampled_from(["uniform", "texture", "vertex"]))
                       if diffuse else "uniform",
                       diffuse_options=options.get("diffuse"),
