@@ -203,6 +203,16 @@ def _alpha_cuts(f: Frame, planes: list[tuple[np.ndarray, np.ndarray]]) -> list[n
                     beta_t = np.arctan2(cw, rc * np.cos(root - centre))
                     inside = np.abs(beta_t) <= f.beta_max(alpha)
                     cuts.append(np.where(has & inside, alpha, f.lo))
+        # no meridian touches a level set that passes between the poles +-w (v^2 < (c.w)^2,
+        # a great circle unless it holds them): on meridian alpha it lies where
+        # c.u(alpha) cos(beta) + (c.w) sin(beta) = v, near a pole except within about
+        # |c.w| / |c.u| of the meridians where c.u(alpha) = 0, across which it sweeps from
+        # one pole to the other. Cut there, so the sweep lies at panel ends (a fragment
+        # inside the capsule, whose hemisphere holds a pole, with N 3 degrees from a
+        # right angle to w changed by 1.4e-6 on doubling the nodes, with the cuts by 2e-8)
+        sweeps = (v * v < cw * cw) & (rc > 0.0)
+        for root in (centre + 0.5 * np.pi, centre - 0.5 * np.pi):
+            cuts.append(np.where(sweeps, f.wrap(root), f.lo))
     return [np.clip(cut, f.lo, f.hi) for cut in cuts]
 
 
