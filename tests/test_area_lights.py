@@ -319,3 +319,24 @@ def test_accuracy_light_filter_takes_kinds_and_shapes():
                                    if DEFAULT_REGISTRY.light(k).area_shape == shape]
     single = [k for k in every if k not in shapes]
     assert single and chosen(single[::-1]) == single
+
+
+def test_accuracy_area_takes_a_seed(monkeypatch):
+    """`accuracy --cases area --seed N` measures another draw of the fragments (the tables'
+    seed-stability claim rests on a second draw); without --seed, the tables' own seed."""
+    from shadergen.cli import main
+
+    seen: list[int] = []
+
+    def measure(ctx, **kwargs):  # the command's call, without the minutes of measuring
+        seen.append(kwargs["seed"])
+        return []
+
+    monkeypatch.setattr(area, "measure", measure)
+    args = ["accuracy", "--cases", "area", "--light", "sphere", "--frames", "0", "--no-progress"]
+    assert main([*args, "--seed", "7"]) == 0 and main(args) == 0
+    assert seen == [7, area.SEED]
+    mat = material("lambert", None, kd=(1.0, 1.0, 1.0))
+    drawn = [np.concatenate([g.positions for g in area.groups(mat, "sphere", 64, seed=s)])
+             for s in (area.SEED, 7, area.SEED)]
+    assert not np.array_equal(drawn[0], drawn[1]) and np.array_equal(drawn[0], drawn[2])

@@ -308,7 +308,7 @@ def table(rows: Sequence[AreaRow], shape: Callable[[str], str] | None = None) ->
               "-" if math.isnan(r.frame) else f"{1e3 * r.frame:.2f}",
               *(["*" if (r.kind, r.brdf, r.precision) in front else ""] if timed else [])]
              for r in rows]
-    widths = [max(len(h), *(len(x[i]) for x in lines)) for i, h in enumerate(head)]
+    widths = [max([len(h), *(len(x[i]) for x in lines)]) for i, h in enumerate(head)]
     fmt = "  ".join(f"{{:<{w}}}" if i < 3 else f"{{:>{w}}}" for i, w in enumerate(widths))
     notes = [""]
     for name in head[3:]:

@@ -21,7 +21,7 @@ READS = {
     "random": ("csv", "plot", "size", "frames", "samples", "seed"),
     "stiff": ("case", "describe"),
     "all": ("csv", "plot", "size", "frames", "samples", "seed", "case", "describe"),
-    "area": ("light", "csv", "plot", "size", "frames", "samples"),
+    "area": ("light", "csv", "plot", "size", "frames", "samples", "seed"),
     "deferred": ("scene", "size", "frames"),
 }
 #: the targets and precisions of --cases area's rows
@@ -139,7 +139,8 @@ def _area(args: argparse.Namespace) -> int:
              * len(area.brdf_materials(DEFAULT_REGISTRY)) + (frames > 0)) * len(AREA_PRECISIONS)
     with Steps(steps, "accuracy area", wanted(args.no_progress)) as progress:
         rows = area.measure(ctx, n=n, size=size, frames=frames, progress=progress, kinds=kinds,
-                            precisions=AREA_PRECISIONS, registry=DEFAULT_REGISTRY)
+                            precisions=AREA_PRECISIONS, registry=DEFAULT_REGISTRY,
+                            seed=area.SEED if args.seed is None else args.seed)
     print(area.table(rows, lambda kind: DEFAULT_REGISTRY.light(kind).area_shape))  # type: ignore[attr-defined]
     renderer = str(ctx.info.get("GL_RENDERER", ""))
     if args.json:

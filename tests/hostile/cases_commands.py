@@ -17,7 +17,7 @@ def _accuracy_flags() -> list[Case]:
              "(the stiff catalogue), not --cases deferred"),
             ("deferred", "--case", "normal-zero", "--case goes with --cases stiff or all"),
             ("random", "--describe", None, "--describe goes with --cases stiff or all"),
-            ("area", "--seed", "3", "--seed does not go with --cases area"),
+            ("deferred", "--seed", "3", "--seed does not go with --cases deferred"),
             ("stiff", "--samples", "64", "--samples does not go with --cases stiff"),
             ("stiff", "--frames", "2", "--frames does not go with --cases stiff"),
             ("stiff", "--size", "64", "--size does not go with --cases stiff"),
