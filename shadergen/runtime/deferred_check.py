@@ -77,9 +77,12 @@ def compare(scene: Scene, size: tuple[int, int], gbuffer: str, bounds: bool = Tr
             ) -> Comparison:
     """Draw ``scene`` forward and deferred (``gbuffer``), compare interior pixels.
     ``bounds=False``: no reference and no tolerances (NaN), for a scene the accuracy
-    harness has no rounding bound for (an extended light is an approximation)."""
-    pipeline, format_ = scene.pipeline, scene.deferred.gbuffer
+    harness has no rounding bound for (an extended light is an approximation). The
+    lighting is compared before the output stage (the reference and its bounds are linear
+    radiance; the stage is the output tests'): a scene's stage is set aside meanwhile."""
+    pipeline, format_, output = scene.pipeline, scene.deferred.gbuffer, scene.output
     try:
+        scene.output = None
         scene.pipeline = "forward"
         forward = render_linear(scene, size, samples=0)
         scene.pipeline = "deferred"
@@ -101,6 +104,7 @@ def compare(scene: Scene, size: tuple[int, int], gbuffer: str, bounds: bool = Tr
         owners = _owners(scene, size, depth)
     finally:
         scene.pipeline, scene.deferred.gbuffer = pipeline, format_
+        scene.output = output
     aspect = size[0] / size[1]
     mat_v = view_matrix(scene.camera)
     mat_p = projection_matrix(scene.camera, aspect)

@@ -61,7 +61,7 @@ ROWS = (
 )
 
 LIGHTS = (
-    {"kind": "ambient", "color": [0.05, 0.05, 0.06]},
+    {"kind": "ambient", "color": [0.012, 0.012, 0.015]},
     {"kind": "directional", "direction": [-1.0, 1.2, 1.6], "color": [0.8, 0.78, 0.72]},
     # at about 14 units from the grid: colour / d^2 gives about 0.2
     {"kind": "positional", "position": [9.0, -5.0, 9.0], "color": [24.0, 34.0, 55.0]},
@@ -69,6 +69,15 @@ LIGHTS = (
     {"kind": "spot", "position": [0.0, 9.0, 14.0], "direction": [0.0, -9.0, -14.0],
      "angle_min": 16.0, "angle_max": 22.0, "color": [110.0, 90.0, 60.0]},
 )
+
+
+#: the output stage docs/output.md recommends for a material preview: Khronos PBR Neutral
+#: (it keeps base colours) and the exact sRGB curve, at an exposure that leaves the
+#: brightest diffuse spheres below Neutral's knee
+OUTPUT = {"tone_map": "neutral", "encoding": "srgb", "exposure": 0.7}
+#: linear; (9, 9, 25) of 255 through OUTPUT (Neutral's toe lowers every channel by about
+#: the smallest one: a dark grey turns dark blue)
+BACKGROUND = (0.03, 0.03, 0.04)
 
 
 def _centre(row: int, column: int) -> tuple[float, float, float]:
@@ -92,8 +101,8 @@ def table() -> dict[str, Any]:
             mat[row.param] = value
             objects.append({"name": f"{row.title} {label}", "mesh": "sphere",
                             "translate": list(_centre(r, c)), "material": mat})
-    return {"name": "showcase", "background": [0.012, 0.012, 0.016], "camera": _camera(),
-            "lights": list(LIGHTS), "objects": objects}
+    return {"name": "showcase", "background": list(BACKGROUND), "camera": _camera(),
+            "lights": list(LIGHTS), "objects": objects, "output": dict(OUTPUT)}
 
 
 def description(registry: Registry = DEFAULT_REGISTRY) -> SceneDescription:

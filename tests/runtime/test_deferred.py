@@ -65,12 +65,15 @@ def _has_area_light(name: str) -> bool:
 @pytest.mark.parametrize("name", [full(n) if _has_area_light(n) else n for n in SCENES])
 def test_deferred_matches_forward_within_the_formats_bound(gl, name, gbuffer):
     scene = build_scene(gl, _description(name))
+    stage = scene.output  # the showcase's recommended one: compared before it, then restored
     try:
         c = compare(scene, _size(name), gbuffer)
     except UserError as exc:  # a module without a float64 reference or error budget
         pytest.skip(f"the accuracy harness gives no tolerance here: {exc}")
     finally:
+        after = scene.output
         scene.release()
+    assert after == stage
     _check(c, f"{name} {gbuffer}")
     assert np.isfinite(c.deferred).all()
 

@@ -38,16 +38,22 @@ def test_render_without_arguments_writes_the_showcase(tmp_path):
     assert out.stat().st_mode & 0o777 == 0o666 & ~umask  # as open() makes files, not 0600
     img = read_png(out)
     assert img.shape == (showcase.DEFAULT_SIZE[1], showcase.DEFAULT_SIZE[0], 3)
-    # every sphere of the grid is lit: no black sphere at any row or column. "Lit" is
-    # at least 32 levels (an eighth of the range) above the background, which is 3
+    # drawn through the recommended stage (Neutral, sRGB): the background is the stage's
+    # float64 value of its linear colour, rounded to 8 bits (a stage left out: level 1)
+    stage = showcase.description().output
+    assert stage is not None and (stage.tone_map, stage.encoding) == ("neutral", "srgb")
+    back = np.rint(255.0 * stage.apply(showcase.BACKGROUND)).astype(int)
     w, h = showcase.DEFAULT_SIZE
-    assert img[2, 2].tolist() == [3, 3, 4]  # background 0.012, 0.012, 0.016 linear
+    assert img[2, 2].tolist() == back.tolist() and back.max() > 4
+    # every sphere of the grid is lit: no black sphere at any row or column. "Lit" is
+    # at least 32 levels (an eighth of the range) above the background
+    lit = int(back.max()) + 32
     for r, row in enumerate(showcase.ROWS):
         centres = showcase._project(np.array([showcase._centre(r, c)
                                               for c in range(showcase.COLUMNS)]), (w, h))
         for c, (x, y) in enumerate(centres):
             patch = img[int(y) - 3:int(y) + 4, int(x) - 3:int(x) + 4]
-            assert patch.max() >= 3 + 32, f"{row.title} sphere {c} is black"
+            assert patch.max() >= lit, f"{row.title} sphere {c} is black"
     # the rows are distinct: each row's mean colour differs from the next one's
     means = [img[int(y) - 20:int(y) + 20].reshape(-1, 3).mean(axis=0)
              for y in showcase._project(np.array([showcase._centre(r, 2) for r in
