@@ -57,6 +57,7 @@ from .errors import UserError, show, show_path, unknown_name
 from .files import check_file_name, check_path_text
 from .lightset import Light, LightSet, light
 from .material import COLOUR_PARAMS, KD_SOURCES, Material, material, route_flat
+from .modules import Module
 from .output import output_from_table
 from .params import Param
 from .registry import DEFAULT_REGISTRY, Registry
@@ -67,7 +68,10 @@ from .targets import DEFAULT_TARGET, get_target
 PRIMITIVES = ("sphere", "cube", "plane", "torus")
 
 MATERIAL_KEYS = ("diffuse", "specular", "toon", "ka", "kd", "ks", "texture", "kd_source",
-                 "variants")
+                 "variants", "diffuse_params", "specular_params", "toon_params")
+#: a role's own table of values (Python's ``diffuse_params=``...): the way to give a name
+#: that two chosen terms declare to one of them
+PARAM_TABLES = {"diffuse": "diffuse_params", "specular": "specular_params", "toon": "toon_params"}
 
 
 BACKGROUND = Param("background", "vec3", (0.0, 0.0, 0.0), 0.0, math.inf,
@@ -292,8 +296,34 @@ def material_from_table(table: Mapping[str, Any], where: str = "material",
         hint = f" (did you mean '{close[0]}'?)" if close else ""
         return UserError(f"{where}: {key!r} is neither a material key nor a parameter of "
                          f"{chosen}{hint}; choose from: {', '.join(sorted(accepted))}")
+    def ambiguous(key: str, owners: list[type[Module]]) -> UserError:
+        roles = [role for role, mod in modules if mod in owners]
+        tables = [PARAM_TABLES[role] for role in roles]
+        return UserError(f"{where}: {key!r} is a parameter of both "
+                         f"{' and '.join(mod.name for mod in owners)}, so a flat {key} is "
+                         f"ambiguous; give it to one in {' or '.join(tables)} (a scene's "
+                         f"{tables[-1]} = {{ {key} = ... }}, --param {tables[-1]}.{key}=...)")
     routed = route_flat(modules, {k: v for k, v in table.items() if k not in MATERIAL_KEYS},
-                        unknown)
+                        unknown, ambiguous)
+    for role, key in PARAM_TABLES.items():
+        given = table.get(key)
+        if given is None:
+            continue
+        owner = next((mod for r, mod in modules if r == role), None)
+        if owner is None:
+            raise UserError(f"{where}.{key}: no {role} term is chosen")
+        if not isinstance(given, Mapping):
+            raise UserError(f"{where}.{key} = {show(given)} must be a table of the {role} "
+                            f"term's ({owner.name}) values, e.g. {{ name = value }}")
+        for name, value in given.items():
+            if name not in owner.params_by_name():
+                raise UserError(f"{where}.{key}.{name}: {owner.name} has no parameter "
+                                f"{name!r}; it takes "
+                                f"{', '.join(p.name for p in owner.params) or 'none'}")
+            if name in routed[role]:
+                raise UserError(f"{where}: {name!r} is given twice, flat and in {key}; "
+                                "give it once")
+            routed[role][name] = value
     options: dict[str, dict[str, str]] = {"diffuse": {}, "specular": {}}
     variants = table.get("variants", {})
     if not isinstance(variants, Mapping):

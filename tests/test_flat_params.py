@@ -153,6 +153,54 @@ def test_a_name_in_two_terms_is_refused_flat(tmp_path):
         mat.with_params(ns=6)
 
 
+def test_a_scene_gives_a_name_in_two_terms_to_one_by_its_table(tmp_path):
+    """A scene file has no keyword arguments: a flat name that two chosen terms declare was
+    given to the diffuse. It is refused, naming both tables; ``diffuse_params`` and
+    ``specular_params`` (Python's words) give it to one term each."""
+    registry = _clashing_registry(tmp_path)
+    where = "scene.toml: objects[0].material"
+    with pytest.raises(s.UserError) as info:
+        material_from_table({"diffuse": "shiny", "specular": "blinn_phong", "ns": 5}, where,
+                            registry)
+    said = str(info.value)
+    assert said.startswith(f"{where}: 'ns' is a parameter of both shiny and blinn_phong")
+    assert "diffuse_params or specular_params" in said and "specular_params = { ns = ... }" in said
+    mat = material_from_table({"diffuse": "shiny", "specular": "blinn_phong",
+                               "diffuse_params": {"ns": 5}, "specular_params": {"ns": 50}},
+                              where, registry)
+    values = mat.uniform_values()
+    assert (values["uShinyNs"], values["uBlinnPhongNs"]) == (5.0, 50.0)
+
+
+@pytest.mark.parametrize("table, said", [
+    ({"specular_params": {"ns": 5}}, "material.specular_params: no specular term is chosen"),
+    ({"diffuse": "oren_nayar", "diffuse_params": 0.3},
+     "material.diffuse_params = 0.3 must be a table of the diffuse term's (oren_nayar) values"),
+    ({"diffuse": "oren_nayar", "diffuse_params": {"sigma": 0.3}},
+     "material.diffuse_params.sigma: oren_nayar has no parameter 'sigma'; it takes sigma2"),
+    ({"diffuse": "oren_nayar", "sigma2": 0.2, "diffuse_params": {"sigma2": 0.3}},
+     "material: 'sigma2' is given twice, flat and in diffuse_params"),
+    ({"diffuse": "oren_nayar", "diffuse_params": {"sigma2": 2.0}}, "sigma2 = 2 is outside"),
+])
+def test_a_role_table_is_checked(table, said):
+    with pytest.raises(s.UserError) as info:
+        material_from_table(table)
+    assert said in str(info.value) and "\n" not in str(info.value)
+
+
+def test_param_takes_a_role_table(tmp_path):
+    """``--param specular_params.ns=50`` is a scene's ``specular_params = { ns = 50 }``."""
+    import json
+
+    from shadergen.cli import main
+
+    assert main(["generate", "--specular", "blinn_phong", "--light", "directional",
+                 "--param", "specular_params.ns=50", "-o", str(tmp_path)]) == 0
+    manifest = json.loads(next(tmp_path.glob("*.json")).read_text())
+    ns = next(u for u in manifest["uniforms"] if u["name"] == "uBlinnPhongNs")
+    assert ns["value"] == 50.0
+
+
 @pytest.mark.parametrize("value, said", [
     (float("nan"), "oren_nayar.sigma2 = nan must be finite"),
     (1e39, "oren_nayar.sigma2 = 1e+39 is outside [0, 1]"),

@@ -130,6 +130,11 @@ def _from_flags(args: argparse.Namespace) -> Chosen:
     for name, value in key_values(args.param, "--param").items():
         if name in ("diffuse", "specular", "toon", "variants"):
             raise UserError(f"--param {name}: use --{name} instead")
+        role_table, dot, inner = name.partition(".")
+        if dot and role_table in scene_file.PARAM_TABLES.values():
+            # --param specular_params.ns=50: a scene's specular_params = { ns = 50 }
+            table.setdefault(role_table, {})[inner] = value  # type: ignore[union-attr]
+            continue
         table[name] = value
     variants = key_values(args.variant, "--variant")
     if variants:

@@ -177,6 +177,11 @@ export interface MaterialValues {
   diffuse?: string | { model: string; params: Record<string, number>; options?: Record<string, string> } | null;
   specular?: string | { model: string; params: Record<string, number>; options?: Record<string, string> } | null;
   quantizer?: string | { model: string; params: Record<string, number> } | null;
+  /** one term's values, for a name both chosen models declare (a scene file's
+   *  specular_params = { ns = 64 }) */
+  diffuse_params?: Record<string, number>;
+  specular_params?: Record<string, number>;
+  toon_params?: Record<string, number>;
   [parameter: string]: unknown;
 }
 export interface Options {

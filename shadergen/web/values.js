@@ -41,9 +41,20 @@ function missingValue(manifest, values, uniform, what) {
   return new Error(`${uniform}: ${what}; pair ${manifest.name} takes ${materialShape(manifest)}` + how + keysShown(values));
 }
 
-/** Where a term's parameters are read: `values[term].params` (nested) or `values` (flat). */
+/** Where a term's parameters are read: `values[term].params` (nested), the term's own
+ *  table `values[term + "_params"]` (a scene file's specular_params = { ns = 64 }), or
+ *  `values` (flat). */
 function termParams(manifest, values, u) {
-  const f = u.feed, term = values[f.term];
+  const f = u.feed, term = values[f.term], table = values[`${f.term}_params`];
+  if (table !== undefined) {
+    if (table === null || typeof table !== "object" || Array.isArray(table)) {
+      throw new Error(`${u.name}: the material's ${f.term}_params is ${shown(table)}, not a table of the ${f.model} term's values ({${f.field}: ...})`);
+    }
+    if (Object.hasOwn(table, f.field) && Object.hasOwn(values, f.field)) {
+      throw new Error(`${u.name}: the material gives ${f.field} twice, flat and in ${f.term}_params; give it once`);
+    }
+    if (Object.hasOwn(table, f.field) || (f.inputs || []).some((i) => Object.hasOwn(table, i))) return table;
+  }
   if (term === undefined || term === null || typeof term === "string") {
     if (typeof term === "string" && term !== f.model) {
       throw new Error(`${u.name}: the material's ${f.term} is ${term}, the pair's is ${f.model}`);

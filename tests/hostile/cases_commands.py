@@ -65,4 +65,27 @@ def _scene_models() -> list[Case]:
     return out
 
 
-CASES: list[Case] = _accuracy_flags() + _validate_filters() + _scene_models()
+def _role_tables() -> list[Case]:
+    """A term's own table of values (``specular_params = { ns = 64 }``, ``--param
+    specular_params.ns=64``), the way to a name two chosen terms declare."""
+    return [
+        Case("specular_params not a table", ("generate", "bad.toml"),
+             "bad.toml: objects[0].material.specular_params = 'x' must be a table of the "
+             "specular term's (phong) values",
+             scene(objects='[[objects]]\nmaterial = { specular = "phong", '
+                           'specular_params = "x" }\n')),
+        Case("diffuse_params naming no parameter", ("generate", "bad.toml"),
+             "bad.toml: objects[0].material.diffuse_params.sigma: oren_nayar has no parameter "
+             "'sigma'; it takes sigma2",
+             scene(objects='[[objects]]\nmaterial = { diffuse = "oren_nayar", '
+                           'diffuse_params = { sigma = 0.3 } }\n')),
+        Case("--param specular_params.* without a specular",
+             ("generate", "--light", "directional", "--param", "specular_params.ns=8"),
+             "--param.specular_params: no specular term is chosen"),
+        Case("--param specular_params.ns out of range",
+             ("generate", "--specular", "phong", "--light", "directional", "--param",
+              "specular_params.ns=-1"), "phong.ns = -1 is outside"),
+    ]
+
+
+CASES: list[Case] = _accuracy_flags() + _validate_filters() + _scene_models() + _role_tables()

@@ -50,3 +50,13 @@ test("a wrong shape is refused with the shape the pair takes", () => {
   assert.throws(() => value({ diffuse: 3 }, "uOrenNayarSigma2"), /the material's diffuse is 3, not "oren_nayar" or \{model: "oren_nayar", params\}/);
   assert.throws(() => value({ sigma2: "0.3" }, "uOrenNayarSigma2"), /uOrenNayarSigma2: oren_nayar.sigma2 is "0.3", not a finite number/);
 });
+
+test("a term's own table, as a scene file's specular_params = { ns = 64 }", () => {
+  const values = { kd: [1, 1, 1], sigma2: 0.3, specular_params: { ns: 50 } };
+  assert.equal(value(values, "uBlinnPhongNs"), 50);
+  assert.deepEqual([...value(values, "uHalf")], [25]);
+  assert.equal(value(values, "uOrenNayarSigma2"), 0.3);  // no diffuse_params: flat
+  assert.equal(value({ ns: 8, diffuse_params: { sigma2: 0.2 } }, "uBlinnPhongNs"), 8);
+  assert.throws(() => value({ ns: 8, specular_params: { ns: 9 } }, "uBlinnPhongNs"), /gives ns twice, flat and in specular_params/);
+  assert.throws(() => value({ specular_params: 3 }, "uBlinnPhongNs"), /specular_params is 3, not a table of the blinn_phong term's values/);
+});
