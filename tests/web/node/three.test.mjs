@@ -69,3 +69,60 @@ test("a geometry gets the pair's attribute names as aliases of three's", { skip 
   bare.setAttribute("position", new THREE.BufferAttribute(new Float32Array(9), 3));
   assert.throws(() => threeGeometry(pair, bare), /geometry "" has no normal attribute, which aNormal \(vertex normal\) reads/);
 });
+
+// threeMaterial's pair-set forms, without WebGL: a draw is three.js calling the material's
+// onBeforeRender; the pair it then holds is the one for the scene's light counts.
+const fakePair = (lights) => ({
+  vertex: "#version 300 es\nvoid main() {}\n", fragment: "#version 300 es\nvoid main() {}\n",
+  manifest: { manifest_version: 2, name: `lambert__${Object.entries(lights).map(([k, n]) => k + n).join("+")}`,
+              target: "es300", lights, uniforms: [], attributes: [] },
+});
+function drawWith(material, scene, frame) {
+  const camera = new THREE.PerspectiveCamera();
+  const mesh = new THREE.Mesh(new THREE.BufferGeometry(), material);
+  material.onBeforeRender({ info: { render: { frame } } }, scene, camera, mesh.geometry, mesh);
+  return material.userData.shadergen.pair;
+}
+
+test("a pair set follows the scene's light counts, in each of its forms", { skip }, async () => {
+  const { threeMaterial } = await import("../../../shadergen/web/three.js");
+  const one = fakePair({ directional: 1 }), two = fakePair({ directional: 2 });
+  const both = fakePair({ ambient: 1, directional: 1 });
+  const forms = { array: [one, two, both], object: { a: one, b: two, c: both },
+                  function: (counts) => ({ 1: one, 2: two })[counts.directional] && !counts.ambient
+                    ? ({ 1: one, 2: two })[counts.directional] : both };
+  for (const [form, pairs] of Object.entries(forms)) {
+    const scene = new THREE.Scene();
+    scene.add(new THREE.DirectionalLight());
+    const material = threeMaterial(THREE, pairs, {});
+    assert.equal(drawWith(material, scene, 1), one, form);
+    const version = material.version;
+    scene.add(new THREE.DirectionalLight());
+    assert.equal(drawWith(material, scene, 2), two, form);
+    assert.ok(material.version > version, `${form}: a new pair is a new program`);
+    scene.remove(scene.children[1]);
+    scene.add(new THREE.AmbientLight());
+    assert.equal(drawWith(material, scene, 3), both, form);
+    const still = material.version;
+    assert.equal(drawWith(material, scene, 4), both, form);
+    assert.equal(material.version, still, `${form}: the same lights compile nothing`);
+  }
+  // a single pair never switches: the scene's extra light is an error naming both
+  const scene = new THREE.Scene();
+  scene.add(new THREE.DirectionalLight(), new THREE.AmbientLight());
+  assert.throws(() => drawWith(threeMaterial(THREE, one, {}), scene, 1), /pair lambert__directional1 has no ambient light/);
+});
+
+test("a pair set that cannot serve the lights is refused, naming them", { skip }, async () => {
+  const { threeMaterial } = await import("../../../shadergen/web/three.js");
+  const one = fakePair({ directional: 1 }), two = fakePair({ directional: 2 });
+  assert.throws(() => threeMaterial(THREE, [one, fakePair({ directional: 1 })], {}),
+    /pairs lambert__directional1 and lambert__directional1 both have the lights directional1/);
+  assert.throws(() => threeMaterial(THREE, [], {}), /pairs is .*not a pair, a function \(counts\) => pair, or an array or object of pairs/);
+  const scene = new THREE.Scene();
+  scene.add(new THREE.PointLight());
+  assert.throws(() => drawWith(threeMaterial(THREE, [one, two], {}), scene, 1),
+    /no pair for the scene's lights positional1 \(the pairs have directional1, directional2\)/);
+  assert.throws(() => drawWith(threeMaterial(THREE, () => two, {}), scene, 1),
+    /the pair for the scene's lights positional1 is lambert__directional2, whose lights are directional2/);
+});
