@@ -31,7 +31,7 @@ from .errors import UserError
 from .glslang import validate_files
 from .material import MaterialStructure
 from .matrix_filter import Only, modules_of
-from .output import ENCODINGS, TONE_MAPS, Output
+from .output import DITHERS, ENCODINGS, TONE_MAPS, Output
 from .registry import DEFAULT_REGISTRY, Registry
 from .targets import TARGETS, get_target
 
@@ -137,13 +137,16 @@ def output_specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] |
                  precision: str = "highp") -> Iterator[PairSpec]:
     """The output stage (docs/output.md): every tone map x encoding on ``targets`` (in
     mediump, their ES ones) on one material, Lambert + Blinn-Phong under one directional
-    light: the stage follows the shading, whatever computed it."""
+    light: the stage follows the shading, whatever computed it; and every dither after
+    each encoding (it reads gl_FragCoord alone, whatever the tone map)."""
     terms = [(n, registry.brdf(role, n).resolve_options(None))
              for role, n in (("diffuse", "lambert"), ("specular", "blinn_phong"))]
     structure = MaterialStructure(*terms, None, "uniform")
     for target in targets or list(TARGETS):
         if precision == "highp" or get_target(target).es:
-            for form in itertools.product(TONE_MAPS, ENCODINGS):
+            forms = [(t, e, "none") for t, e in itertools.product(TONE_MAPS, ENCODINGS)]
+            forms += [("none", e, d) for e in ENCODINGS for d in DITHERS if d != "none"]
+            for form in forms:
                 yield PairSpec(structure, (("directional", 1),), target, precision,
                                output=form)
 
@@ -267,7 +270,7 @@ def check_chunk(chunk: Sequence[PairSpec]) -> Summary:
                 pair = compose(spec.material, dict(spec.lights), spec.target, spec.precision,
                                registry=_REGISTRY, light_loops=spec.light_loops,
                                allow_over_limits=True,
-                               output=Output(*spec.output) if spec.output else None)
+                               output=Output.of_form(spec.output) if spec.output else None)
             except UserError:
                 summary.refused += 1
                 continue

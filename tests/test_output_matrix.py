@@ -7,10 +7,12 @@ from __future__ import annotations
 import itertools
 
 from shadergen import matrix
-from shadergen.output import ENCODINGS, TONE_MAPS
+from shadergen.output import DITHERS, ENCODINGS, TONE_MAPS
 from shadergen.targets import TARGETS, get_target
 
-FORMS = set(itertools.product(TONE_MAPS, ENCODINGS))
+#: every tone map x encoding undithered, and each dither after each encoding
+FORMS = {(t, e, "none") for t, e in itertools.product(TONE_MAPS, ENCODINGS)} | {
+    ("none", e, d) for e in ENCODINGS for d in DITHERS if d != "none"}
 
 
 def test_every_tone_map_and_encoding_on_every_target():
@@ -33,7 +35,7 @@ def test_validate_all_checks_them_on_es100(monkeypatch):
 
 
 def test_each_form_is_its_own_source(monkeypatch):
-    """A chunk composes each spec with its stage: 24 forms are 24 fragment codes, not one
+    """A chunk composes each spec with its stage: each form is its own fragment code, not one
     pair without a stage checked 24 times."""
     chunk = list(matrix.output_specs(targets=["es100"], precision="mediump"))
     monkeypatch.setattr(matrix, "_VERDICTS", {})  # glslang's verdicts, by code
@@ -48,5 +50,6 @@ def test_cli_docs_quote_the_counts():
     text = " ".join((Path(__file__).parents[1] / "docs" / "cli.md").read_text().split())
     highp, mediump = (len(list(matrix.output_specs(precision=p))) for p in ("highp", "mediump"))
     assert (f"The output stage ([output.md](output.md)) adds {highp} pairs: every tone map x "
-            f"encoding ({len(TONE_MAPS)} x {len(ENCODINGS)})") in text
+            f"encoding ({len(TONE_MAPS)} x {len(ENCODINGS)}), and each encoding dithered "
+            f"({len(ENCODINGS)} x {len(DITHERS) - 1})") in text
     assert f"the output stage's {mediump} mediump pairs ({2 * mediump} sources)" in text

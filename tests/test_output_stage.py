@@ -15,12 +15,14 @@ import shadergen as s
 from shadergen.compose import compose
 from shadergen.errors import UserError
 from shadergen.glslang import validate_sources
-from shadergen.output import ENCODINGS, TONE_MAPS, Output, output_from_table
+from shadergen.output import DITHERS, ENCODINGS, TONE_MAPS, Output, output_from_table
 from tiers import targets
 
 MATERIAL = ("lambert", "blinn_phong")
 LIGHTS = [s.light("directional"), s.light("positional")]
-FORMS = [(t, e) for t in TONE_MAPS for e in ENCODINGS]
+#: every tone map x encoding, and each dither after each encoding (as validate --all's)
+FORMS = [(t, e, "none") for t in TONE_MAPS for e in ENCODINGS] + [
+    ("none", e, d) for e in ENCODINGS for d in DITHERS if d != "none"]
 
 
 def _pair(target="glsl330", precision="highp", output=None):
@@ -34,7 +36,7 @@ def test_every_stage_on_every_target_passes_glslang(target):
     sources = []
     for precision in ("highp", "mediump"):
         for form in FORMS:
-            pair = _pair(target, precision, Output(*form))
+            pair = _pair(target, precision, Output.of_form(form))
             assert "uExposure" in pair.fragment
             assert not re.search(r"\buint\b|\bround\s*\(", pair.fragment)
             tag = f"{pair.name}-{precision}"
@@ -53,7 +55,7 @@ def test_no_stage_is_the_pair_as_it_was():
 
 
 def test_form_is_in_the_key_and_exposure_is_not():
-    keys = {_pair(output=Output(*form)).key for form in FORMS}
+    keys = {_pair(output=Output.of_form(form)).key for form in FORMS}
     assert len(keys) == len(FORMS) and _pair().key not in keys
     dim, bright = _pair(output=Output("aces", "srgb", 0.25)), _pair(output=Output("aces", "srgb", 8))
     assert dim.key == bright.key and dim.fragment == bright.fragment
@@ -68,6 +70,12 @@ def test_pair_carries_exactly_the_chosen_stage():
         assert other not in f
     linear = _pair(output=Output("reinhard", "linear")).fragment
     assert "encode" not in linear and "toneMapReinhard(min(color * uExposure" in linear
+    assert "dither" not in f.lower() and "gl_FragCoord" not in f  # no dither unless asked
+    dithered = _pair(output=Output("agx", "srgb", dither="bayer"))
+    assert "ditherBayer(encodeSrgb(toneMapAgx(min(color * uExposure, MAX_VALUE))))" in \
+        dithered.fragment
+    assert dithered.name.endswith("__agx-srgb-bayer") and dithered.key != pair.key
+    assert _pair(output=Output("agx", "srgb")).name.endswith("__agx-srgb")
     uniform = next(u for u in pair.uniforms if u.name == "uExposure")
     assert uniform.feed == {"source": "output", "field": "exposure", "how": "value"}
     assert pair.defaults["uExposure"] == 1.0
@@ -82,20 +90,27 @@ def test_deferred_passes_carry_no_stage_and_the_copy_carries_it_once():
     texts = [p.fragment for p in (*d.geometry, *d.screen) if p is not None]
     assert texts and not any("uExposure" in t or "toneMap" in t for t in texts)
     _, plain = copy_sources("precise")
-    _, staged = copy_sources("precise", ("neutral", "srgb"))
+    _, staged = copy_sources("precise", ("neutral", "srgb", "none"))
     assert "uExposure" not in plain
     assert staged.count("toneMapNeutral(") == 2  # its definition and its one call
     assert "encodeSrgb(toneMapNeutral(min(texelFetch(uImage, texel, 0).rgb * uExposure" \
         in staged
+    _, dithered = copy_sources("precise", ("neutral", "srgb", "bayer"))
+    assert "ditherBayer(encodeSrgb(toneMapNeutral(" in dithered and "ditherBayer" not in staged
 
 
 def test_scene_file_output_table():
     assert output_from_table({"tone_map": "aces", "encoding": "srgb", "exposure": 2}) == \
         Output("aces", "srgb", 2.0)
     assert output_from_table({"ev100": 0}).exposure == pytest.approx(1 / 1.2)
+    assert output_from_table({"encoding": "srgb", "dither": "bayer"}) == \
+        Output("none", "srgb", dither="bayer")
+    assert output_from_table({}).dither == "none"
     for table, said in (({"tone_map": "acse"}, "did you mean 'aces'"),
                         ({"exposure": 0}, "above 0"), ({"exposure": 1, "ev100": 1}, "not both"),
-                        ({"gain": 1}, "unknown key 'gain'"), ({"encoding": 3}, "a name")):
+                        ({"gain": 1}, "unknown key 'gain'"), ({"encoding": 3}, "a name"),
+                        ({"dither": "bayr"}, r"unknown dither 'bayr' \(did you mean 'bayer'\?\)"),
+                        ({"dither": True}, "dither = true must be a name")):
         with pytest.raises(UserError, match=said):
             output_from_table(table)
 
@@ -129,12 +144,13 @@ MAX_MODULE_LEVELS = 0.05
 def test_each_module_on_gl_is_its_reference(gl):
     from shadergen.runtime.output import measure
 
-    rows = {r["name"]: r for r in measure(gl)}
-    assert set(rows) == {*TONE_MAPS, *ENCODINGS}
+    rows = {(r["kind"], r["name"]): r for r in measure(gl)}
+    assert set(rows) == {*(("tone map", n) for n in TONE_MAPS),
+                         *(("encoding", n) for n in ENCODINGS), *(("dither", n) for n in DITHERS)}
     for name, row in rows.items():
         assert row["vs_reference"] <= MAX_MODULE_LEVELS, row
-    assert rows["srgb"]["vs_srgb"] <= MAX_MODULE_LEVELS  # the exact one is exact
-    assert rows["gamma22"]["vs_srgb"] > 5 and rows["srgb_sqrt"]["vs_srgb"] > 1
+    assert rows["encoding", "srgb"]["vs_srgb"] <= MAX_MODULE_LEVELS  # the exact one is exact
+    assert rows["encoding", "gamma22"]["vs_srgb"] > 5 and rows["encoding", "srgb_sqrt"]["vs_srgb"] > 1
 
 
 def test_a_wrong_module_fails_its_reference(gl):

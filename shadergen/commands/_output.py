@@ -5,7 +5,7 @@ from __future__ import annotations
 import argparse
 
 from ..errors import UserError
-from ..output import ENCODINGS, TONE_MAPS, Output, check_exposure
+from ..output import DITHERS, ENCODINGS, TONE_MAPS, Output, check_exposure
 
 
 def _exposure(text: str) -> float:
@@ -36,6 +36,9 @@ def add_output_flags(p: argparse.ArgumentParser, gamma: bool = True) -> None:
     g.add_argument("--encoding", choices=sorted(ENCODINGS), metavar="NAME",
                    help="linear (the default), srgb (exact, IEC 61966-2-1), gamma22 "
                    "(pow(x, 1/2.2)), srgb_sqrt (three sqrt, Taylor 2012)")
+    g.add_argument("--dither", choices=sorted(DITHERS), metavar="NAME",
+                   help="none (the default), bayer (ordered dithering, an 8 x 8 Bayer "
+                   "matrix, before the 8-bit write: no bands in slow gradients)")
     if gamma:
         g.add_argument("--gamma", action="store_true",
                        help="the same as --encoding srgb (kept as its older spelling): "
@@ -50,8 +53,10 @@ def output_of(args: argparse.Namespace, scene_output: Output | None = None) -> O
         if encoding not in (None, "srgb"):
             raise UserError(f"--gamma is --encoding srgb: it contradicts --encoding {encoding}")
         encoding = "srgb"
-    if args.exposure is None and args.tone_map is None and encoding is None:
+    dither = getattr(args, "dither", None)
+    if args.exposure is None and args.tone_map is None and encoding is None and dither is None:
         return scene_output
     base = scene_output or Output()
     return Output(args.tone_map or base.tone_map, encoding or base.encoding,
-                  args.exposure if args.exposure is not None else base.exposure)
+                  args.exposure if args.exposure is not None else base.exposure,
+                  dither or base.dither)

@@ -207,7 +207,7 @@ def run(args: argparse.Namespace) -> int:
 
         _check_deferred_flags(args)
         if output_of(args) is not None:
-            raise UserError("--exposure, --tone-map, --encoding, --gamma: the deferred "
+            raise UserError("--exposure, --tone-map, --encoding, --dither, --gamma: the deferred "
                             "programs write floats for a later pass and carry no output "
                             "stage (a runtime's final copy runs it: docs/output.md)")
         chosen = choose(args)

@@ -36,10 +36,10 @@ class PairSpec:
     #: lights per pass of that loop: k > 1 writes k lights in its body (a partial
     #: unroll), the count's remainder after it, unrolled
     light_step: int = 1
-    #: the output stage's (tone map, encoding) of a pair for the screen; None: no stage
-    #: (linear unclamped radiance, for a float target or a later pass). Its exposure is a
-    #: uniform, not in the spec
-    output: tuple[str, str] | None = None
+    #: the output stage's (tone map, encoding, dither) of a pair for the screen; None: no
+    #: stage (linear unclamped radiance, for a float target or a later pass). Its exposure
+    #: is a uniform, not in the spec
+    output: tuple[str, str, str] | None = None
 
     @cached_property
     def key(self) -> str:
@@ -54,6 +54,8 @@ class PairSpec:
             del fields["light_step"]
         if self.output is None:
             del fields["output"]
+        elif self.output[2] == "none":  # undithered stages keep the keys they had
+            fields["output"] = list(self.output[:2])
         if not self.material.double_sided:
             del fields["material"]["double_sided"]
         canonical = json.dumps(fields, sort_keys=True, separators=(",", ":"))
@@ -62,7 +64,7 @@ class PairSpec:
 
 def spec_of(material: Material | MaterialStructure, lights: LightsLike, target: str,
             precision: str, registry: Registry, light_loops: bool = False,
-            light_step: int = 1, output: tuple[str, str] | None = None) -> PairSpec:
+            light_step: int = 1, output: tuple[str, str, str] | None = None) -> PairSpec:
     """The spec of a pair; ``light_loops`` and ``light_step`` are kept only where they
     change the source (a kind with enough lights to loop over), so that one source has
     one key."""
@@ -116,7 +118,10 @@ def pair_name(spec: PairSpec, registry: Registry) -> str:
     loops = ""
     if spec.light_loops:
         loops = "-loops" + (str(spec.light_step) if spec.light_step > 1 else "")
-    output = f"__{spec.output[0]}-{spec.output[1]}" if spec.output else ""
+    output = ""
+    if spec.output:
+        tone, encoding, dither = spec.output
+        output = f"__{tone}-{encoding}" + (f"-{dither}" if dither != "none" else "")
     return f"{'+'.join(terms)}__{lights}__{spec.target}{precision}{loops}{output}"
 
 

@@ -214,6 +214,55 @@ class SrgbSqrt(Encoding):
         return np.clip(0.585122381 * s1 + 0.783140355 * s2 - 0.368262736 * s3, 0.0, 1.0)
 
 
+# -- dithering ---------------------------------------------------------------------------
+
+
+class Dither(StageModule):
+    """After the encoding, before the 8-bit write: an offset per pixel. Its reference
+    takes the pixels' window coordinates (gl_FragCoord.xy, n x 2) as well."""
+
+    @staticmethod
+    def reference(x: np.ndarray, xy: np.ndarray | None = None) -> np.ndarray:
+        raise NotImplementedError
+
+
+class NoDither(Dither):
+    name, title = "none", "none"
+    summary = "the encoded values as they are: the target rounds each to its nearest level"
+
+    @staticmethod
+    def reference(x: np.ndarray, xy: np.ndarray | None = None) -> np.ndarray:
+        return np.asarray(x, dtype=np.float64)
+
+
+def bayer_matrix(size: int = 8) -> np.ndarray:
+    """Bayer's ordered-dither matrix (size a power of 2), integers 0 to size^2 - 1, by its
+    recursion M_2n = [[4 M_n, 4 M_n + 2], [4 M_n + 3, 4 M_n + 1]] (rows are y)."""
+    m = np.zeros((1, 1), dtype=np.int64)
+    while len(m) < size:
+        m = np.block([[4 * m, 4 * m + 2], [4 * m + 3, 4 * m + 1]])
+    return m
+
+
+class Bayer(Dither):
+    name, title, function, stem = "bayer", "ordered dithering (Bayer 8 x 8)", "ditherBayer", \
+        "dither_bayer"
+    summary = "+-1/2 level from an 8 x 8 Bayer matrix: the levels average to the value per tile"
+    stiff = ((0.0, "black stays 0"), (1.0, "white stays 1"), (0.5 / 255.0, "half a level"))
+
+    @staticmethod
+    def reference(x: np.ndarray, xy: np.ndarray | None = None) -> np.ndarray:
+        """x (n, 3) plus (M[y % 8, x % 8] / 64 + 1/128 - 1/2) / 255 at each pixel's
+        window coordinates xy (n, 2; pixel centres at +0.5)."""
+        x = np.asarray(x, dtype=np.float64)
+        if xy is None:
+            raise ValueError("the dither's reference needs the pixels' coordinates")
+        ij = np.floor(np.asarray(xy, dtype=np.float64)).astype(np.int64) % 8
+        b = bayer_matrix(8)[ij[:, 1], ij[:, 0]] / 64.0
+        return x + ((b + 1.0 / 128.0 - 0.5) / 255.0)[:, None]
+
+
 TONE_MAPS: dict[str, type[ToneMap]] = {
     m.name: m for m in (Clamp, Reinhard, AcesNarkowicz, AcesHill, Neutral, Agx)}
 ENCODINGS: dict[str, type[Encoding]] = {m.name: m for m in (Linear, Srgb, Gamma22, SrgbSqrt)}
+DITHERS: dict[str, type[Dither]] = {m.name: m for m in (NoDither, Bayer)}

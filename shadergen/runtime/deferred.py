@@ -39,9 +39,10 @@ MIN_DISTANCE = float(CONSTANTS_BY_NAME["MIN_DISTANCE"].highp)
 LIT_LARGEST = {"precise": "3.4e38", "compact": "65504.0"}
 
 
-def copy_sources(gbuffer: str, output: tuple[str, str] | None = None) -> tuple[str, str]:
+def copy_sources(gbuffer: str, output: tuple[str, str, str] | None = None
+                 ) -> tuple[str, str]:
     """The copy pass's vertex and fragment sources for the lit image of ``gbuffer``, with
-    the output stage of ``output`` (tone map, encoding): the one place a deferred frame
+    the output stage of ``output`` (tone map, encoding, dither): the one place a deferred frame
     runs it (its G-buffer and light passes write floats for a later pass)."""
     version = "#version 330 core"
     vertex = render("screen_vertex.glsl.j2", {

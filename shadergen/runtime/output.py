@@ -15,10 +15,11 @@ import moderngl
 import numpy as np
 
 from ..glsl import library_for
-from ..output import (ENCODINGS, EXPOSURE_UNIFORM, TONE_MAPS, Output, StageModule, srgb_exact,
-                      template_stage)
+from ..output import (DITHERS, ENCODINGS, EXPOSURE_UNIFORM, TONE_MAPS, Output, StageModule,
+                      srgb_exact, template_stage)
 
-__all__ = ["display_background", "measure", "output_stage", "run_module", "write_exposure"]
+__all__ = ["banding", "display_background", "measure", "output_stage", "probe_xy",
+           "run_module", "write_exposure"]
 
 #: the template's stage (shadergen.output.template_stage)
 output_stage = template_stage
@@ -62,8 +63,19 @@ def module_inputs(module: type[StageModule], encoding: bool) -> np.ndarray:
     return x.astype(np.float32)
 
 
+#: the probe's texture width: input i is the pixel (i % PROBE_WIDTH, i // PROBE_WIDTH)
+PROBE_WIDTH = 1024
+
+
+def probe_xy(n: int) -> np.ndarray:
+    """The window coordinates (gl_FragCoord.xy, pixel centres) of the probe's n inputs."""
+    i = np.arange(n)
+    return np.stack([i % PROBE_WIDTH + 0.5, i // PROBE_WIDTH + 0.5], axis=1)
+
+
 def run_module(ctx: moderngl.Context, module: type[StageModule], x: np.ndarray) -> np.ndarray:
-    """``module``'s GLSL function on each row of ``x`` (float32 in, RGBA32F out)."""
+    """``module``'s GLSL function on each row of ``x`` (float32 in, RGBA32F out), input i
+    at the pixel :func:`probe_xy` gives."""
     from ..templating import read_snippet, render
 
     path = module.path()
@@ -77,7 +89,7 @@ def run_module(ctx: moderngl.Context, module: type[StageModule], x: np.ndarray) 
     vertex = render("screen_vertex.glsl.j2", {"version_line": "#version 330 core", "es": False,
                                                "generator": "shadergen", "key": "-",
                                                "title": f"output probe: {module.title}"})
-    width = 1024
+    width = PROBE_WIDTH
     height = -(-len(x) // width)
     padded = np.zeros((width * height, 3), np.float32)
     padded[:len(x)] = x
@@ -98,10 +110,40 @@ def run_module(ctx: moderngl.Context, module: type[StageModule], x: np.ndarray) 
             thing.release()
 
 
+#: the banding measure's gradient: display values rising by BANDING_LEVELS levels across
+#: the probe's width (a band every PROBE_WIDTH / BANDING_LEVELS pixels without a dither),
+#: BANDING_ROWS rows high, read as the eye does a fine pattern: each BANDING_TILE^2 tile's
+#: mean
+BANDING_LEVELS = 8
+BANDING_ROWS = 64
+BANDING_TILE = 8
+
+
+def banding(ctx: moderngl.Context, module: type[StageModule]) -> float:
+    """The largest error, in levels, of a BANDING_TILE^2 tile's mean 8-bit level against
+    the mean of the exact values it shows, over a slow gradient of display values written
+    through ``module`` (a dither, or none) and rounded to 8 bits as a UNORM8 target does.
+    Without a dither a tile inside a band is up to half a level off (the steps); an ordered
+    dither over its whole period makes the tile's mean the value's."""
+    n = PROBE_WIDTH * BANDING_ROWS
+    column = np.arange(n) % PROBE_WIDTH
+    v = (16.0 + BANDING_LEVELS * column / (PROBE_WIDTH - 1)) / 255.0  # from level 16 up
+    x = np.repeat(v[:, None], 3, 1).astype(np.float32)
+    shown = np.rint(255.0 * np.clip(run_module(ctx, module, x), 0.0, 1.0))[:, 0]
+    exact = 255.0 * x[:, 0].astype(np.float64)
+    return float(np.abs(_tile_means(shown) - _tile_means(exact)).max())
+
+
+def _tile_means(a: np.ndarray) -> np.ndarray:
+    t = BANDING_TILE
+    return a.reshape(BANDING_ROWS // t, t, PROBE_WIDTH // t, t).mean(axis=(1, 3))
+
+
 def measure(ctx: moderngl.Context) -> list[dict[str, Any]]:
     """Each module's largest error on GL against its float64 reference, in 8-bit levels
     (x 255) of its output; encodings also against the exact sRGB curve, with the share
-    of inputs whose rounded 8-bit level differs from exact sRGB's."""
+    of inputs whose rounded 8-bit level differs from exact sRGB's; dithers (none among
+    them) with the banding they leave (:func:`banding`)."""
     rows = []
     for name, module in {**TONE_MAPS, **ENCODINGS}.items():
         encoding = name in ENCODINGS
@@ -116,4 +158,11 @@ def measure(ctx: moderngl.Context) -> list[dict[str, Any]]:
             row["vs_srgb"] = float(np.abs(got - exact).max() * 255)
             row["levels_off"] = float((np.rint(got * 255) != np.rint(exact * 255)).mean())
         rows.append(row)
+    for name, module in DITHERS.items():
+        x = module_inputs(module, True)
+        got = run_module(ctx, module, x)
+        want = module.reference(x.astype(np.float64), probe_xy(len(x)))
+        rows.append({"kind": "dither", "name": name, "title": module.title,
+                     "vs_reference": float(np.abs(got - want).max() * 255),
+                     "banding": banding(ctx, module)})
     return rows

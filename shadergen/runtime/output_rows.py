@@ -20,9 +20,9 @@ import numpy as np
 
 from ..accuracy.timing import WARMUP
 from ..glsl import library_for
-from ..output import ENCODINGS, TONE_MAPS, StageModule
+from ..output import DITHERS, ENCODINGS, TONE_MAPS, StageModule
 from ..templating import read_snippet, render
-from .output import measure
+from .output import BANDING_LEVELS, BANDING_TILE, PROBE_WIDTH, measure
 
 __all__ = ["OutputRow", "TOLERANCE_LEVELS", "measure_rows", "table"]
 
@@ -34,7 +34,7 @@ TOLERANCE_LEVELS = 0.05
 
 @dataclass
 class OutputRow:
-    kind: str  # "tone map" or "encoding"
+    kind: str  # "tone map", "encoding" or "dither"
     name: str
     title: str
     vs_reference: float  # largest error against the module's float64 reference, levels
@@ -42,6 +42,7 @@ class OutputRow:
     levels_off: float = math.nan  # share of inputs whose 8-bit level differs from sRGB's
     ms: float = math.nan  # median time of one full-frame pass of the module alone
     ms_over_copy: float = math.nan  # that, less the linear encoding's (a copy)
+    banding: float = math.nan  # a dither's: the largest 8 x 8 tile-mean error on a gradient
 
     @property
     def ok(self) -> bool:
@@ -95,16 +96,19 @@ def pass_times(ctx: moderngl.Context, modules: list[type[StageModule]], size: in
 def measure_rows(ctx: moderngl.Context, size: int = 1024, frames: int = 0) -> list[OutputRow]:
     """A row per tone map and encoding of the catalogue; ``frames`` > 0 times them."""
     rows = [OutputRow(r["kind"], r["name"], r["title"], r["vs_reference"],
-                      r.get("vs_srgb", math.nan), r.get("levels_off", math.nan))
+                      r.get("vs_srgb", math.nan), r.get("levels_off", math.nan),
+                      banding=r.get("banding", math.nan))
             for r in measure(ctx)]
     if frames > 0:
         # the linear encoding has no function: its pass is the copy the others add to
-        modules = [*TONE_MAPS.values(), *ENCODINGS.values()]
-        seconds = pass_times(ctx, modules, size, frames)
-        by_name = {(m in ENCODINGS.values(), m.name): s for m, s in zip(modules, seconds)}
-        copy = by_name[(True, "linear")]
+        # (and no dither's pass is that copy too)
+        kinds = {"tone map": TONE_MAPS, "encoding": ENCODINGS, "dither": DITHERS}
+        modules = [(kind, m) for kind, catalogue in kinds.items() for m in catalogue.values()]
+        seconds = pass_times(ctx, [m for _, m in modules], size, frames)
+        by_name = {(kind, m.name): s for (kind, m), s in zip(modules, seconds)}
+        copy = by_name[("encoding", "linear")]
         for row in rows:
-            row.ms = 1e3 * by_name[(row.kind == "encoding", row.name)]
+            row.ms = 1e3 * by_name[(row.kind, row.name)]
             row.ms_over_copy = row.ms - 1e3 * copy
     return rows
 
@@ -114,11 +118,12 @@ def _f(x: float, digits: str = ".5f") -> str:
 
 
 def table(rows: list[OutputRow], size: int, frames: int, renderer: str) -> str:
-    head = ["output stage", "module", "vs reference", "vs sRGB", "levels off", "ok", "ms",
-            "+ms"]
+    head = ["output stage", "module", "vs reference", "vs sRGB", "levels off", "banding", "ok",
+            "ms", "+ms"]
     lines = [[r.kind, r.name, _f(r.vs_reference), _f(r.vs_srgb, ".4g"),
               "-" if math.isnan(r.levels_off) else f"{100 * r.levels_off:.3g} %",
-              "ok" if r.ok else "FAIL", _f(r.ms, ".2f"), _f(r.ms_over_copy, "+.2f")]
+              _f(r.banding, ".3f"), "ok" if r.ok else "FAIL", _f(r.ms, ".2f"),
+              _f(r.ms_over_copy, "+.2f")]
              for r in rows]
     widths = [max(len(h), *(len(line[i]) for line in lines)) for i, h in enumerate(head)]
     fmt = "  ".join(f"{{:<{w}}}" if i < 2 else f"{{:>{w}}}" for i, w in enumerate(widths))
@@ -131,5 +136,8 @@ def table(rows: list[OutputRow], size: int, frames: int, renderer: str) -> str:
     out += ["", "Largest error on GL in 8-bit levels (x 255): a tone map against its float64 "
             "reference over 0 and 1e-4 to 1e4, an encoding against its own and against the "
             "exact sRGB curve over [0, 1]; levels off: inputs whose 8-bit level differs from "
-            f"exact sRGB's; ok: within {TOLERANCE_LEVELS} levels of its reference; {timed}."]
+            f"exact sRGB's; banding: a dither's (none among them) largest error of the mean "
+            f"8-bit level of a tile of {BANDING_TILE} x {BANDING_TILE} pixels, on a gradient "
+            f"of {BANDING_LEVELS} levels over {PROBE_WIDTH} pixels; ok: within "
+            f"{TOLERANCE_LEVELS} levels of its reference; {timed}."]
     return "\n".join(out)

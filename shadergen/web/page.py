@@ -125,7 +125,7 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
         "background": [float(x) for x in (output.apply(description.background) if output
                                           else description.background)],
         "output": output and {"tone_map": output.tone_map, "encoding": output.encoding,
-                              "exposure": output.exposure},
+                              "exposure": output.exposure, "dither": output.dither},
         "camera": _plain(asdict(description.camera)),
         "lights": [{"kind": lt.kind, "params": _plain(dict(lt.params))}
                    for lt in description.lights.lights],

@@ -312,7 +312,7 @@ export const MAX_EXPOSURE: number;
  *  of `scene`, from its next draw. Throws on any other value. */
 export function setExposure(scene: Scene, value: number): void;
 /** The page's output stage, or null (linear output). */
-export function outputOf(data: SceneData): { tone_map: string; encoding: string; exposure: number } | null;
+export function outputOf(data: SceneData): { tone_map: string; encoding: string; exposure: number; dither?: string } | null;
 
 // ---- three.js: the three.js bridge (the caller passes its own THREE) ------------------------
 

@@ -88,4 +88,25 @@ def _role_tables() -> list[Case]:
     ]
 
 
-CASES: list[Case] = _accuracy_flags() + _validate_filters() + _scene_models() + _role_tables()
+def _dither() -> list[Case]:
+    """The output stage's dither (issue 24): a name it does not know, from the flag and
+    from a scene's [output], and the deferred programs, which carry no stage."""
+    return [
+        Case("render --dither of no dither", ("render", "--dither", "blue"),
+             "argument --dither: invalid choice: 'blue' (choose from 'bayer', 'none')"),
+        Case("[output] dither of no dither", ("render", "bad.toml"),
+             "bad.toml: [output]: unknown dither 'ordered'; choose from: bayer, none", scene(
+                 top='[output]\ndither = "ordered"\n')),
+        Case("[output] dither not a name", ("render", "bad.toml"),
+             "bad.toml: [output]: dither = 1 must be a name", scene(
+                 top="[output]\ndither = 1\n")),
+        Case("generate --pipeline deferred --dither", ("generate", "--pipeline", "deferred",
+                                                       "--light", "directional", "--dither",
+                                                       "bayer"),
+             "--exposure, --tone-map, --encoding, --dither, --gamma: the deferred programs "
+             "write floats"),
+    ]
+
+
+CASES: list[Case] = _accuracy_flags() + _validate_filters() + _scene_models() + \
+    _role_tables() + _dither()

@@ -8,6 +8,7 @@ from .cases import ApiCase
 
 def _api() -> list[ApiCase]:
     import shadergen as s
+    from shadergen.output import Output
 
     def on(**params: object) -> object:
         return s.material("oren_nayar", "blinn_phong", **params)  # type: ignore[arg-type]
@@ -32,6 +33,10 @@ def _api() -> list[ApiCase]:
         ApiCase("Material.with_params(sigma=...)",
                 lambda: on().with_params(sigma=0.3),  # type: ignore[attr-defined]
                 "material('oren_nayar', 'blinn_phong').with_params: no parameter 'sigma'"),
+        ApiCase("Output(dither='blue')", lambda: Output("none", "srgb", dither="blue"),
+                "unknown dither 'blue'"),
+        ApiCase("Output(dither=None)", lambda: Output("none", "srgb", dither=None),  # type: ignore[arg-type]
+                "unknown dither None"),
     ]
 
 

@@ -135,3 +135,48 @@ def test_encoding_left_out_on_one_side_fails(page, tmp_path):
     ok, said = agrees(api_image(name, Output("aces", "linear", 1.5)),
                       render_png(name, tmp_path, FLAGS), interior(name, size))
     assert not ok, f"the API without the encoding went unnoticed: {said}"
+
+
+#: a dithered picture against render's: the share of interior pixels whose level may
+#: differ, over the share that differs without a dither (measured in the same test). Both
+#: sides add the same offset, a function of gl_FragCoord alone, before rounding: a pixel
+#: differs only where the two float32 pipelines' ulp-sized difference lands on a level's
+#: half, as without a dither (4.2 % of course.toml's pixels by one level, SwiftShader
+#: against llvmpipe, dithered or not); an offset missing or moved changes about a
+#: quarter of them (the mean |offset| is a quarter level)
+DITHER_OVER_PLAIN = 1.5
+DITHER_SLACK = 0.002
+
+
+def _differing(image: np.ndarray, reference: np.ndarray, mask: np.ndarray) -> float:
+    return float((np.abs(image.astype(int) - reference.astype(int)).max(axis=-1) > 0)[mask]
+                 .mean())
+
+
+def _page(page, tmp_path: Path, name: str, target: str, flags: list[str]) -> np.ndarray:
+    folder = tmp_path / f"web-{target}-{len(flags)}"
+    assert main(["web", str(SCENES[name]), "-o", str(folder), "--target", target, *flags]) == 0
+    return browser_image(page, folder, size_of(name))
+
+
+def test_a_dithered_picture_is_the_same_everywhere(page, tmp_path):
+    """``--dither bayer``: the page on WebGL2 and WebGL1 and the API draw render's
+    dithered picture: no more pixels differ than without a dither (DITHER_OVER_PLAIN);
+    the undithered render (the sabotage: the dither left out on one side) differs in
+    several times more."""
+    name = "course"
+    mask = interior(name, size_of(name))
+    flags = [*FLAGS, "--dither", "bayer"]
+    plain_render = render_png(name, tmp_path, FLAGS)
+    bound = DITHER_OVER_PLAIN * _differing(_page(page, tmp_path, name, "es300", FLAGS),
+                                           plain_render, mask) + DITHER_SLACK
+    reference = render_png(name, tmp_path, flags)
+    sides = {"api": api_image(name, Output("aces", "srgb", 1.5, "bayer"))}
+    for target in ("es300", "es100"):
+        sides[f"web {target}"] = _page(page, tmp_path, name, target, flags)
+    for side, image in sides.items():
+        share = _differing(image, reference, mask)
+        print(f"{side}: {100 * share:.3f} % of pixels differ (bound {100 * bound:.3f} %)")
+        assert share <= bound, f"{side}: {100 * share:.2f} % of pixels differ"
+    sabotage = _differing(plain_render, reference, mask)
+    assert sabotage > 3 * bound, f"the dither left out: {100 * sabotage:.2f} % differ"
