@@ -156,7 +156,8 @@ window.shadergenPage = page;
 // the runtime's exports, for the console and for tests (the module is inlined above)
 window.shadergenRuntime = { Material, Mesh, Scene, LightFrame, Texture, program, programCount,
   compileExpression, evaluateExpression, derivedValue, identity4, multiply4, transpose,
-  perspective, lookAt, mat3Of, normalMatrix, transformPoint, transformDirection };
+  perspective, lookAt, mat3Of, normalMatrix, transformPoint, transformDirection, setExposure,
+  stageValue };
 page.ready = page.start(queryOptions()).catch((err) => {
   page.error = String(err && err.message || err);
   page.info.textContent = `shadergen: ${page.error}`;

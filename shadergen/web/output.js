@@ -3,6 +3,7 @@
 // (feed source "output"), so a page changes it with no new program.
 
 import { shown } from "./checks.js";
+import { stageValue } from "./stage.js";
 
 /** The largest exposure taken (shadergen.output.MAX_EXPOSURE). */
 export const MAX_EXPOSURE = 65536;
@@ -21,11 +22,14 @@ export function outputValue(material, feed) {
 }
 
 /** Set the exposure of every object of `scene` (a Scene of scenes.js), drawn from its
- *  next draw(); the background keeps the colour `shadergen web` computed for the
- *  page's own exposure. */
+ *  next draw(); the background, which no pair draws, becomes the stage's value of its
+ *  linear colour at that exposure (stage.js, the formulas of Output.apply). */
 export function setExposure(scene, value) {
   scene.exposure = checkedExposure(value, "setExposure(value)");
   for (const obj of scene.objects) obj.material.exposure = scene.exposure;
+  if (scene.output && scene.linearBackground) {
+    scene.background = stageValue({ ...scene.output, exposure: scene.exposure }, scene.linearBackground);
+  }
 }
 
 /** The page's output stage: {tone_map, encoding, exposure}, or null (linear output). */

@@ -124,6 +124,8 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
         # cleared as the stage makes it (the background is no pair's output)
         "background": [float(x) for x in (output.apply(description.background) if output
                                           else description.background)],
+        # what setExposure clears through the stage at another exposure (output.js)
+        "background_linear": [float(x) for x in description.background],
         "output": output and {"tone_map": output.tone_map, "encoding": output.encoding,
                               "exposure": output.exposure, "dither": output.dither},
         "camera": _plain(asdict(description.camera)),

@@ -25,8 +25,11 @@ export class Scene {
     this.lights = scene.lights;
     this.objects = objects;
     this.options = options;
-    // the output stage's exposure (a uniform; setExposure of output.js changes it)
+    // the output stage's exposure (a uniform; setExposure of output.js changes it), the
+    // stage, and the background's linear colour it is cleared through
     this.exposure = scene.output?.exposure ?? 1;
+    this.output = scene.output ?? null;
+    this.linearBackground = scene.background_linear ?? null;
   }
 
   static async create(gl, data, options = {}) {

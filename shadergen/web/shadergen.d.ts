@@ -294,7 +294,12 @@ export class Scene {
   static create(gl: GL, data: SceneData, options?: Options): Promise<Scene>;
   readonly name: string;
   camera: Camera;
+  /** the colour a frame clears to: the stage's value of the linear background */
   background: Numbers;
+  /** the scene's exposure, its output stage (null: linear output) and its linear background */
+  exposure: number;
+  readonly output: OutputStage | null;
+  readonly linearBackground: Numbers | null;
   lights: Light[];
   objects: SceneObject[];
   viewMatrix(): Float64Array;
@@ -308,11 +313,17 @@ export class Scene {
 
 /** The largest exposure taken. */
 export const MAX_EXPOSURE: number;
+/** An output stage as scene.json writes it (docs/output.md). */
+export interface OutputStage { tone_map: string; encoding: string; exposure: number; dither?: string }
 /** Set the exposure (a linear scale, in (0, MAX_EXPOSURE]; 1: as shaded) of every object
- *  of `scene`, from its next draw. Throws on any other value. */
+ *  of `scene`, from its next draw, and the background it clears to. Throws on any other
+ *  value. */
 export function setExposure(scene: Scene, value: number): void;
 /** The page's output stage, or null (linear output). */
-export function outputOf(data: SceneData): { tone_map: string; encoding: string; exposure: number; dither?: string } | null;
+export function outputOf(data: SceneData): OutputStage | null;
+/** The stage's float64 value (Output.apply) of a linear colour [r, g, b], before any
+ *  dither: what a frame clears its background to. */
+export function stageValue(output: OutputStage, rgb: Numbers): number[];
 
 // ---- three.js: the three.js bridge (the caller passes its own THREE) ------------------------
 

@@ -36,3 +36,4 @@ export {
 export { Scene } from "./scenes.js";
 export { threeLights, threeGeometry, threeMaterial } from "./three.js";
 export { MAX_EXPOSURE, setExposure, outputOf } from "./output.js";
+export { stageValue } from "./stage.js";

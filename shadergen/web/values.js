@@ -51,7 +51,7 @@ function termParams(manifest, values, u) {
       throw new Error(`${u.name}: the material's ${f.term}_params is ${shown(table)}, not a table of the ${f.model} term's values ({${f.field}: ...})`);
     }
     if (Object.hasOwn(table, f.field) && Object.hasOwn(values, f.field)) {
-      throw new Error(`${u.name}: the material gives ${f.field} twice, flat and in ${f.term}_params; give it once`);
+      throw new Error(`${u.name}: the material gives ${f.field} twice, as ${f.field} and in ${f.term}_params; give it once`);
     }
     if (Object.hasOwn(table, f.field) || (f.inputs || []).some((i) => Object.hasOwn(table, i))) return table;
   }

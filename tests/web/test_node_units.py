@@ -122,3 +122,43 @@ def test_the_evaluators_refuse_alike_in_one_line():
             assert "\n" not in want["error"] and len(want["error"]) < 300, text
     refused = [t for t, g in zip([*REFUSED, *LIMITS], _node_results(cases)) if isinstance(g, dict)]
     assert len(refused) == len(REFUSED) + 5  # the last three are within the limits
+
+
+def test_the_stage_in_node_matches_python():
+    """stage.js (the background's stage at run time) against Output.apply, every tone map x
+    encoding, on greys from 0 to 1e4, random colours and each module's stiff inputs, at
+    three exposures: both are float64 with the same operations, so they agree to a few ulp
+    (1e-12 on values in [0, 1]; a formula's constant off in its 4th digit moves 1e-4)."""
+    import numpy as np
+
+    from shadergen.output import ENCODINGS, TONE_MAPS, Output
+
+    rng = np.random.default_rng(26)
+    stiff = [s for m in (*TONE_MAPS.values(), *ENCODINGS.values()) for s, _ in m.stiff]
+    greys = np.concatenate([[0.0], np.geomspace(1e-4, 1e4, 60), stiff])
+    colours = np.concatenate([np.repeat(greys[:, None], 3, 1),
+                              10.0 ** rng.uniform(-4, 4, (60, 3))])
+    cases, want = [], []
+    for tone in TONE_MAPS:
+        for encoding in ENCODINGS:
+            for exposure in (0.25, 1.0, 3.0):
+                output = Output(tone, encoding, exposure)
+                cases.append([{"tone_map": tone, "encoding": encoding, "exposure": exposure},
+                              colours.tolist()])
+                want.append(output.apply(colours))
+    script = ("import { stageValue } from %s;\n"
+              "const cases = JSON.parse(require('fs').readFileSync(0, 'utf8'));\n"
+              % json.dumps((HERE / "stage.js").as_uri()))
+    script = script.replace("require('fs')", "(await import('node:fs'))")
+    script += ("console.log(JSON.stringify(cases.map(([o, rows]) => "
+               "rows.map((rgb) => stageValue(o, rgb)))));\n")
+    done = subprocess.run([_node(), "--input-type=module", "-e", script],
+                          input=json.dumps(cases), capture_output=True, text=True, timeout=60)
+    assert done.returncode == 0, done.stderr
+    got = json.loads(done.stdout)
+    for case, g, w in zip(cases, got, want):
+        assert np.abs(np.array(g) - w).max() < 1e-12, case[0]
+    # the sabotage: Reinhard's values against Narkowicz's expected ones are far off
+    by = {(c[0]["tone_map"], c[0]["encoding"], c[0]["exposure"]): i for i, c in enumerate(cases)}
+    wrong = np.array(got[by["reinhard", "srgb", 1.0]]) - want[by["aces", "srgb", 1.0]]
+    assert np.abs(wrong).max() > 1e-3

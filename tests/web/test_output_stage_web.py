@@ -180,3 +180,27 @@ def test_a_dithered_picture_is_the_same_everywhere(page, tmp_path):
         assert share <= bound, f"{side}: {100 * share:.2f} % of pixels differ"
     sabotage = _differing(plain_render, reference, mask)
     assert sabotage > 3 * bound, f"the dither left out: {100 * sabotage:.2f} % differ"
+
+
+def test_set_exposure_at_run_time_is_render_at_that_exposure(page, tmp_path):
+    """``setExposure(scene, x)`` on the page (its exposure a uniform, and the background,
+    which no pair draws, cleared through stage.js's float64 stage): the frame is render's
+    at exposure x by the rule above, its background level for level. The sabotage: the
+    background the page started with (what setExposure left before) is not render's."""
+    from .helpers import open_page, read_canvas
+
+    name = "course"
+    size = size_of(name)
+    folder = tmp_path / "web"
+    assert main(["web", str(SCENES[name]), "-o", str(folder), *FLAGS]) == 0
+    open_page(page, folder, size=f"{size[0]}x{size[1]}", antialias=0)
+    before = read_canvas(page)
+    page.evaluate("() => shadergenRuntime.setExposure(shadergenPage.scene, 4)")
+    after = read_canvas(page)
+    brighter = render_png(name, tmp_path, ["--tone-map", "aces", "--encoding", "srgb",
+                                           "--exposure", "4"])
+    ok, said = agrees(after, brighter, interior(name, size))
+    assert ok, f"setExposure(4) against render --exposure 4: {said}"
+    corner = (0, 0)
+    assert after[corner].tolist() == brighter[corner].tolist()
+    assert before[corner].tolist() != brighter[corner].tolist()

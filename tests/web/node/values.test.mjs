@@ -57,6 +57,6 @@ test("a term's own table, as a scene file's specular_params = { ns = 64 }", () =
   assert.deepEqual([...value(values, "uHalf")], [25]);
   assert.equal(value(values, "uOrenNayarSigma2"), 0.3);  // no diffuse_params: flat
   assert.equal(value({ ns: 8, diffuse_params: { sigma2: 0.2 } }, "uBlinnPhongNs"), 8);
-  assert.throws(() => value({ ns: 8, specular_params: { ns: 9 } }, "uBlinnPhongNs"), /gives ns twice, flat and in specular_params/);
+  assert.throws(() => value({ ns: 8, specular_params: { ns: 9 } }, "uBlinnPhongNs"), /gives ns twice, as ns and in specular_params/);
   assert.throws(() => value({ specular_params: 3 }, "uBlinnPhongNs"), /specular_params is 3, not a table of the blinn_phong term's values/);
 });
