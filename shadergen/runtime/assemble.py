@@ -1,14 +1,18 @@
-"""A runtime :class:`Scene` from a scene description (a TOML file, or the showcase)."""
+"""A runtime :class:`Scene` from a scene description (a TOML file, a glTF file, or the
+showcase)."""
 
 from __future__ import annotations
+
+import os
 
 import moderngl
 
 from ..scene_checks import check_object_meshes, object_matrix
 from ..output import Output
 from ..description import MeshArrays, SceneDescription
+from ..scenes import load as load_description
 from ..targets import DEFAULT_TARGET, get_target
-from .loading import mesh_from_name
+from .loading import check_scene_files, mesh_from_name
 from .mesh import Mesh
 from .scene import Scene
 
@@ -58,3 +62,17 @@ def _held(name: str, arrays: MeshArrays) -> Mesh:
     return Mesh(arrays.positions, arrays.indices, normals=arrays.normals,
                 texcoords=arrays.texcoords, colors=arrays.colors, name=name)
 
+
+
+def scene_from_file(ctx: moderngl.Context, path: str | os.PathLike[str], *,
+                    gltf_brdf: str = "mix", pipeline: str = "forward", gbuffer: str = "precise",
+                    light_form: str | None = None, output: Output | None = None) -> Scene:
+    """The runtime scene of a TOML scene file or a glTF 2.0 file (.gltf, .glb), as
+    ``shadergen render`` draws it: ``scene_from_file(ctx, "model.glb")``. A function, not a
+    constructor of :class:`Scene`, which sits below the files' layer. ``gltf_brdf``: a glTF
+    file's metallic-roughness form (mix, lerp_f0, filament); the other options are
+    :func:`build_scene`'s."""
+    description = load_description(path, gltf_brdf=gltf_brdf)
+    check_scene_files(description)
+    return build_scene(ctx, description, pipeline=pipeline, gbuffer=gbuffer,
+                       light_form=light_form, output=output)

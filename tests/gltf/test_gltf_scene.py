@@ -328,3 +328,35 @@ def test_deferred_accuracy_takes_a_gltf_file(tmp_path):
     assert [r[1] for r in rows] == ["precise", "compact"], done.stdout
     for r in rows:
         assert float(r[6]) <= 1.0 and r[7] == "0", r  # within the bound, no NaN/Inf
+
+
+@pytest.mark.parametrize("sample", ["BoxTextured", "BoxVertexColors"])
+def test_python_draws_a_gltf_file_as_render_does(tmp_path, sample):
+    """``scene_from_file(ctx, path)``, the Python API's glTF (and TOML) scene: the picture
+    ``shadergen render`` draws of the same file, pixel for pixel (the same programs on the
+    same GL). A bad path is the commands' one line."""
+    from PIL import Image
+
+    from shadergen.cli import main
+    from shadergen.errors import UserError
+    from shadergen.runtime.assemble import scene_from_file
+    from shadergen.runtime.context import shared_headless
+    from shadergen.runtime.render import render_linear, to_8bit
+
+    path = Path(__file__).parent / "samples" / sample / f"{sample}.gltf"
+    out = tmp_path / "render.png"
+    assert main(["render", str(path), "-o", str(out), "--size", "96x72", "--samples", "0",
+                 "--encoding", "srgb"]) == 0
+    from shadergen.output import Output
+
+    scene = scene_from_file(shared_headless(), path, output=Output("none", "srgb"))
+    try:
+        got = to_8bit(render_linear(scene, (96, 72), samples=0))
+    finally:
+        scene.release()
+    with Image.open(out) as img:
+        want = np.asarray(img.convert("RGB"))
+    assert (want.max(axis=2) > 8).mean() > 0.05  # something is drawn
+    assert np.array_equal(got, want)
+    with pytest.raises(UserError, match="no-such.glb"):
+        scene_from_file(shared_headless(), tmp_path / "no-such.glb")
