@@ -226,9 +226,9 @@ def capsule_nodes(P: np.ndarray, N: np.ndarray, A: np.ndarray, B: np.ndarray, ra
     Gauss-Legendre through lights/_area.py's sin^2 warp, twice ``resolution`` nodes per
     panel in alpha (the long direction, across a lobe's rings) and ``resolution`` per
     piece in beta: the alpha panels end at the outline's joints and
-    wherever the horizon or a BRDF's plane (its ``kinks``) crosses the outline or touches
-    a meridian; on each meridian the beta interval is cut at the horizon and at the
-    planes. Inside each the integrand is smooth, so the rule converges fast
+    wherever the horizon or a BRDF's plane (its ``kinks``) crosses the outline, touches
+    a meridian or, passing between the poles, sweeps across the meridians; on each
+    meridian the beta interval is cut at the horizon and at the planes. Inside each the integrand is smooth, so the rule converges fast
     (tests/test_tube_lights.py doubles it)."""
     f = Frame(P, A, B, radius)
     n = len(f.h)
