@@ -17,6 +17,7 @@ from __future__ import annotations
 import math
 import os
 from collections.abc import Sequence
+from dataclasses import dataclass
 from pathlib import Path
 
 import numpy as np
@@ -46,13 +47,27 @@ def is_gltf(path: str | os.PathLike[str]) -> bool:
     return Path(path).suffix.lower() in GLTF_SUFFIXES
 
 
-def describe(path: str | os.PathLike[str], *, combine: str = "mix") -> SceneDescription:
-    """The scene of the glTF file at ``path``. ``combine``: the metallic-roughness form
-    (``mix``, glTF's definition and three.js's; ``lerp_f0``; ``filament``)."""
+@dataclass(frozen=True)
+class Objects:
+    """A glTF file's objects (one per primitive, by its world matrix) with the meshes and
+    images they name, and the notes of what they leave out; ``emissive``: a material
+    emits (its Ka, drawn under a white ambient light)."""
+
+    objects: tuple[SceneObject, ...]
+    meshes: dict[str, MeshArrays]
+    images: dict[str, np.ndarray]
+    notes: tuple[str, ...]
+    emissive: bool
+
+
+def objects_of(path: str | os.PathLike[str], scene: GltfScene | None = None, *,
+               combine: str = "mix") -> Objects:
+    """The objects of the glTF file at ``path`` (``scene``: the file, read already), without
+    its lights and camera: what a TOML scene places (scene_gltf.py) and :func:`describe`
+    lights and frames."""
     p = Path(path)
-    scene = load_gltf(p)
+    scene = scene if scene is not None else load_gltf(p)
     notes = list(scene.notes)
-    folder = p.parent.resolve()
     images: dict[str, np.ndarray] = {}
     meshes: dict[str, MeshArrays] = {}
     emissive = any(any(m.emissive) for m in scene.materials)
@@ -68,6 +83,19 @@ def describe(path: str | os.PathLike[str], *, combine: str = "mix") -> SceneDesc
         objects.append(SceneObject(prim.name, key, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
                                    (1.0, 1.0, 1.0), mat, matrix=prim.world,
                                    double_sided=gm.double_sided))
+    return Objects(tuple(objects), meshes, images, tuple(notes), emissive)
+
+
+def describe(path: str | os.PathLike[str], *, combine: str = "mix") -> SceneDescription:
+    """The scene of the glTF file at ``path``. ``combine``: the metallic-roughness form
+    (``mix``, glTF's definition and three.js's; ``lerp_f0``; ``filament``)."""
+    p = Path(path)
+    scene = load_gltf(p)
+    folder = p.parent.resolve()
+    parts = objects_of(p, scene, combine=combine)
+    objects, meshes, images, emissive = (list(parts.objects), parts.meshes, parts.images,
+                                         parts.emissive)
+    notes = list(parts.notes)
     camera = _camera(scene.camera, scene)
     lights = [_light(lt) for lt in scene.lights]
     if not lights:

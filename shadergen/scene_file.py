@@ -61,7 +61,8 @@ from .modules import Module
 from .output import output_from_table
 from .params import Param
 from .registry import DEFAULT_REGISTRY, Registry
-from .description import CAMERA_PARAMS, Camera, SceneDescription, SceneObject
+from .description import CAMERA_PARAMS, Camera, MeshArrays, SceneDescription, SceneObject
+from .scene_gltf import Placed, place_table
 from .scene_checks import check_camera_space
 from .targets import DEFAULT_TARGET, get_target
 
@@ -172,11 +173,23 @@ def parse(data: Mapping[str, Any], name: str = "scene", folder: Path | None = No
     lights = LightSet(tuple(_light(t, f"{where}: lights[{i}]", registry)
                             for i, t in enumerate(lights_data)), registry)
     objects_data = _list_of_tables(data.get("objects", []), f"{where}: objects")
-    objects = tuple(_object(t, i, f"{where}: objects[{i}]", registry)
-                    for i, t in enumerate(objects_data))
+    objects: list[SceneObject] = []
+    meshes: dict[str, MeshArrays] = {}
+    images: dict[str, Any] = {}
+    notes: list[str] = []
+    for i, t in enumerate(objects_data):
+        if "gltf" in t:  # a glTF file's primitives, placed as one object (scene_gltf.py)
+            placed = _gltf_object(t, i, f"{where}: objects[{i}]", folder)
+            objects += placed.objects
+            meshes.update(placed.meshes)
+            images.update(placed.images)
+            notes += placed.notes
+        else:
+            objects.append(_object(t, i, f"{where}: objects[{i}]", registry))
     check_camera_space(camera, lights, objects, where)
-    return SceneDescription(scene_name, target, camera, lights, objects, folder or Path.cwd(),
-                            background, light_form, output)  # type: ignore[arg-type]
+    return SceneDescription(scene_name, target, camera, lights, tuple(objects),
+                            folder or Path.cwd(), background, light_form,  # type: ignore[arg-type]
+                            output, meshes, images, tuple(dict.fromkeys(notes)))
 
 
 def _load_modules(files: object, folder: Path | None, where: str, registry: Registry) -> None:
@@ -244,12 +257,8 @@ def _light(table: Mapping[str, Any], where: str, registry: Registry) -> Light:
         raise UserError(f"{where}: {exc}") from None
 
 
-def _object(table: Mapping[str, Any], index: int, where: str, registry: Registry) -> SceneObject:
-    _only(table, ("name", "mesh", "translate", "rotate", "scale", "material"), where)
-    name = _string(table.get("name", f"object{index}"), f"{where}.name")
-    mesh = _string(table.get("mesh", "sphere"), f"{where}.mesh")
-    if not mesh.strip() or "\0" in mesh:
-        raise UserError(f"{where}.mesh = {show(mesh)} must name a primitive or a mesh file")
+def _placement(table: Mapping[str, Any], name: str, where: str) -> tuple[Any, Any, Any]:
+    """An object's translate, rotate and scale (a number scales alike on every axis)."""
     with _prefixed(where):
         translate = TRANSFORM_PARAMS["translate"].check(name, table.get("translate", (0, 0, 0)))
         rotate = TRANSFORM_PARAMS["rotate"].check(name, table.get("rotate", (0, 0, 0)))
@@ -259,6 +268,26 @@ def _object(table: Mapping[str, Any], index: int, where: str, registry: Registry
     with _prefixed(where):
         scale = Param("scale", "vec3", (1.0, 1.0, 1.0), 0.0, math.inf, "scale",
                       open_low=True).check(name, scale_value)
+    return translate, rotate, scale
+
+
+def _gltf_object(table: Mapping[str, Any], index: int, where: str,
+                 folder: Path | None) -> Placed:
+    """``gltf = "FILE.glb"``: the file's primitives with their own materials, placed by
+    the object's translate, rotate and scale; ``gltf_brdf`` its metallic-roughness form."""
+    _only(table, ("name", "gltf", "gltf_brdf", "translate", "rotate", "scale"), where)
+    name = _string(table.get("name", f"object{index}"), f"{where}.name")
+    return place_table(table, name, where, folder or Path.cwd(),
+                       *_placement(table, name, where))
+
+
+def _object(table: Mapping[str, Any], index: int, where: str, registry: Registry) -> SceneObject:
+    _only(table, ("name", "mesh", "translate", "rotate", "scale", "material"), where)
+    name = _string(table.get("name", f"object{index}"), f"{where}.name")
+    mesh = _string(table.get("mesh", "sphere"), f"{where}.mesh")
+    if not mesh.strip() or "\0" in mesh:
+        raise UserError(f"{where}.mesh = {show(mesh)} must name a primitive or a mesh file")
+    translate, rotate, scale = _placement(table, name, where)
     mat = material_from_table(table.get("material", {}), f"{where}.material", registry)
     if mat.kd_source == "texture" and mat.texture is None:  # render would have no image
         raise UserError(f"{where}.material: kd_source = 'texture' needs texture = "

@@ -360,3 +360,71 @@ def test_python_draws_a_gltf_file_as_render_does(tmp_path, sample):
     assert np.array_equal(got, want)
     with pytest.raises(UserError, match="no-such.glb"):
         scene_from_file(shared_headless(), tmp_path / "no-such.glb")
+
+
+def _toml_of(description, gltf: str, placements: list[str]) -> str:
+    """A TOML scene with ``description``'s camera and lights, placing ``gltf`` once per
+    placement (an object table's keys)."""
+    c = description.camera
+    lines = [f"[camera]\nposition = {list(c.position)}\nlook_at = {list(c.look_at)}\n"
+             f"up = {list(c.up)}\nfov = {c.fov}\nnear = {c.near}\nfar = {c.far}\n"]
+    for lt in description.lights.lights:
+        params = "\n".join(f"{k} = {list(v) if isinstance(v, tuple) else v}"
+                           for k, v in lt.params.items())
+        lines.append(f"[[lights]]\nkind = \"{lt.kind}\"\n{params}\n")
+    for i, extra in enumerate(placements):
+        lines.append(f"[[objects]]\nname = \"box{i}\"\ngltf = \"{gltf}\"\n{extra}\n")
+    return "\n".join(lines)
+
+
+def test_a_toml_scene_places_a_gltf_file_as_an_object(tmp_path):
+    """``[[objects]] gltf = "FILE.gltf"``: the file's primitives with their glTF materials,
+    placed by the object's translate/rotate/scale times their node matrices. At the
+    identity, under the file's own camera and lights, it is the picture of the file itself,
+    pixel for pixel; placed twice, two of it; a bad key is one line."""
+    import shutil
+
+    from shadergen import scenes
+    from shadergen.errors import UserError
+    from shadergen.runtime.assemble import build_scene
+    from shadergen.runtime.context import shared_headless
+    from shadergen.runtime.render import render_linear, to_8bit
+
+    sample = Path(__file__).parent / "samples" / "BoxVertexColors"
+    shutil.copytree(sample, tmp_path / "box")
+    own = gltf_scene.describe(tmp_path / "box" / "BoxVertexColors.gltf")
+    scene_path = tmp_path / "placed.toml"
+    scene_path.write_text(_toml_of(own, "box/BoxVertexColors.gltf", [""]))
+    placed = scenes.load(scene_path)
+    assert [o.name for o in placed.objects] == [f"box0/{o.name}" for o in own.objects]
+    assert [o.material for o in placed.objects] == [o.material for o in own.objects]
+
+    def picture(description):
+        scene = build_scene(shared_headless(), description)
+        try:
+            return to_8bit(render_linear(scene, (96, 72), samples=0))
+        finally:
+            scene.release()
+
+    alone = picture(own)
+    assert (alone.max(axis=2) > 8).mean() > 0.05
+    assert np.array_equal(picture(placed), alone)
+    scene_path.write_text(_toml_of(own, "box/BoxVertexColors.gltf",
+                                   ["translate = [-0.6, 0, 0]\nscale = 0.5",
+                                    "translate = [0.6, 0, 0]\nscale = 0.5\nrotate = [0, 45, 0]"]))
+    twice = scenes.load(scene_path)
+    assert len(twice.objects) == 2 * len(own.objects)
+    matrices = [o.matrix for o in twice.objects]
+    assert matrices[0][0, 3] == pytest.approx(-0.6) and matrices[-1][0, 3] == pytest.approx(0.6)
+    assert not np.array_equal(picture(twice), alone)
+    for extra, said in (('material = { diffuse = "lambert" }', "unknown key 'material'"),
+                        ('gltf_brdf = "ggx"', "unknown gltf_brdf 'ggx'"),):
+        scene_path.write_text(_toml_of(own, "box/BoxVertexColors.gltf", [extra]))
+        with pytest.raises(UserError, match=said):
+            scenes.load(scene_path)
+    scene_path.write_text(_toml_of(own, "box/box.obj", [""]))
+    with pytest.raises(UserError, match=r"gltf = 'box/box.obj' must be a .gltf or .glb file"):
+        scenes.load(scene_path)
+    scene_path.write_text(_toml_of(own, "box/none.gltf", [""]))
+    with pytest.raises(UserError, match="none.gltf"):
+        scenes.load(scene_path)

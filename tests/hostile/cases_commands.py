@@ -108,5 +108,26 @@ def _dither() -> list[Case]:
     ]
 
 
+def _gltf_objects() -> list[Case]:
+    """A glTF file placed as an object of a TOML scene (``gltf = "FILE.glb"``)."""
+    def placing(keys: str) -> tuple[tuple[str, str], ...]:
+        return scene(objects=f"[[objects]]\n{keys}\n")
+
+    return [
+        Case("gltf = a number", ("render", "bad.toml"),
+             "bad.toml: objects[0].gltf = 3 must be a file name", placing("gltf = 3")),
+        Case("gltf = a file of no glTF suffix", ("render", "bad.toml"),
+             "bad.toml: objects[0].gltf = 'lamp.obj' must be a .gltf or .glb file",
+             placing('gltf = "lamp.obj"')),
+        Case("gltf = a missing file", ("render", "bad.toml"), "lamp.glb",
+             placing('gltf = "lamp.glb"')),
+        Case("gltf with a material", ("render", "bad.toml"),
+             "bad.toml: objects[0]: unknown key 'material'",
+             placing('gltf = "lamp.glb"\nmaterial = { kd = [1, 0, 0] }')),
+        Case("gltf_brdf of no form", ("render", "bad.toml"), "unknown gltf_brdf 'ggx'",
+             placing('gltf = "lamp.glb"\ngltf_brdf = "ggx"')),
+    ]
+
+
 CASES: list[Case] = _accuracy_flags() + _validate_filters() + _scene_models() + \
-    _role_tables() + _dither()
+    _role_tables() + _dither() + _gltf_objects()
