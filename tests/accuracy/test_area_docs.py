@@ -170,3 +170,58 @@ def test_docs_tables_are_the_csvs(shape):
 
 def test_every_shape_has_a_section():
     assert set(SECTIONS) == set(_shape_files())
+
+
+# -- a second draw of the fragments (issue 23: an independent seed gives the same table
+# within a stated factor) --------------------------------------------------------------
+
+#: the second draw's seed (`--seed 2`), beside each shape's CSV as SHAPE_seed2.csv
+SECOND_SEED = 2
+#: the columns compared: a row's largest error, its 99th percentile and its mean
+DRAW_COLUMNS = ("max_abs", "p99", "mean_abs")
+#: values under this are float32 rounding (an exact form's p50 is 1e-7; 1e-3 is a
+#: thousandth of the samples' light colour 4), where a ratio says nothing
+DRAW_FLOOR = 1e-3
+
+
+def _second_files() -> dict[str, Path]:
+    return {s: p.with_name(f"{p.stem}_seed{SECOND_SEED}.csv")
+            for s, p in _shape_files().items()}
+
+
+def draw_factors(first: dict, second: dict) -> dict[str, float]:
+    """Per column, the largest factor between the two draws' values of a highp row (both
+    at least DRAW_FLOOR)."""
+    out = {}
+    for c in DRAW_COLUMNS:
+        ratios = [max(x / y, y / x) for k in first if k[2] == "highp"
+                  for x, y in [(float(first[k][c]), float(second[k][c]))]
+                  if min(x, y) >= DRAW_FLOOR]
+        out[c] = max(ratios)
+    return out
+
+
+def draw_agreement(first: dict, second: dict) -> tuple[int, int]:
+    """How many highp rows' 'holds' verdicts the two draws share, of how many."""
+    keys = [k for k in first if k[2] == "highp"]
+    return sum(holds(first[k]) == holds(second[k]) for k in keys), len(keys)
+
+
+def second_draw_sentence(shape: str) -> str:
+    first, second = _load(_shape_files()[shape]), _load(_second_files()[shape])
+    f = draw_factors(first, second)
+    same, total = draw_agreement(first, second)
+    return (f"`{shape}`: max {f['max_abs']:.2g}x, p99 {f['p99']:.2g}x, mean "
+            f"{f['mean_abs']:.2g}x; {same} of {total} verdicts")
+
+
+@pytest.mark.parametrize("shape", sorted(SECTIONS))
+def test_a_second_draw_is_the_table_within_the_stated_factors(shape):
+    """docs/lights.md states, per shape, the largest factor between the tables of two
+    draws of the fragments (the CSVs at the tables' seed and at --seed 2, each measured by
+    the command) and how many 'holds' verdicts they share: the numbers these CSVs give.
+    The second draw is another one: its rows are the first's, its values are not."""
+    first, second = _load(_shape_files()[shape]), _load(_second_files()[shape])
+    assert set(first) == set(second)
+    assert any(first[k]["max_abs"] != second[k]["max_abs"] for k in first)
+    assert second_draw_sentence(shape) in " ".join((DOCS / "lights.md").read_text().split())
