@@ -86,6 +86,7 @@ HELPERS: dict[str, str] = {
     "unitVector": "unit_vector",
     "saturate": "saturate",
     "rangeWindow": "range_window",
+    "perturbNormal": "normal_map",
 }
 
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)
@@ -142,11 +143,17 @@ def library_for(sources: Iterable[str], precision: str) -> Library:
                    tuple(sorted(helpers.items(), key=lambda kv: order.index(kv[0]))))
 
 
+#: helpers only main calls, never a module's snippet: left out of the prelude a snippet is
+#: checked with (perturbNormal's dFdx needs an extension in GLSL ES 1.00)
+MAIN_ONLY = frozenset({"perturbNormal"})
+
+
 @lru_cache(maxsize=2)
 def prelude(precision: str) -> str:
-    """Every constant and helper, for checking a snippet on its own."""
+    """Every constant and helper a snippet may call, for checking a snippet on its own."""
     lines = [f"const float {c.name} = {c.value(precision)};" for c in CONSTANTS]
-    lines += [read_snippet(helper_path(name, precision)) for name in HELPERS]
+    lines += [read_snippet(helper_path(name, precision)) for name in HELPERS
+              if name not in MAIN_ONLY]
     return "\n".join(lines) + "\n"
 
 

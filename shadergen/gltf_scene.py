@@ -79,7 +79,7 @@ def objects_of(path: str | os.PathLike[str], scene: GltfScene | None = None, *,
         key = f"{p.name}#{prim.name}"
         if key in meshes and meshes[key].positions is not prim.positions:
             key = f"{key}.{k}"  # two meshes of one name
-        meshes.setdefault(key, _arrays(prim, texture, gm))
+        meshes.setdefault(key, _arrays(prim, texture, gm, mat.kd_source == "vertex"))
         objects.append(SceneObject(prim.name, key, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
                                    (1.0, 1.0, 1.0), mat, matrix=prim.world,
                                    double_sided=gm.double_sided))
@@ -115,17 +115,45 @@ def describe(path: str | os.PathLike[str], *, combine: str = "mix") -> SceneDesc
                             tuple(dict.fromkeys(notes)))
 
 
+#: the maps glTF's material has, by its field and JSON name (shadergen/maps.py)
+MAP_FIELDS = (("metallic_roughness", "metallic_roughness_texture", "metallicRoughnessTexture"),
+              ("normal", "normal_texture", "normalTexture"),
+              ("emissive", "emissive_texture", "emissiveTexture"))
+
+
 def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissive: bool,
               images: dict[str, np.ndarray]) -> tuple[Material, TextureRef | None, list[str]]:
     """The material of one primitive: base colour from the factor, times the texture
-    (baked into it) or the vertex colours, and the notes of what it leaves out."""
+    (baked into it) or the vertex colours; its maps; and the notes of what it leaves out.
+    Every texture is read through one texcoord stream (the first texture's set, moved by
+    its KHR_texture_transform): a map on another set or transform is left out, said."""
     notes = []
     base = np.asarray(gm.base_color[:3], np.float64)
-    texture = gm.base_color_texture
-    if texture is not None and texture.texcoord >= len(prim.texcoords):
-        notes.append(f"{prim.name}: its base colour texture reads TEXCOORD_{texture.texcoord}, "
-                     "which the primitive does not have: drawn with the factor alone")
-        texture = None
+
+    def usable(texture: TextureRef | None, label: str) -> TextureRef | None:
+        if texture is not None and texture.texcoord >= len(prim.texcoords):
+            notes.append(f"{prim.name}: its {label} reads TEXCOORD_{texture.texcoord}, which "
+                         "the primitive does not have: drawn without it")
+            return None
+        return texture
+
+    texture = usable(gm.base_color_texture, "base colour texture")
+    stream = texture
+    maps: dict[str, str] = {}
+    for name, field, label in MAP_FIELDS:
+        found = usable(getattr(gm, field), label)
+        if found is None:
+            continue
+        if stream is not None and (found.texcoord != stream.texcoord
+                                   or not np.array_equal(found.transform, stream.transform)):
+            notes.append(f"material {gm.name!r}: its {label} reads TEXCOORD_{found.texcoord} "
+                         "or a texture transform the base colour texture does not (one "
+                         "texcoord stream is drawn): drawn without it")
+            continue
+        stream = stream or found
+        key = f"{file}#image{id(found.image):x}"
+        images.setdefault(key, found.image)
+        maps[name] = key
     kd_source, name = "uniform", None
     if texture is not None:
         kd_source = "texture"
@@ -136,20 +164,22 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
             notes.append(f"{prim.name}: COLOR_0 beside a base colour texture is not drawn")
     elif prim.colors is not None:
         kd_source = "vertex"
-    for field, label in (("metallic_roughness_texture", "metallicRoughnessTexture"),
-                         ("normal_texture", "normalTexture"),
-                         ("occlusion_texture", "occlusionTexture"),
-                         ("emissive_texture", "emissiveTexture")):
-        if getattr(gm, field) is not None:
-            notes.append(f"material {gm.name!r}: its {label} is not drawn yet (the factors are)")
+    if "normal" in maps and prim.tangents is not None:
+        notes.append("TANGENT is not read: a normal map's frame is built from screen-space "
+                     "derivatives of the position and texcoords (docs/gltf.md)")
+    if "emissive" in maps and not any(gm.emissive):
+        del maps["emissive"]  # emission = factor x texture: a zero factor emits nothing
+    if gm.occlusion_texture is not None:
+        notes.append(f"material {gm.name!r}: its occlusionTexture scales indirect light "
+                     "only, which punctual lights do not bring: not drawn")
     if gm.alpha_mode != "OPAQUE":
         notes.append(f"material {gm.name!r}: alphaMode {gm.alpha_mode} is drawn as OPAQUE")
     mat = material(None, "metallic_roughness", kd=tuple(base), kd_source=kd_source,
                    texture=name, ka=tuple(gm.emissive) if emissive else (0.0, 0.0, 0.0),
-                   double_sided=gm.double_sided,
+                   double_sided=gm.double_sided, maps=maps, normal_scale=gm.normal_scale,
                    specular_options={"combine": combine}, metallic=gm.metallic,
                    roughness=gm.roughness)
-    return mat, texture, notes
+    return mat, stream, notes
 
 
 def _colour_key(base: np.ndarray) -> str:
@@ -169,8 +199,9 @@ def _baked(image: np.ndarray, factor: np.ndarray) -> np.ndarray:
     return out
 
 
-def _arrays(prim: Primitive, texture: TextureRef | None, gm: GltfMaterial) -> MeshArrays:
-    """The primitive's streams: texcoords of the base colour texture's set, moved by its
+def _arrays(prim: Primitive, texture: TextureRef | None, gm: GltfMaterial,
+            vertex_colours: bool) -> MeshArrays:
+    """The primitive's streams: texcoords of its textures' set, moved by their
     KHR_texture_transform (affine in uv, so exact per vertex) and turned to GL's origin at
     the bottom (the runtime's textures have row 0 at the bottom); vertex colours times the
     base colour factor (glTF multiplies both)."""
@@ -182,7 +213,7 @@ def _arrays(prim: Primitive, texture: TextureRef | None, gm: GltfMaterial) -> Me
         moved = uv @ texture.transform[:2, :2].T + texture.transform[:2, 2]
         texcoords = np.column_stack([moved[:, 0], 1.0 - moved[:, 1]]).astype(np.float32)
     colors = None
-    if prim.colors is not None and texture is None:
+    if prim.colors is not None and vertex_colours:
         colors = (prim.colors[:, :3] * np.asarray(gm.base_color[:3], np.float32))
     return MeshArrays(prim.positions, np.asarray(indices, np.uint32).reshape(-1, 3),
                       prim.normals, texcoords, colors)

@@ -9,6 +9,7 @@ from typing import Any
 
 from . import api_checks
 from .errors import UserError, show, type_name, unknown_name
+from .maps import MAP_PARAMS, METALLIC_ROUGHNESS, NORMAL_SCALE, check_maps, structure_maps
 from .modules import BrdfModule, Module, QuantizerModule, camel
 from .params import INF_PARAM_RANGE, Param, Value
 from .registry import DEFAULT_REGISTRY, Registry
@@ -46,6 +47,9 @@ class MaterialStructure:
     #: back faces shaded with the normal turned towards them (glTF's doubleSided); out of
     #: the repr, which area.groups seeds its samples from: one-sided structures keep theirs
     double_sided: bool = field(default=False, repr=False)
+    #: the material's maps by name, in maps.MAPS's order (shadergen/maps.py); out of the
+    #: repr for the same reason
+    maps: tuple[str, ...] = field(default=(), repr=False)
 
 
 @dataclass(frozen=True)
@@ -63,6 +67,10 @@ class Material:
     #: runtime draws both sides of every object unless told to cull (Scene.add)
     double_sided: bool = False
     registry: Registry = field(default=DEFAULT_REGISTRY, compare=False, repr=False)
+    #: map name -> image (a path, as ``texture``), shadergen/maps.py
+    maps: Mapping[str, str] = field(default_factory=dict)
+    #: the normal map's scale on the texel's x and y (glTF's normalTexture.scale)
+    normal_scale: float = 1.0
 
     @property
     def structure(self) -> MaterialStructure:
@@ -72,6 +80,7 @@ class Material:
             self.quantizer.name if self.quantizer else None,
             self.kd_source,
             self.double_sided,
+            structure_maps(dict(self.maps)),
         )
 
     def uniform_values(self) -> dict[str, Any]:
@@ -84,6 +93,8 @@ class Material:
         if self.quantizer is not None:
             for suffix, v in self.quantizer.uniform_values(self.quantizer_params).items():
                 values[f"u{self.quantizer.prefix()}{suffix}"] = v
+        if "normal" in self.maps:
+            values[NORMAL_SCALE] = self.normal_scale
         return values
 
     def with_params(self, **changes: object) -> Material:
@@ -107,7 +118,8 @@ class Material:
         if self.quantizer:
             qparams = self.quantizer.resolve_params({**qparams, **routed["toon"]})
         return Material(diffuse, specular, self.quantizer, qparams, colours, self.kd_source,
-                        self.texture, self.double_sided, self.registry)
+                        self.texture, self.double_sided, self.registry, self.maps,
+                        self.normal_scale)
 
     def chosen(self) -> list[tuple[str, type[Module]]]:
         """The chosen terms by role ("diffuse", "specular", "toon"), as :func:`route_flat`
@@ -199,6 +211,8 @@ def material(
     kd_source: str = "uniform",
     texture: str | None = None,
     double_sided: bool = False,
+    maps: Mapping[str, str] | None = None,
+    normal_scale: float = 1.0,
     diffuse_params: Mapping[str, object] | None = None,
     specular_params: Mapping[str, object] | None = None,
     toon_params: Mapping[str, object] | None = None,
@@ -216,7 +230,10 @@ def material(
     a name given both ways, in no chosen model, or in two of them is a UserError that
     shows the shape this material takes. ``texture`` is an image path and implies
     ``kd_source="texture"``. ``double_sided``: a back face is shaded with its normal
-    turned towards it (glTF's doubleSided), else with the front's.
+    turned towards it (glTF's doubleSided), else with the front's. ``maps``: map name ->
+    image path, for ``normal`` (scaled on x and y by ``normal_scale``),
+    ``metallic_roughness`` (the metallic_roughness term's metallic and roughness times its
+    B and G) and ``emissive`` (Ka times its colour), shadergen/maps.py.
     """
     # argument checks: a wrong type is a UserError naming the argument
     diffuse = api_checks.check_name_argument(diffuse, "material(diffuse)")
@@ -227,6 +244,9 @@ def material(
                                                allow_none=False) or "uniform"
     texture = api_checks.check_texture_argument(texture, "material(texture)")
     double_sided = api_checks.check_bool_argument(double_sided, "material(double_sided)")
+    map_images = check_maps(dict(maps) if isinstance(maps, Mapping) else maps,
+                            "material(maps)")
+    normal_scale = float(MAP_PARAMS["normal_scale"].check("material", normal_scale))  # type: ignore[arg-type]
     diffuse_params, specular_params, toon_params, diffuse_options, specular_options = (
         api_checks.check_mapping_argument(value, f"material({name})") for name, value in (
             ("diffuse_params", diffuse_params), ("specular_params", specular_params),
@@ -274,7 +294,14 @@ def material(
     if d is None and kd_source != "uniform" and not (s is not None and s.module.coloured()):
         raise UserError(f"kd_source = '{kd_source}' needs a diffuse term (or a coloured "
                         "specular term, as metallic_roughness, whose base colour Kd is)")
-    return Material(d, s, q, qparams, colours, kd_source, texture, double_sided, registry)
+    if METALLIC_ROUGHNESS in map_images and (s is None or s.module.name != METALLIC_ROUGHNESS):
+        raise UserError(f"material(maps): a {METALLIC_ROUGHNESS} map feeds the "
+                        f"{METALLIC_ROUGHNESS} term's metallic and roughness, and this "
+                        f"material's specular term is {show(s.module.name if s else None)}")
+    return Material(d, s, q, qparams, colours, kd_source, texture, double_sided, registry,
+                    map_images, normal_scale)
+
+
 
 
 def check_material_argument(material: object, argument: str = "material"

@@ -289,6 +289,7 @@ def _declared_uniforms() -> set[str]:
     and proxy-sphere volumes) and every uniform a built-in module's parameters feed."""
     import shadergen as s
     from shadergen.deferred import compose_deferred
+    from shadergen.maps import MAPS
 
     reg = s.DEFAULT_REGISTRY
     sources = []
@@ -296,7 +297,9 @@ def _declared_uniforms() -> set[str]:
         [s.material("lambert", sp) for sp in reg.specular] + \
         [s.material("lambert", "blinn_phong", toon=True),
          s.material("lambert", kd_source="vertex"),
-         s.material("lambert", texture="kd.png")]
+         s.material("lambert", texture="kd.png"),
+         s.material(None, "metallic_roughness",
+                    maps={name: f"{name}.png" for name in MAPS})]
     for mat in mats:
         pair = s.compose(mat, {"ambient": 1, "directional": 1})
         sources += [pair.vertex, pair.fragment]

@@ -143,6 +143,7 @@ def _title(p: Plan) -> str:
         parts.append(p.quantizer.title)
     if m.kd_source != "uniform":
         parts.append(f"Kd from {m.kd_source}")
+    parts += [f"{name.replace('_', '-')} map" for name in p.maps]
     lights = ", ".join(f"{count} {mod.name}" for mod, count in p.lights)
     return f"{' + '.join(parts) or 'no BRDF'}; lights: {lights}"
 
@@ -198,7 +199,7 @@ def _compose(p: Plan, registry: Registry) -> ShaderPair:
         "double_sided": p.spec.material.double_sided,
         "needs_view": Need.V in p.needs,
         "needs_tangent": Need.TANGENT in p.needs,
-        "ka": "uKa",
+        "ka": "Ka" if "emissive" in p.maps else "uKa",
         "inputs": (),  # main reads its inputs from the varyings and uniforms
         "output": stage,
     })

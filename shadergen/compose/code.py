@@ -27,6 +27,10 @@ class Expr:
             return by if self.name == name and self.index is None else self
         return replace(self, args=tuple(a.substitute(name, by) for a in self.args))
 
+    def names(self) -> set[str]:
+        """Every name the expression reads (functions called included)."""
+        return {self.name}.union(*(a.names() for a in self.args or ()))
+
 
 def ref(name: str, index: int | str | None = None) -> Expr:
     return Expr(name, None, index)
@@ -114,6 +118,10 @@ class Fragment:
     kd: str | None
     #: main ends by writing ``color`` out (False: the one contribution was written out)
     writes_color: bool = True
+    #: the material's maps main reads (shadergen/maps.py), with the uniforms that the
+    #: metallic-roughness map turns into main's locals (uniform, local)
+    maps: tuple[str, ...] = ()
+    map_locals: tuple[tuple[str, str], ...] = ()
 
     @staticmethod
     def wrap(line: str) -> str:

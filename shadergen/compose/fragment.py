@@ -15,6 +15,7 @@ from dataclasses import replace
 from pathlib import Path
 
 from ..glsl import library_for
+from ..maps import METALLIC_ROUGHNESS
 from ..modules import VECTOR_ORDER, BrdfModule, Call, LightModule, Module, Need
 from ..templating import read_snippet
 from .code import Block, Brdf, Expr, Fragment, Light, Snippet, Term, View, call, ref
@@ -144,6 +145,7 @@ def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragm
     brdf: Brdf | None = None
     views: tuple[View, ...] = ()
     snippets = _snippets(p)
+    map_locals = _map_locals(p)
     if p.lit:
         half = any(Need.H in m.needs for m in p.terms)
         if loops:
@@ -160,7 +162,16 @@ def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragm
         title = " + ".join(f"{m.title} {m.role}" for m in p.terms)
         if p.quantizer is not None:
             title += f", {p.quantizer.title}"
-        brdf = Brdf(_terms(p, kd, [sn.source for sn in snippets]), half, params, title)
+        terms = _terms(p, kd, [sn.source for sn in snippets])
+        for uniform, local in map_locals:
+            terms = tuple(replace(t, value=t.value.substitute(uniform, ref(local)))
+                          for t in terms)
+            views = tuple(replace(v, value=v.value.substitute(uniform, ref(local)))
+                          for v in views)
+        if not inline:  # shade() takes the locals its terms read
+            read = set().union(*(t.value.names() for t in terms))
+            params += tuple(("float", local) for _, local in map_locals if local in read)
+        brdf = Brdf(terms, half, params, title)
     blocks = []
     for mod, count in p.lights:
         title = f"{mod.title} light" + ("s" if count > 1 else "")
@@ -200,11 +211,22 @@ def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragm
                 _at(light, i) for i in range(passes, count) for light in first)))
     named = {"safeNormalize"} if p.needs & {Need.N, Need.V, Need.TANGENT, Need.H} else set()
     named.add("MAX_VALUE")  # main clamps the output (inf past the largest float)
+    if "normal" in p.maps:
+        named.add("perturbNormal")
     library = library_for([s.source for s in snippets] + list(output_sources)
                           + [" ".join(sorted(named))],
                           p.spec.precision)
     sequenced, writes_color = _sequence(tuple(blocks))
-    return Fragment(library, tuple(snippets), brdf, views, sequenced, kd_main, writes_color)
+    return Fragment(library, tuple(snippets), brdf, views, sequenced, kd_main, writes_color,
+                    p.maps, map_locals)
+
+
+def _map_locals(p: Plan) -> tuple[tuple[str, str], ...]:
+    """The uniforms a metallic-roughness map turns into main's locals (the factors times
+    the texels), as (uniform, local)."""
+    if METALLIC_ROUGHNESS not in p.maps or p.specular is None:
+        return ()
+    return tuple((p.specular.uniform_name(name), name) for name in ("roughness", "metallic"))
 
 
 def _sequence(blocks: tuple[Block, ...]) -> tuple[tuple[Block, ...], bool]:

@@ -11,6 +11,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
+from ..maps import MAPS, NORMAL_SCALE
 from ..modules import Derived, Module, Need, camel
 from ..params import PARAM_KINDS
 from ..targets import get_target
@@ -158,8 +159,30 @@ def _fragment_uniforms(p: Plan) -> list[Variable]:
                              feed={"source": "material", "term": "quantizer", "model": q.name,
                                    "field": n, "how": "value"})
                     for n in names]
+    out += _map_uniforms(p)
     for mod, count in p.lights:
         out += _module_uniforms(mod, {"source": "light", "kind": mod.name}, mod.name, count)
+    return out
+
+
+def _map_uniforms(p: Plan) -> list[Variable]:
+    """Each map's sampler (its image a material value, as Kd's texture), and the normal
+    map's scale."""
+    out = []
+    # each sampler reads the unit of its place among the pair's textures, Kd's first
+    first = 1 if p.kd_source == "texture" else 0
+    for unit, name in enumerate(p.maps, first):
+        kind = MAPS[name]
+        out.append(Variable(kind.uniform, "sampler2D", f"{kind.meaning} (unit {unit})",
+                            stage="fragment",
+                            feed={"source": "material", "field": f"{name}_map",
+                                  "how": "texture", "texture": unit}))
+        if name == "normal":
+            out.append(Variable(NORMAL_SCALE, "float", "normal map scale on the texel's x "
+                                "and y (glTF's normalTexture.scale)", stage="fragment",
+                                param=("material", "normal_scale"),
+                                feed={"source": "material", "field": "normal_scale",
+                                      "how": "value"}))
     return out
 
 

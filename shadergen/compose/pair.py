@@ -11,6 +11,7 @@ from ..version import __version__
 from ..glsl import Constant
 from ..output import manifest_section
 from ..lightset import LightSet
+from ..maps import MAPS, NORMAL_SCALE
 from ..material import Material
 from ..modules import Module, camel
 from ..targets import Target, get_target
@@ -18,9 +19,24 @@ from .interface import Variable
 from .spec import PairSpec, Term
 
 
-TEXTURE = {"unit": 0, "colour_space": "srgb", "origin": "bottom-left",
-           "min_filter": "linear_mipmap_linear", "mag_filter": "linear", "mipmaps": True,
-           "wrap": "repeat"}
+TEXTURE = {"origin": "bottom-left", "min_filter": "linear_mipmap_linear",
+           "mag_filter": "linear", "mipmaps": True, "wrap": "repeat"}
+
+
+def colour_space(sampler: str) -> str:
+    """How a sampler's texels are stored: Kd's and the emissive map's in sRGB (decoded to
+    linear when sampled), the data maps' as they are."""
+    kind = next((m for m in MAPS.values() if m.uniform == sampler), None)
+    return kind.colour_space if kind is not None else "srgb"
+
+
+def image_of(material: Material, sampler: Variable) -> str | None:
+    """The image ``material`` gives the sampler uniform (Kd's texture, or a map's)."""
+    assert sampler.feed is not None
+    field = sampler.feed["field"]
+    if field == "texture":
+        return material.texture
+    return material.maps.get(field.removesuffix("_map"))
 
 CONVENTIONS = {
     "space": "all lighting in camera space; V = -normalize(position)",
@@ -71,6 +87,23 @@ class ShaderPair:
         return get_target(self.spec.target)
 
     @property
+    def samplers(self) -> tuple[Variable, ...]:
+        """The sampler uniforms, in the order of the manifest's ``textures``."""
+        return tuple(v for v in self.uniforms if v.glsl_type == "sampler2D")
+
+    @property
+    def extensions(self) -> list[str]:
+        """The ``#extension`` names the shaders enable."""
+        return [line.split()[1] for source in (self.vertex, self.fragment)
+                for line in source.splitlines() if line.startswith("#extension ")]
+
+    @staticmethod
+    def texture_unit(sampler: Variable) -> int:
+        """The texture unit a sampler reads (its place among the pair's textures)."""
+        assert sampler.feed is not None
+        return int(sampler.feed["texture"])
+
+    @property
     def manifest(self) -> dict[str, Any]:
         """What a program in another language needs to bind the pair (defaults only)."""
         return self.manifest_for()
@@ -100,9 +133,11 @@ class ShaderPair:
             if f"{v.name}:inputs" in given:
                 entry["input_values"] = given[f"{v.name}:inputs"]
             uniforms.append(entry)
-        textures = [{"uniform": v.name, **TEXTURE,
-                     **({"image": material.texture} if material and material.texture else {})}
-                    for v in self.uniforms if v.glsl_type == "sampler2D"]
+        textures = [{"uniform": v.name, "unit": self.texture_unit(v),
+                     "colour_space": colour_space(v.name), **TEXTURE,
+                     **({"image": image} if material and (image := image_of(material, v))
+                        else {})}
+                    for v in self.samplers]
         extra = {} if objects is None else {"objects": [self._object(*o) for o in objects]}
         return {
             "manifest_version": 2,
@@ -120,6 +155,7 @@ class ShaderPair:
                 "quantizer": m.quantizer,
                 "kd_source": m.kd_source,
                 "double_sided": m.double_sided,
+                "maps": list(m.maps),
             },
             "lights": {kind: count for kind, count in self.spec.lights},
             "light_kinds": {name: dict(entry) for name, entry in self.light_kinds.items()},
@@ -131,6 +167,8 @@ class ShaderPair:
             "varyings": [_entry(v) for v in self.varyings],
             "uniforms": uniforms,
             "textures": textures,
+            # the GLSL extensions the fragment shader enables (ES 1.00's derivatives)
+            "extensions": self.extensions,
             "guards": [{"name": c.name, "value": float(c.value(precision)), "why": c.why,
                         **({"changes_model": c.changes_model} if c.changes_model else {})}
                        for c in self.constants],
@@ -149,8 +187,8 @@ class ShaderPair:
         out: dict[str, Any] = {"index": index, "name": name,
                                "values": {v.name: given[v.name] for v in self.uniforms
                                           if v.name in given}}
-        images = {v.name: material.texture for v in self.uniforms
-                  if v.glsl_type == "sampler2D" and material.texture}
+        images = {v.name: image for v in self.samplers
+                  if (image := image_of(material, v)) is not None}
         if images:
             out["images"] = images
         return out
@@ -203,6 +241,8 @@ def _given(material: Material | None, lights: LightSet | None) -> dict[str, Any]
         if material.quantizer is not None:
             for name, value in material.quantizer_params.items():
                 out[material.quantizer.uniform_name(name)] = _json_value(value)
+        if "normal" in material.maps:
+            out[NORMAL_SCALE] = material.normal_scale
     if lights is not None:
         for kind in dict(lights.counts):
             items = lights.of_kind(kind)

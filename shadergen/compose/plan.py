@@ -10,6 +10,7 @@ from __future__ import annotations
 from dataclasses import dataclass
 
 from ..errors import UserError
+from ..maps import METALLIC_ROUGHNESS
 from ..modules import BrdfModule, LightModule, Need, QuantizerModule
 from ..registry import Registry
 from .spec import PairSpec
@@ -28,6 +29,8 @@ class Plan:
     #: some incident light reaches a BRDF: only then are L and the BRDF code needed
     lit: bool
     needs: frozenset[Need]
+    #: the material's maps that reach the pair (shadergen/maps.py), in the table's order
+    maps: tuple[str, ...] = ()
 
     @property
     def terms(self) -> tuple[type[BrdfModule], ...]:
@@ -107,9 +110,28 @@ def plan(spec: PairSpec, registry: Registry) -> Plan:
         reads_kd = diffuse is not None or (specular is not None and specular.coloured())
         if reads_kd and m.kd_source == "texture":
             needs.add(Need.TEXCOORD)
+    maps = reaching_maps(m.maps, lit, specular, any(mod.ambient for mod, _ in lights))
+    if maps:
+        needs.add(Need.TEXCOORD)
+    if "normal" in maps:
+        # the tangent frame from screen-space derivatives of the position and texcoords
+        needs.add(Need.POSITION)
     if Need.H in needs:
         needs |= {Need.L, Need.V}
     if Need.V in needs:
         needs.add(Need.POSITION)
     return Plan(spec, diffuse, specular, m.diffuse[1] if m.diffuse else (),
-                m.specular[1] if m.specular else (), quantizer, lights, lit, frozenset(needs))
+                m.specular[1] if m.specular else (), quantizer, lights, lit, frozenset(needs),
+                maps)
+
+
+def reaching_maps(maps: tuple[str, ...], lit: bool, specular: type[BrdfModule] | None,
+                  ambient: bool) -> tuple[str, ...]:
+    """The maps whose value some code reads: a normal map where a term is lit (it reads
+    N), a metallic-roughness map where its term is, an emissive map where an ambient
+    light brings Ka (shadergen/maps.py)."""
+    reaches = {"normal": lit,
+               METALLIC_ROUGHNESS: lit and specular is not None
+               and specular.name == METALLIC_ROUGHNESS,
+               "emissive": ambient}
+    return tuple(name for name in maps if reaches[name])

@@ -17,6 +17,8 @@ from ..material import Material, MaterialStructure
 from ..registry import Registry
 
 Term = tuple[str, tuple[tuple[str, str], ...]]
+#: each map's word in a pair's name (``normalmap``, ``mrmap``, ``emissivemap``)
+MAP_NAMES = {"normal": "normal", "metallic_roughness": "mr", "emissive": "emissive"}
 
 
 @dataclass(frozen=True)
@@ -58,6 +60,8 @@ class PairSpec:
             fields["output"] = list(self.output[:2])
         if not self.material.double_sided:
             del fields["material"]["double_sided"]
+        if not self.material.maps:
+            del fields["material"]["maps"]
         canonical = json.dumps(fields, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
@@ -113,6 +117,7 @@ def pair_name(spec: PairSpec, registry: Registry) -> str:
         terms.append(f"kd{m.kd_source}")
     if m.double_sided:
         terms.append("twosided")
+    terms += [f"{MAP_NAMES[name]}map" for name in m.maps]
     lights = "+".join(f"{kind}{count}" for kind, count in spec.lights)
     precision = "" if spec.precision == "highp" else f"-{spec.precision}"
     loops = ""

@@ -22,7 +22,7 @@ from ..compose.interface import Interface
 from ..compose.light_budget import check_light_counts
 from ..compose.limits import check_limits
 from ..compose.pair import _entry
-from ..errors import unknown_name
+from ..errors import UserError, unknown_name
 from ..lightset import Light, LightCounts, LightSet
 from ..material import MaterialStructure
 from ..registry import DEFAULT_REGISTRY, Registry
@@ -128,6 +128,11 @@ def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
     check_format(gbuffer)
     check_target(target)
     unique = tuple(dict.fromkeys(structures))
+    mapped = next((m for m in unique if m.maps), None)
+    if mapped is not None:  # their values change per fragment: the layout has no room yet
+        maps = ", ".join(mapped.maps)
+        raise UserError(f"deferred shading does not carry a material's maps ({maps}) "
+                        "through the G-buffer yet: draw it forward")
     counts: LightCounts = lights.counts
     screen_set, bounded = split_lights(lights)
     if screen_set is not None:  # before anything is composed, as forward's pre-check

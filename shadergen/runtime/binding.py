@@ -23,6 +23,7 @@ from ..compose import ShaderPair, compose
 from ..compose.forms import parse_form
 from ..errors import UserError
 from ..lightset import LightSet
+from ..maps import MAPS
 from ..material import Material
 from ..output import Output, check_output
 from ..targets import DEFAULT_TARGET
@@ -32,6 +33,9 @@ from .resources import Resources
 from .transforms import gl_bytes, normal_matrix
 
 TEXTURE_UNIT = 0  # uKdMap reads unit 0 (the manifest says so)
+#: the sampler uniforms a pair may declare, in the order of its textures: each reads the
+#: unit of its place among those it declares (compose/interface.py's rule)
+SAMPLERS = ("uKdMap", *(m.uniform for m in MAPS.values()))
 
 
 class MaterialBinding:
@@ -161,26 +165,32 @@ def bind_object(prog: moderngl.Program, material: Material, mat_p: np.ndarray,
                 mat_vm: np.ndarray, resources: Resources, folder: Path | None) -> None:
     """What drawing one object writes, in either pipeline (a forward pair, or a deferred
     geometry program): matP, matVM, matN where the program reads it, the material's
-    values, and its Kd image on TEXTURE_UNIT where the program samples one."""
+    values, and its Kd image and maps' images where the program samples them (Kd's on
+    TEXTURE_UNIT, the maps' on the next units, in SAMPLERS' order)."""
     write_uniform(prog, "uMatP", gl_bytes(mat_p))
     write_uniform(prog, "uMatVM", gl_bytes(mat_vm))
     if "uMatN" in prog:
         write_uniform(prog, "uMatN", gl_bytes(normal_matrix(mat_vm)))
     write_uniforms(prog, material.uniform_values())
-    if "uKdMap" in prog:
-        write_sampler(prog, "uKdMap", TEXTURE_UNIT)
-        material_texture(material, resources, folder).use(TEXTURE_UNIT)
+    for unit, name in enumerate(n for n in SAMPLERS if n in prog):
+        write_sampler(prog, name, unit)
+        material_texture(material, resources, folder, name).use(unit)
 
 
-def material_texture(material: Material, resources: Resources, folder: Path | None
-                     ) -> moderngl.Texture:
-    """The image ``material`` reads Kd from, a relative path looked for in ``folder`` (a
-    scene file's), loaded once through ``resources``."""
-    path = material.texture
-    if path is None:  # kd_source = "texture" with no image: a bug of the caller
+def material_texture(material: Material, resources: Resources, folder: Path | None,
+                     sampler: str = "uKdMap") -> moderngl.Texture:
+    """The image ``material`` gives the sampler (Kd's texture, or a map's), a relative path
+    looked for in ``folder`` (a scene file's), loaded once through ``resources``: sRGB
+    decoded by the sampler for colours, as stored for the data maps."""
+    kind = next((m for m in MAPS.values() if m.uniform == sampler), None)
+    path = material.texture if kind is None else material.maps.get(kind.name)
+    if path is None:  # a sampler with no image: a bug of the caller
+        if kind is not None:
+            raise UserError(f"the material's structure has a {kind.name} map but it names no "
+                            f"image: give material(..., maps={{{kind.name!r}: PATH}})")
         raise UserError("the material reads Kd from a texture (kd_source = 'texture') but names "
                         "no image: give material(..., texture=PATH)")
     p = Path(path)
     if not p.is_absolute() and folder is not None:
         p = folder / p
-    return resources.texture(p)
+    return resources.texture(p, srgb=kind is None or kind.colour_space == "srgb")

@@ -22,7 +22,7 @@ class Resources:
     def __init__(self, ctx: moderngl.Context) -> None:
         self.ctx = ctx
         self._programs: dict[str, moderngl.Program] = {}
-        self._textures: dict[Path, moderngl.Texture] = {}
+        self._textures: dict[tuple[Path, bool], moderngl.Texture] = {}
         self._images: dict[Path, np.ndarray] = {}  # held images by the path they stand at
         self.compilations = 0
 
@@ -44,13 +44,15 @@ class Resources:
         at ``path`` instead of reading a file there (a glTF file's images)."""
         self._images[Path(path).resolve()] = rgba
 
-    def texture(self, path: str | Path) -> moderngl.Texture:
-        """An image file as an sRGB texture with mipmaps, loaded once per path.
+    def texture(self, path: str | Path, srgb: bool = True) -> moderngl.Texture:
+        """An image file as a texture with mipmaps, loaded once per path and colour space:
+        ``srgb``, decoded to linear by the sampler (a colour: Kd, emission); else its
+        bytes as they are (data: a normal or metallic-roughness map).
 
         Rows are flipped so that texcoord (0, 0) is the image's bottom-left corner,
         the OpenGL convention that OBJ and glTF loaders (trimesh) follow."""
         key = Path(path).resolve()
-        tex = self._textures.get(key)
+        tex = self._textures.get((key, srgb))
         if tex is None:
             from .loading import texture_rgba
 
@@ -59,14 +61,25 @@ class Resources:
             # pixels is one line, not a trace
             held = self._images.get(key)
             rgba = (held if held is not None else texture_rgba(key, path))[::-1]
-            tex = self.ctx.texture((rgba.shape[1], rgba.shape[0]), 4,
-                                   np.ascontiguousarray(rgba).tobytes(),
-                                   internal_format=GL_SRGB8_ALPHA8)
+            tex = self.upload(rgba, srgb)
             tex.build_mipmaps()
             tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
             tex.repeat_x = tex.repeat_y = True
-            self._textures[key] = tex
+            self._textures[(key, srgb)] = tex
         return tex
+
+    def upload(self, rgba: np.ndarray, srgb: bool) -> moderngl.Texture:
+        """RGBA8 rows (row 0 at the bottom) as a texture: SRGB8_ALPHA8 for a colour; a data
+        map's bytes over 255 as 32-bit floats, which llvmpipe filters in float (its
+        RGBA8 bilinear filter weighs with 8 bits, which moved a smooth metal's highlights
+        under a normal map by up to 59 levels against Chromium's; tests/web/
+        test_gltf_three_maps.py)."""
+        size = (rgba.shape[1], rgba.shape[0])
+        if srgb:
+            return self.ctx.texture(size, 4, np.ascontiguousarray(rgba).tobytes(),
+                                    internal_format=GL_SRGB8_ALPHA8)
+        data = np.ascontiguousarray(rgba, dtype=np.float32) / np.float32(255.0)
+        return self.ctx.texture(size, 4, data.tobytes(), dtype="f4")
 
     def release(self) -> None:
         for prog in self._programs.values():

@@ -33,6 +33,7 @@ import numpy as np
 from .. import __version__
 from ..compose import ShaderPair, compose
 from ..compose.forms import form_name
+from ..compose.pair import image_of
 from ..errors import ComposeError, UserError, show
 from ..files import fit_name
 from ..material import Material
@@ -89,16 +90,20 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
                                f"version {MANIFEST_VERSION} (docs/manifest.md)")
         mesh_id = mesh_ids.setdefault(obj.mesh, f"mesh{len(mesh_ids)}")
         streams.setdefault(mesh_id, set()).update(a["mesh"] for a in manifest["attributes"])
-        texture = None
-        if manifest.get("textures") and obj.material.texture is not None:
-            texture = textures.setdefault(_texture_path(obj.material, description.folder),
-                                          len(textures))
+        # each sampler's image, as an index into the scene's textures, by its feed's field
+        images = {}
+        for sampler in pair.samplers:
+            image = image_of(obj.material, sampler)
+            if image is not None:
+                assert sampler.feed is not None
+                images[sampler.feed["field"]] = textures.setdefault(
+                    _texture_path(image, description.folder), len(textures))
         m = _model(obj)
         objects.append({"name": obj.name, "mesh": mesh_id, "translate": list(obj.translate),
                         "rotate": list(obj.rotate), "scale": list(obj.scale),
                         "matM": [float(x) for x in m.T.reshape(-1)], "pair": name,
                         "cull_back": not obj.double_sided,
-                        "material": material_values(obj.material, texture)})
+                        "material": material_values(obj.material, images)})
     files: dict[str, bytes] = {}
     t = get_target(target)
     for name, pair in pairs.items():
@@ -175,9 +180,10 @@ def fill(template: str, values: Mapping[str, str]) -> str:
     return re.sub(r"@([A-Z]+)@", value, template)
 
 
-def material_values(material: Material, texture: int | None) -> dict[str, Any]:
+def material_values(material: Material, images: Mapping[str, int]) -> dict[str, Any]:
     """What the manifest's ``material`` feeds read: the colours, each term's model and
-    parameter values, and the texture (an index into the scene's textures)."""
+    parameter values, the normal map's scale, and each sampler's image by its feed's field
+    (``texture``, ``normal_map``, ...: an index into the scene's textures)."""
     out: dict[str, Any] = {"kd_source": material.kd_source, **_plain(dict(material.colours))}
     for role, term in (("diffuse", material.diffuse), ("specular", material.specular)):
         out[role] = None if term is None else {
@@ -186,7 +192,11 @@ def material_values(material: Material, texture: int | None) -> dict[str, Any]:
     q = material.quantizer
     out["quantizer"] = None if q is None else {"model": q.name,
                                                "params": _plain(dict(material.quantizer_params))}
-    out["texture"] = texture
+    out["texture"] = images.get("texture")
+    for name in material.maps:
+        out[f"{name}_map"] = images.get(f"{name}_map")
+    if "normal" in material.maps:
+        out["normal_scale"] = material.normal_scale
     return out
 
 
@@ -228,8 +238,8 @@ def _meshes(description: SceneDescription, ids: Mapping[str, str],
     return layouts, blobs
 
 
-def _texture_path(material: Material, folder: Path) -> Path:
-    p = Path(material.texture)  # type: ignore[arg-type]
+def _texture_path(image: str, folder: Path) -> Path:
+    p = Path(image)
     return p if p.is_absolute() else Path(folder) / p
 
 

@@ -65,6 +65,13 @@ export function program(gl, pair) {
       throw new Error(`pair ${manifest.name} uses ${used.used} ${limit.replaceAll("_", " ")}; this browser has ${have}`);
     }
   }
+  // the GLSL extensions a WebGL1 pair enables (a normal map's derivatives): WebGL enables
+  // one for the shaders only once getExtension has been asked for it
+  for (const extension of manifest.extensions || []) {
+    if (!gl.getExtension(extension.replace(/^GL_/, ""))) {
+      throw new Error(`pair ${manifest.name} needs the WebGL extension ${extension.replace(/^GL_/, "")}, which this browser does not have`);
+    }
+  }
   const prog = gl.createProgram();
   gl.attachShader(prog, compile(gl, gl.VERTEX_SHADER, pair.vertex, `${manifest.name}.vert`));
   gl.attachShader(prog, compile(gl, gl.FRAGMENT_SHADER, pair.fragment, `${manifest.name}.frag`));

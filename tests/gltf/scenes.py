@@ -164,3 +164,100 @@ def single_sphere(folder: Path, kind: str, name: str | None = None) -> Path:
     _camera(b, SPHERE_CAMERA)
     _lights(b, [SPHERE_LIGHT])
     return b.save(folder / (name or f"sphere-{kind}.glb"))
+
+
+#: the maps plane (maps_plane): a square of MAPS_HALF about the origin facing +z, its
+#: images MAPS_SIZE texels wide, seen by MAPS_CAMERA under MAPS_LIGHT
+MAPS_HALF = 1.0
+MAPS_SIZE = 64
+MAPS_CAMERA = {"translation": [0.0, 0.0, 3.2],
+               "perspective": {"yfov": 0.75, "znear": 0.1, "zfar": 100.0,
+                               "aspectRatio": 4 / 3}}
+MAPS_LIGHT = ({"type": "point", "color": [1.0, 0.95, 0.9], "intensity": 8.0, "name": "bulb"},
+              [0.8, 0.6, 1.6], None)
+MAPS_BASE_COLOR = (0.8, 0.8, 0.8)
+MAPS_METALLIC, MAPS_ROUGHNESS = 1.0, 1.0
+MAPS_EMISSIVE = (0.6, 0.5, 0.3)
+#: the metallic-roughness map's least roughness (its left edge): a smooth metal under a
+#: normal map of waves, whose highlights turn a small change of the filtered normal into
+#: many levels (test_gltf_three_maps.py's sabotage: 8-bit filter weights)
+MAPS_ROUGHEST = 0.1
+#: the maps plane's normal map: the tangent-space normal's x and y at image (s right,
+#: t up), amplitude and waves across the image
+NORMAL_WAVES = ((0.45, 3.0), (0.35, 2.0))
+
+
+def _texel_grid(size: int = MAPS_SIZE) -> tuple[np.ndarray, np.ndarray]:
+    """Texel centres: s to the right, t up the image (row 0 at the top), in [0, 1]."""
+    c = (np.arange(size) + 0.5) / size
+    s, t = np.meshgrid(c, c[::-1])
+    return s, t
+
+
+def maps_images(size: int = MAPS_SIZE) -> dict[str, np.ndarray]:
+    """The plane's images (RGBA8, row 0 at the top) by map: a normal map of waves
+    (NORMAL_WAVES; glTF's +Y up the image), a metallic-roughness map (roughness in G
+    from MAPS_ROUGHEST at the left to 1 at the right, metalness in B from 0 at the bottom to 1 at
+    the top), an emissive ring, and a base colour of two tints."""
+    s, t = _texel_grid(size)
+    (ax, kx), (ay, ky) = NORMAL_WAVES
+    nx, ny = ax * np.sin(2 * np.pi * kx * s), ay * np.sin(2 * np.pi * ky * t)
+    n = np.stack([nx, ny, np.sqrt(1.0 - nx ** 2 - ny ** 2)], axis=-1)
+    r = np.hypot(s - 0.5, t - 0.5)
+    ring = np.clip(1.0 - np.abs(r - 0.3) / 0.06, 0.0, 1.0)
+
+    def rgba(rgb: np.ndarray) -> np.ndarray:
+        out = np.full((size, size, 4), 255, np.uint8)
+        out[..., :3] = np.rint(np.clip(rgb, 0.0, 1.0) * 255.0)
+        return out
+
+    zero = np.zeros_like(s)
+    return {"normal": rgba(n * 0.5 + 0.5),
+            "metallic_roughness": rgba(np.stack([zero, MAPS_ROUGHEST + (1 - MAPS_ROUGHEST) * s, t],
+                                                 axis=-1)),
+            "emissive": rgba(np.stack([ring] * 3, axis=-1)),
+            "base_color": rgba(np.stack([0.6 + 0.4 * (s > 0.5), 0.7 + 0.0 * s,
+                                         0.6 + 0.4 * (t > 0.5)], axis=-1))}
+
+
+def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughness",
+                                                    "emissive", "base_color"),
+               name: str | None = None, scale: float = 1.0) -> Path:
+    """The plane with the images of ``maps`` (maps_images), every one read through
+    TEXCOORD_0 (u right, v down the image, as glTF's uv), MAPS_BASE_COLOR, MAPS_METALLIC
+    and MAPS_ROUGHNESS as factors, MAPS_EMISSIVE where it emits, normalTexture.scale
+    ``scale``; no TANGENT (both renderers build the frame from derivatives)."""
+    from .make import png_bytes
+
+    b = Builder()
+    h = MAPS_HALF
+    positions = np.array([[-h, -h, 0], [h, -h, 0], [h, h, 0], [-h, h, 0]], np.float32)
+    uv = np.array([[0, 1], [1, 1], [1, 0], [0, 0]], np.float32)
+    prim = g.Primitive(attributes=g.Attributes(
+        POSITION=b.accessor(positions), NORMAL=b.accessor(np.tile([0.0, 0.0, 1.0], (4, 1))),
+        TEXCOORD_0=b.accessor(uv)), indices=b.accessor(np.array([0, 1, 2, 0, 2, 3]), USHORT),
+        material=0)
+    images = maps_images()
+    infos = {}
+    for i, which in enumerate(maps):
+        b.gltf.images.append(g.Image(bufferView=b.view(png_bytes(images[which])),
+                                     mimeType="image/png"))
+        b.gltf.textures.append(g.Texture(source=i))
+        infos[which] = i
+    pbr = g.PbrMetallicRoughness(baseColorFactor=[*MAPS_BASE_COLOR, 1.0],
+                                 metallicFactor=MAPS_METALLIC, roughnessFactor=MAPS_ROUGHNESS)
+    if "base_color" in infos:
+        pbr.baseColorTexture = g.TextureInfo(index=infos["base_color"])
+    if "metallic_roughness" in infos:
+        pbr.metallicRoughnessTexture = g.TextureInfo(index=infos["metallic_roughness"])
+    mat = g.Material(name="mapped", pbrMetallicRoughness=pbr)
+    if "normal" in infos:
+        mat.normalTexture = g.NormalMaterialTexture(index=infos["normal"], scale=scale)
+    if "emissive" in infos:
+        mat.emissiveTexture = g.TextureInfo(index=infos["emissive"])
+        mat.emissiveFactor = list(MAPS_EMISSIVE)
+    b.gltf.materials.append(mat)
+    b.node(mesh=b.mesh([prim], "plane"), name="plane")
+    _camera(b, MAPS_CAMERA)
+    _lights(b, [MAPS_LIGHT])
+    return b.save(folder / (name or f"maps-{'-'.join(maps)}.glb"))

@@ -39,6 +39,9 @@ SCENES: dict[str, Path | None] = {
     # glTF files, Khronos's samples (tests/gltf/samples): a base colour texture, COLOR_0
     **{f"gltf_{name.lower()}": ROOT / "tests" / "gltf" / "samples" / name / f"{name}.gltf"
        for name in ("BoxTextured", "BoxVertexColors")},
+    # a plane with normal, metallic-roughness, emissive and base colour maps
+    # (tests/gltf/scenes.py maps_plane, tests/gltf/test_maps.py keeps it current)
+    "gltf_maps": HERE / "scenes" / "maps.glb",
 }
 SIZE = (320, 240)
 SHOWCASE_SIZE = (256, 320)  # the showcase's own 4:5: its 35 spheres ~ 40 px wide

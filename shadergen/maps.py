@@ -1,0 +1,68 @@
+"""A material's maps: textures beside Kd's that change a value per fragment (glTF's
+normalTexture, metallicRoughnessTexture and emissiveTexture).
+
+Each map is one row: the sampler it declares, its texture unit and colour space, and
+what it changes (its texture unit is its place among the pair's textures, Kd's first). A map is part of a material's structure (it changes main's lines and the
+interface); its image is a value, as Kd's texture is. It reaches a pair only where what it
+changes does: a normal map where a lit term reads N, a metallic-roughness map where the
+``metallic_roughness`` term is lit, an emissive map where an ambient light brings Ka.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+from .errors import UserError, show, type_name, unknown_name
+from .params import Param
+
+
+@dataclass(frozen=True)
+class MapKind:
+    name: str
+    #: the sampler uniform
+    uniform: str
+    #: "srgb": decoded to linear by the sampler (a colour); "linear": as stored (data)
+    colour_space: str
+    meaning: str
+
+
+MAPS: dict[str, MapKind] = {m.name: m for m in (
+    MapKind("normal", "uNormalMap", "linear",
+            "normal map: tangent-space normal in RGB as 0.5 + 0.5 n (+X along u, +Y along v)"),
+    MapKind("metallic_roughness", "uMetallicRoughnessMap", "linear",
+            "metallic-roughness map: roughness in G, metalness in B, times the factors"),
+    MapKind("emissive", "uEmissiveMap", "srgb",
+            "emissive map: Ka per fragment, times the emissive factor Ka"),
+)}
+
+#: the term a metallic-roughness map feeds
+METALLIC_ROUGHNESS = "metallic_roughness"
+#: the normal map's scale uniform (glTF's normalTexture.scale: x and y of the texel)
+NORMAL_SCALE = "uNormalScale"
+#: the maps' own values, declared as a module's are (a material's, as Ka, Kd, Ks)
+MAP_PARAMS = {"normal_scale": Param("normal_scale", "float", 1.0, -1e6, 1e6,
+                                    "normal map scale on the texel's x and y (glTF's "
+                                    "normalTexture.scale; negative flips them)")}
+
+
+def check_maps(maps: object, argument: str) -> dict[str, str]:
+    """``{map name: image}`` checked: known names, each image a non-empty path string."""
+    if maps is None:
+        return {}
+    if not isinstance(maps, dict):
+        raise UserError(f"{argument} = {show(maps)} must be a mapping of map name to image "
+                        f"path ({', '.join(MAPS)}), not {type_name(maps)}")
+    out = {}
+    for name, image in maps.items():
+        if not isinstance(name, str) or name not in MAPS:
+            raise unknown_name("map", show(name) if not isinstance(name, str) else name, MAPS)
+        if not isinstance(image, str) or not image or "\x00" in image:
+            raise UserError(f"{argument}[{name!r}] = {show(image)} must be an image path "
+                            "(a non-empty string)")
+        out[name] = image
+    return out
+
+
+def structure_maps(maps: dict[str, str]) -> tuple[str, ...]:
+    """The maps' names in the table's order: the structure's (and the key's) part."""
+    return tuple(name for name in MAPS if name in maps)

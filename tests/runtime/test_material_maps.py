@@ -1,0 +1,169 @@
+"""A material's maps drawn (shadergen/maps.py): pixels against their formulas in numpy,
+what reaches a program by GL introspection, and the stiff cases of a normal map.
+
+The plane faces the camera with +u along +x and +v along +y, so the normal map's frame
+from screen-space derivatives is (x, y, z) exactly: positions and texcoords interpolate
+affinely across a plane. A constant image's mipmaps are itself, so a texel is sampled
+as its 8-bit value over 255 (a linear map) or that value decoded from sRGB (the emissive
+map, GL's sRGB8 decode being a table exact to 8 bits). The pixels are then their formula
+within helpers.TOL (one 8-bit level, see there)."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+
+import shadergen as s
+from materials.metallic_roughness import MetallicRoughness
+from shadergen.compose import compose
+from shadergen.errors import UserError
+from shadergen.maps import MAPS
+from shadergen.runtime import primitives
+from shadergen.runtime.transforms import model_matrix
+from shadergen.scene_file import Camera
+
+from .helpers import TOL, draw8, hit_plane, make_scene, unit
+
+
+# the fast tier (no marker): a few draws of 33 x 33 px
+FACING = model_matrix(rotation=(90.0, 0.0, 0.0))  # +u along +x, +v along +y, N = +z
+CAMERA = Camera(position=(0.0, 0.0, 3.0), fov=40.0)
+SIZE = (33, 33)
+CENTRE = (16, 16)
+
+
+def _image(path, rgb) -> str:
+    from PIL import Image
+
+    Image.new("RGB", (4, 4), rgb).save(path)
+    return str(path)
+
+
+def _texel_normal(rgb, scale: float = 1.0) -> np.ndarray:
+    """glTF's n = (2 texel - 1) * (scale, scale, 1), normalised, in the plane's frame."""
+    n = np.asarray(rgb, np.float64) / 255.0 * 2.0 - 1.0
+    n[:2] *= scale
+    return unit(n)
+
+
+def _draw(ctx, lights, mat) -> np.ndarray:
+    scene = make_scene(ctx, lights, CAMERA, [(primitives.plane(size=2.0), mat, FACING)])
+    return draw8(scene, SIZE)
+
+
+@pytest.mark.parametrize("rgb, scale", [((200, 128, 230), 1.0), ((40, 220, 200), 0.5),
+                                         ((200, 128, 230), -1.0)])
+def test_normal_map_turns_the_lambert_normal(ctx, tmp_path, rgb, scale):
+    to_light = unit((1.0, 0.4, 1.0))
+    kd = (0.8, 0.8, 0.8)
+    mat = s.material("lambert", kd=kd, maps={"normal": _image(tmp_path / "n.png", rgb)},
+                     normal_scale=scale)
+    img = _draw(ctx, [s.light("directional", direction=tuple(to_light))], mat)
+    n = _texel_normal(rgb, scale)
+    expected = np.multiply(kd, max(0.0, float(n @ to_light)))
+    assert img[CENTRE[1], CENTRE[0]] == pytest.approx(expected, abs=TOL)
+    # the sabotage the comparison must see: the frame's u and v swapped
+    swapped = np.multiply(kd, max(0.0, float(n[[1, 0, 2]] @ to_light)))
+    assert np.max(np.abs(img[CENTRE[1], CENTRE[0]] - swapped)) > 2 * TOL
+
+
+def test_metallic_roughness_map_scales_the_factors(ctx, tmp_path):
+    rgb = (0, 150, 90)  # roughness in G, metalness in B
+    metallic, roughness, base = 0.9, 0.8, (0.9, 0.6, 0.3)
+    mat = s.material(None, "metallic_roughness", kd=base, metallic=metallic,
+                     roughness=roughness,
+                     maps={"metallic_roughness": _image(tmp_path / "mr.png", rgb)})
+    to_light = unit((0.3, 0.2, 1.0))
+    img = _draw(ctx, [s.light("directional", direction=tuple(to_light))], mat)
+    P = hit_plane(CAMERA, SIZE, *CENTRE, (0.0, 0.0, 0.0), (0.0, 0.0, 1.0))
+    V = unit(np.asarray(CAMERA.position) - P)
+    args = (np.array([[0.0, 0.0, 1.0]]), to_light[None], V[None])
+    mapped = MetallicRoughness.reference(*args, roughness=roughness * rgb[1] / 255.0,
+                                         metallic=metallic * rgb[2] / 255.0,
+                                         base=np.array([base]))[0]
+    assert img[CENTRE[1], CENTRE[0]] == pytest.approx(mapped, abs=TOL)
+    factors = MetallicRoughness.reference(*args, roughness=roughness, metallic=metallic,
+                                          base=np.array([base]))[0]
+    assert np.max(np.abs(img[CENTRE[1], CENTRE[0]] - factors)) > 2 * TOL  # the map counts
+
+
+def test_emissive_map_is_ka_per_fragment_in_srgb(ctx, tmp_path):
+    rgb, ka = (200, 90, 30), (0.5, 1.0, 0.8)
+    mat = s.material(None, "metallic_roughness", ka=ka, kd=(0.0, 0.0, 0.0),
+                     maps={"emissive": _image(tmp_path / "e.png", rgb)})
+    img = _draw(ctx, [s.light("ambient", color=(1.0, 1.0, 1.0)),
+                      s.light("directional", direction=(0.0, 0.0, 1.0), color=(0.0,) * 3)],
+                mat)
+    srgb = np.asarray(rgb) / 255.0
+    linear = np.where(srgb <= 0.04045, srgb / 12.92, ((srgb + 0.055) / 1.055) ** 2.4)
+    assert img[CENTRE[1], CENTRE[0]] == pytest.approx(np.multiply(ka, linear), abs=TOL)
+    # read as data (no sRGB decode) it would be far off
+    assert np.max(np.abs(img[CENTRE[1], CENTRE[0]] - np.multiply(ka, srgb))) > 2 * TOL
+
+
+@pytest.mark.parametrize("rgb", [(128, 128, 0), (255, 128, 128), (128, 128, 128)])
+def test_normal_map_below_the_horizon_or_zero_stays_finite(ctx, tmp_path, rgb):
+    """A texel pointing into the surface (z = -1), along it (z = 0, x = 1), or the zero
+    vector ((128, 128, 128) is n = (0.004, 0.004, 0.004)): finite everywhere, and no light
+    from behind the perturbed normal."""
+    mat = s.material(None, "metallic_roughness", kd=(0.8, 0.8, 0.8), roughness=0.05,
+                     metallic=0.0, maps={"normal": _image(tmp_path / "n.png", rgb)})
+    scene = make_scene(ctx, [s.light("directional", direction=(0.0, 0.0, 1.0)),
+                             s.light("positional", position=(0.0, 0.0, 0.5))], CAMERA,
+                       [(primitives.plane(size=2.0), mat, FACING)])
+    from shadergen.runtime.render import render_linear
+
+    linear = render_linear(scene, SIZE, 0)
+    assert np.isfinite(linear).all()
+    assert linear.min() >= 0.0
+
+
+def test_a_constant_mapping_keeps_the_normal(ctx, tmp_path):
+    """Texcoords that do not change across the plane give no frame: N is kept, so the
+    plane is lit as without the map (a degenerate mapping is not a NaN)."""
+    base = primitives.plane(size=2.0)
+    from shadergen.runtime.mesh import Mesh
+
+    flat = Mesh(base.positions, base.indices, normals=base.normals,
+                texcoords=np.full((len(base.positions), 2), 0.5))
+    kd = (0.8, 0.8, 0.8)
+    to_light = unit((1.0, 0.0, 1.0))
+    mat = s.material("lambert", kd=kd,
+                     maps={"normal": _image(tmp_path / "n.png", (255, 128, 128))})
+    scene = make_scene(ctx, [s.light("directional", direction=tuple(to_light))], CAMERA,
+                       [(flat, mat, FACING)])
+    img = draw8(scene, SIZE)
+    assert img[CENTRE[1], CENTRE[0]] == pytest.approx(np.multiply(kd, to_light[2]), abs=TOL)
+
+
+def _members(ctx, pair) -> set[str]:
+    prog = ctx.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+    try:
+        return set(prog)
+    finally:
+        prog.release()
+
+
+def test_each_map_reaches_a_program_only_where_its_value_is_read(ctx):
+    every = {name: f"{name}.png" for name in MAPS}
+    mat = s.material(None, "metallic_roughness", maps=every)
+    lit = compose(mat, [s.light("ambient"), s.light("directional")])
+    assert {m.uniform for m in MAPS.values()} <= _members(ctx, lit)
+    # no ambient light: no Ka, so no emissive map
+    dark = _members(ctx, compose(mat, [s.light("directional")]))
+    assert MAPS["emissive"].uniform not in dark
+    assert {MAPS["normal"].uniform, MAPS["metallic_roughness"].uniform} <= dark
+    # ambient alone: nothing is lit, so neither the normal nor the metallic-roughness map
+    unlit = _members(ctx, compose(mat, [s.light("ambient")]))
+    assert MAPS["emissive"].uniform in unlit
+    assert not {MAPS["normal"].uniform, MAPS["metallic_roughness"].uniform, "uNormalScale",
+                "aNormal"} & unlit
+    # and two materials whose maps differ only in their images share one program
+    other = s.material(None, "metallic_roughness", maps={k: "b.png" for k in MAPS})
+    assert compose(other, [s.light("directional")]).key == \
+        compose(mat, [s.light("directional")]).key
+
+
+def test_a_metallic_roughness_map_needs_its_term():
+    with pytest.raises(UserError, match="metallic_roughness map feeds"):
+        s.material("lambert", "cook_torrance", maps={"metallic_roughness": "mr.png"})

@@ -1,0 +1,119 @@
+"""The maps against three.js (issue 25): the maps plane (tests/gltf/scenes.py maps_plane)
+with a normal, a metallic-roughness, an emissive and a base colour texture, each alone and
+all together, drawn by three.js's GLTFLoader and MeshStandardMaterial and by
+``shadergen render``, compared as tests/web/test_gltf_three.py compares its assets.
+
+No asset has TANGENT, so both build the normal map's frame from screen-space derivatives:
+three.js's getTangentFrame (normalmap_pars_fragment) and shadergen's perturbNormal
+(templates/library/normal_map.glsl) are the same cotangent frame. three.js keeps glTF's uv
+(v down the image, texture flipY false) and so negates normalScale.y for derivative
+frames (GLTFLoader's assignFinalMaterial); shadergen turns v up (1 - v) and uploads rows
+bottom first, where +v is the image's up, glTF's +Y: no sign to flip.
+
+Measured (SwiftShader, 320 x 240): with three.js's two departures off, every asset
+within 1/255 of render. As it stands, three.js is brighter by its multiple-scattering
+compensation on the plane's metal (factor metallic 1, roughness 1, as glTF's defaults;
+test_gltf_three.py explains it), the one systematic difference.
+"""
+
+from __future__ import annotations
+
+import tempfile
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from shadergen.cli import main
+from shadergen.runtime.resources import Resources
+
+from gltf import scenes  # tests/gltf (pytest puts tests/ on sys.path)
+from .gltf_three import eroded, three_render
+from .helpers import ERODE, compare
+from .test_gltf_three import DEPARTURES, SIZE, ids_of, measured, render
+
+pytestmark = pytest.mark.full  # every browser comparison is in the full tier
+
+#: each asset by name: its maps
+MAP_ASSETS = {"maps-all": ("normal", "metallic_roughness", "emissive", "base_color"),
+              "maps-normal": ("normal",), "maps-metallic_roughness": ("metallic_roughness",),
+              "maps-emissive": ("emissive",), "maps-base_color": ("base_color",)}
+
+
+@pytest.fixture(scope="module")
+def map_assets(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
+    folder = tmp_path_factory.mktemp("gltf-three-maps")
+    made = {name: scenes.maps_plane(folder, maps, name=f"{name}.glb")
+            for name, maps in MAP_ASSETS.items()}
+    made["maps-all-flipped"] = scenes.maps_plane(folder, MAP_ASSETS["maps-all"], scale=-1.0,
+                                                 name="maps-all-flipped.glb")
+    return made
+
+
+def _uncached_render(path: Path) -> np.ndarray:
+    with tempfile.TemporaryDirectory() as tmp:
+        png = Path(tmp) / "render.png"
+        assert main(["render", str(path), "-o", str(png), "--size", f"{SIZE[0]}x{SIZE[1]}",
+                     "--samples", "0", "--encoding", "srgb", "--gltf-brdf", "mix"]) == 0
+        with Image.open(png) as img:
+            return np.asarray(img.convert("RGB")).copy()
+
+
+@pytest.mark.parametrize("name", list(MAP_ASSETS))
+def test_maps_without_three_departures_draw_what_render_draws(page, map_assets, name):
+    path = map_assets[name]
+    mask = eroded(ids_of(page, path)[0], ERODE)
+    ours = render(path)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    result = compare(three, ours, mask)
+    print(f"{name}, three.js without {' and '.join(DEPARTURES)}: "
+          f"{measured(three, ours, mask)}; {result}")
+    assert result.passes, str(result)
+
+
+@pytest.mark.parametrize("name", list(MAP_ASSETS))
+def test_maps_against_stock_three(page, map_assets, name):
+    """As it stands three.js is brighter on the plane's metal, by its compensation (it
+    fails the rule on every asset: the plane's factors are a rough metal)."""
+    path = map_assets[name]
+    mask = eroded(ids_of(page, path)[0], ERODE)
+    ours = render(path)
+    three = three_render(page, path, SIZE)
+    result = compare(three, ours, mask)
+    print(f"{name}, stock three.js: {measured(three, ours, mask)}; {result}")
+    assert not result.passes
+    assert (three.astype(int) - ours.astype(int))[mask].mean() > 0.5
+
+
+def test_a_flipped_normal_map_fails(page, map_assets):
+    """The comparison sees the normal map's orientation: render's drawing of the plane
+    with normalTexture.scale -1 (x and y of every texel negated) is far from three.js's
+    of the plane as it is."""
+    path = map_assets["maps-all"]
+    mask = eroded(ids_of(page, path)[0], ERODE)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    result = compare(three, render(map_assets["maps-all-flipped"]), mask)
+    print(f"normal map flipped: {result}")
+    assert not result.passes and result.max_levels > 16, str(result)
+
+
+def test_data_maps_filtered_with_8_bit_weights_fail(page, map_assets, monkeypatch):
+    """Why render uploads a data map as float texels (Resources.upload): as RGBA8,
+    llvmpipe's bilinear filter weighs with 8 bits, and the normal and roughness between
+    texels move a smooth metal's highlights (roughness 0.1 under a normal map of waves)
+    by many levels from Chromium's (measured: 1.6 % of the pixels beyond 2/255, up to
+    29/255 against three.js). The same maps as float texels agree within 1/255."""
+    path = map_assets["maps-all"]
+    mask = eroded(ids_of(page, path)[0], ERODE)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+
+    def rgba8(self: Resources, rgba: np.ndarray, srgb: bool):
+        size = (rgba.shape[1], rgba.shape[0])
+        return self.ctx.texture(size, 4, np.ascontiguousarray(rgba).tobytes(),
+                                **({"internal_format": 0x8C43} if srgb else {}))
+
+    monkeypatch.setattr(Resources, "upload", rgba8)
+    result = compare(three, _uncached_render(path), mask)
+    print(f"data maps as RGBA8: {measured(three, _uncached_render(path), mask)}; {result}")
+    assert not result.passes, str(result)
