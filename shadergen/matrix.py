@@ -29,6 +29,7 @@ from pathlib import Path
 from .compose import PairSpec, compose
 from .errors import UserError
 from .glslang import validate_files
+from .maps import MAPS, METALLIC_ROUGHNESS
 from .material import MaterialStructure
 from .matrix_filter import Only, modules_of
 from .output import DITHERS, ENCODINGS, TONE_MAPS, Output
@@ -157,7 +158,11 @@ def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
     turned towards a back face), on every target: each model that reads Kd (each diffuse
     term, and each coloured specular term, whose base colour Kd is: glTF's
     metallic-roughness) in its default variants, alone, under one directional light (these
-    change main()'s Kd and N lines and the streams, not the lights' code)."""
+    change main()'s Kd and N lines and the streams, not the lights' code). Then the maps
+    (shadergen/maps.py): every non-empty subset of them on the metallic-roughness term,
+    with Kd from its uniform and from a texture, one double-sided with every map, and a
+    Lambert diffuse with a normal map, under an ambient and a directional light (the
+    emissive map needs the ambient's Ka)."""
     readers = [("diffuse", n) for n in registry.diffuse] + \
         [("specular", n) for n, m in registry.specular.items() if m.coloured()]
     for role, name in readers:
@@ -169,6 +174,27 @@ def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
                                           double_sided)
             for target in targets or list(TARGETS):
                 yield PairSpec(structure, (("directional", 1),), target, "highp")
+    for structure in map_structures(registry):
+        for target in targets or list(TARGETS):
+            yield PairSpec(structure, (("ambient", 1), ("directional", 1)), target, "highp")
+
+
+def map_structures(registry: Registry = DEFAULT_REGISTRY) -> list[MaterialStructure]:
+    """The material structures kd_source_specs checks the maps on."""
+    mr = registry.specular.get(METALLIC_ROUGHNESS)
+    out = []
+    if mr is not None:
+        term = (mr.name, mr.resolve_options(None))
+        for k in range(1, len(MAPS) + 1):
+            for subset in itertools.combinations(MAPS, k):
+                for source in ("uniform", "texture"):
+                    out.append(MaterialStructure(None, term, None, source, False, subset))
+        out.append(MaterialStructure(None, term, None, "texture", True, tuple(MAPS)))
+    lambert = registry.diffuse.get("lambert")
+    if lambert is not None:
+        out.append(MaterialStructure(("lambert", lambert.resolve_options(None)), None, None,
+                                     "uniform", False, ("normal",)))
+    return out
 
 
 @dataclass

@@ -118,3 +118,31 @@ def test_light_loop_pairs_declare_only_what_is_active(gl, composed_matrix):
     structures = (len(diffuse) * (len(specular) - coloured) - 1) * (1 + len(r.quantizers)) \
         + len(diffuse) * coloured
     assert checked == structures * len(light_subsets(r, (3,))) * 2
+
+
+@pytest.mark.parametrize("target", targets())
+def test_map_structures_declare_only_what_is_active(gl, target):
+    """Every structure validate --all checks the maps on (matrix.map_structures), under
+    light sets that light it with and without an ambient light, and under an ambient light
+    alone: what the pair declares is active, and each map's sampler is there exactly where
+    its value is read (plan.reaching_maps' rule: a lit term for the normal map, the lit
+    metallic-roughness term for its map, an ambient light for the emissive map)."""
+    from shadergen.maps import MAPS
+    from shadergen.matrix import map_structures
+
+    checked = 0
+    for structure in map_structures():
+        for lights in ({"directional": 1}, {"ambient": 1, "spot": 3}, {"ambient": 1}):
+            pair = compose(structure, lights, target)
+            program = gl.program(vertex_shader=pair.vertex, fragment_shader=pair.fragment)
+            active = set(program)
+            program.release()
+            declared = {v.name for v in pair.uniforms} | {v.name for v in pair.attributes}
+            assert declared == active, pair.name
+            lit = lights != {"ambient": 1}
+            reach = {"normal": lit, "metallic_roughness": lit,
+                     "emissive": "ambient" in lights}
+            for name in structure.maps:
+                assert (MAPS[name].uniform in declared) == reach[name], (pair.name, name)
+            checked += 1
+    assert checked == 3 * len(map_structures())

@@ -53,3 +53,6 @@ def test_cli_docs_quote_the_counts():
             f"encoding ({len(TONE_MAPS)} x {len(ENCODINGS)}), and each encoding dithered "
             f"({len(ENCODINGS)} x {len(DITHERS) - 1})") in text
     assert f"the output stage's {mediump} mediump pairs ({2 * mediump} sources)" in text
+    kd, maps = len(list(matrix.kd_source_specs())), len(matrix.map_structures())
+    assert f"and the material maps, add {kd} pairs" in text
+    assert f"and {maps} structures with maps" in text

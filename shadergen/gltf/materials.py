@@ -60,8 +60,9 @@ def read_material(doc: Document, k: int) -> GltfMaterial:
             doc, getattr(pbr, "metallicRoughnessTexture", None),
             f"{where}.pbrMetallicRoughness.metallicRoughnessTexture"),
         normal_texture=texture(doc, normal, f"{where}.normalTexture"),
+        # shadergen's bound on a normal map's scale (shadergen/maps.py MAP_PARAMS)
         normal_scale=number(getattr(normal, "scale", None), f"{where}.normalTexture.scale",
-                            1.0),
+                            1.0, -1e6, 1e6),
         occlusion_texture=texture(doc, occlusion, f"{where}.occlusionTexture"),
         occlusion_strength=number(getattr(occlusion, "strength", None),
                                   f"{where}.occlusionTexture.strength", 1.0, 0, 1),

@@ -11,6 +11,8 @@ import json
 import struct
 from typing import Any
 
+from gltf.make import png_data_uri  # tests/gltf (pytest puts tests/ on sys.path)
+
 from .cases import Case
 
 #: a triangle's three positions, float32
@@ -58,6 +60,11 @@ _FILES: list[tuple[str, str, str | bytes, str]] = [
      "node 0.mesh = 7 is out of range"),
     ("a node that is its own child", "bad.gltf", _gltf(nodes=[{"mesh": 0, "children": [0]}]),
      "a cycle"),
+    ("a normal map's scale of 1e300", "bad.gltf", _gltf(
+        materials=[{"normalTexture": {"index": 0, "scale": 1e300}}],
+        textures=[{"source": 0}], images=[{"uri": png_data_uri()}],
+        meshes=[{"primitives": [{"attributes": {"POSITION": 0}, "material": 0}]}]),
+     "material 0.normalTexture.scale = 1e+300"),
 ]
 
 

@@ -56,3 +56,18 @@ def test_a_kd_texture_without_an_image_is_a_user_error(gl, pipeline):
             render_linear(scene, (8, 8), 0)
     finally:
         scene.release()
+
+
+def test_a_map_image_that_is_missing_is_one_line(gl, tmp_path):
+    """A material whose normal map names no file: drawing it is the texture loader's one
+    line naming the path (as a missing Kd texture is), not a GL error."""
+    from shadergen.runtime.primitives import plane
+
+    scene = Scene(gl, [s.light("directional")])
+    try:
+        scene.add(plane(), s.material(maps={"normal": str(tmp_path / "nowhere.png")}))
+        with pytest.raises(s.UserError) as info:
+            render_linear(scene, (8, 8))
+    finally:
+        scene.release()
+    assert "texture not found" in str(info.value) and "nowhere.png" in str(info.value)

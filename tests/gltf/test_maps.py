@@ -1,0 +1,110 @@
+"""A glTF material's textures as shadergen's maps (gltf_scene._material): which become a
+map, which are left out and said, and the committed maps plane the page tests draw."""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+import numpy as np
+import pygltflib as g
+
+from shadergen import gltf_scene
+from shadergen.maps import MAPS
+
+from . import make, scenes
+
+ROOT = Path(__file__).resolve().parents[2]
+COMMITTED = ROOT / "tests" / "web" / "scenes" / "maps.glb"
+EVERY = ("normal", "metallic_roughness", "emissive", "base_color")
+
+
+def _material(path: Path):
+    (obj,) = gltf_scene.describe(path).objects
+    return obj.material
+
+
+def test_the_committed_maps_plane_is_what_the_builder_writes(tmp_path):
+    made = scenes.maps_plane(tmp_path, EVERY, name="maps.glb")
+    assert made.read_bytes() == COMMITTED.read_bytes(), \
+        "tests/web/scenes/maps.glb is stale: rewrite it with scenes.maps_plane"
+
+
+def test_each_texture_becomes_its_map(tmp_path):
+    mat = _material(scenes.maps_plane(tmp_path, EVERY))
+    assert mat.structure.maps == tuple(MAPS)  # every map, in the table's order
+    assert mat.kd_source == "texture"
+    assert mat.normal_scale == 1.0
+    assert len(set(mat.maps.values()) | {mat.texture}) == len(MAPS) + 1  # an image each
+    d = gltf_scene.describe(scenes.maps_plane(tmp_path, EVERY, scale=-0.5, name="s.glb"))
+    assert d.objects[0].material.normal_scale == -0.5
+    assert not [n for n in d.notes if "Texture" in n]  # nothing left out
+
+
+def test_a_map_on_another_texcoord_set_or_transform_is_left_out_and_said(tmp_path):
+    path = scenes.maps_plane(tmp_path, EVERY, name="maps.gltf")
+
+    def second_set(tree):
+        tree["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_1"] = \
+            tree["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"]
+        tree["materials"][0]["normalTexture"]["texCoord"] = 1
+
+    make.edit_json(path, second_set, tmp_path / "set.gltf")
+    d = gltf_scene.describe(tmp_path / "set.gltf")
+    assert "normal" not in d.objects[0].material.maps
+    assert any("normalTexture reads TEXCOORD_1" in n for n in d.notes), d.notes
+
+    def moved(tree):
+        tree["materials"][0]["emissiveTexture"]["extensions"] = {
+            "KHR_texture_transform": {"offset": [0.5, 0.0]}}
+        tree.setdefault("extensionsUsed", []).append("KHR_texture_transform")
+
+    make.edit_json(path, moved, tmp_path / "moved.gltf")
+    d = gltf_scene.describe(tmp_path / "moved.gltf")
+    assert set(d.objects[0].material.maps) == {"normal", "metallic_roughness"}
+    assert any("emissiveTexture reads" in n for n in d.notes), d.notes
+
+
+def test_without_a_base_colour_texture_the_first_map_gives_the_texcoords(tmp_path):
+    d = gltf_scene.describe(scenes.maps_plane(tmp_path, ("normal", "emissive")))
+    mat = d.objects[0].material
+    assert mat.kd_source == "uniform" and set(mat.maps) == {"normal", "emissive"}
+    assert d.meshes[d.objects[0].mesh].texcoords is not None
+
+
+def test_a_zero_emissive_factor_emits_nothing_and_occlusion_is_said(tmp_path):
+    path = scenes.maps_plane(tmp_path, EVERY, name="maps.gltf")
+
+    def dark(tree):
+        tree["materials"][0]["emissiveFactor"] = [0, 0, 0]
+        tree["materials"][0]["occlusionTexture"] = {"index": 0, "strength": 0.5}
+
+    make.edit_json(path, dark, tmp_path / "dark.gltf")
+    d = gltf_scene.describe(tmp_path / "dark.gltf")
+    assert "emissive" not in d.objects[0].material.maps
+    assert any("occlusionTexture scales indirect light only" in n for n in d.notes)
+
+
+def test_tangents_are_said_not_read(tmp_path):
+    """A primitive's TANGENT beside a normal map: the frame is the derivatives' (said)."""
+    notes = gltf_scene.describe(_with_tangents(tmp_path)).notes
+    assert any("TANGENT is not read" in n for n in notes), notes
+
+
+def _with_tangents(folder: Path) -> Path:
+    """The maps plane with a TANGENT accessor of (1, 0, 0, 1) at every vertex."""
+    path = scenes.maps_plane(folder, EVERY, name="tangents.glb")
+    doc = g.GLTF2().load(str(path))
+    blob = bytearray(doc.binary_blob())
+    while len(blob) % 4:
+        blob.append(0)
+    data = np.tile(np.array([1, 0, 0, 1], np.float32), (4, 1)).tobytes()
+    doc.bufferViews.append(g.BufferView(buffer=0, byteOffset=len(blob), byteLength=len(data)))
+    blob += data
+    doc.accessors.append(g.Accessor(bufferView=len(doc.bufferViews) - 1,
+                                    componentType=g.FLOAT, count=4, type=g.VEC4))
+    doc.meshes[0].primitives[0].attributes.TANGENT = len(doc.accessors) - 1
+    doc.buffers[0].byteLength = len(blob)
+    doc.set_binary_blob(bytes(blob))
+    out = folder / "with-tangents.glb"
+    doc.save_binary(str(out))
+    return out
