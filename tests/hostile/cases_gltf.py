@@ -9,6 +9,7 @@ from __future__ import annotations
 import base64
 import json
 import struct
+from pathlib import Path
 from typing import Any
 
 from gltf.make import png_data_uri  # tests/gltf (pytest puts tests/ on sys.path)
@@ -78,4 +79,13 @@ def _commands() -> list[Case]:
     return out
 
 
-CLI_CASES: list[Case] = _commands()
+def _maps() -> list[Case]:
+    """A glTF file with maps through the deferred pipeline, which cannot carry them."""
+    glb = (Path(__file__).resolve().parents[1] / "web" / "scenes" / "maps.glb").read_bytes()
+    return [Case("glTF render --pipeline deferred of a file with maps",
+                 ("render", "maps.glb", "--pipeline", "deferred", "-o", "out.png"),
+                 "deferred shading does not carry a material's maps (normal, "
+                 "metallic_roughness, emissive)", (("maps.glb", glb),), gl=True)]
+
+
+CLI_CASES: list[Case] = _commands() + _maps()
