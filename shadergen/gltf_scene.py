@@ -172,11 +172,15 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
     if gm.occlusion_texture is not None:
         notes.append(f"material {gm.name!r}: its occlusionTexture scales indirect light "
                      "only, which punctual lights do not bring: not drawn")
-    if gm.alpha_mode != "OPAQUE":
-        notes.append(f"material {gm.name!r}: alphaMode {gm.alpha_mode} is drawn as OPAQUE")
+    if gm.alpha_mode != "OPAQUE" and kd_source == "vertex" and prim.colors is not None \
+            and prim.colors.shape[1] == 4 and np.any(prim.colors[:, 3] != 1):
+        notes.append(f"{prim.name}: COLOR_0's alpha is not drawn (the base colour factor's "
+                     "is)")
     mat = material(None, "metallic_roughness", kd=tuple(base), kd_source=kd_source,
                    texture=name, ka=tuple(gm.emissive) if emissive else (0.0, 0.0, 0.0),
                    double_sided=gm.double_sided, maps=maps, normal_scale=gm.normal_scale,
+                   alpha_mode=gm.alpha_mode.lower(), alpha=gm.base_color[3],
+                   alpha_cutoff=gm.alpha_cutoff,
                    specular_options={"combine": combine}, metallic=gm.metallic,
                    roughness=gm.roughness)
     return mat, stream, notes

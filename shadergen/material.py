@@ -15,6 +15,17 @@ from .params import INF_PARAM_RANGE, Param, Value
 from .registry import DEFAULT_REGISTRY, Registry
 
 KD_SOURCES = ("uniform", "texture", "vertex")
+#: how a material's alpha (its base colour's: uAlpha times Kd's texture's) covers: glTF's
+#: alphaMode. "mask" discards a fragment below the cutoff, "blend" writes it as the output's
+#: alpha, for a back-to-front draw with blending (runtime.scene)
+ALPHA_MODES = ("opaque", "mask", "blend")
+#: the alpha values' declarations, as a module's parameters
+ALPHA_PARAMS = {
+    "alpha": Param("alpha", "float", 1.0, 0.0, 1.0, "base colour alpha (glTF's "
+                   "baseColorFactor[3]), times Kd's texture's alpha"),
+    "alpha_cutoff": Param("alpha_cutoff", "float", 0.5, 0.0, 1e6, "alpha below which a "
+                          "masked fragment is discarded (glTF's alphaCutoff; past 1, all)"),
+}
 
 COLOUR_PARAMS = {
     "ka": Param("ka", "vec3", (1.0, 1.0, 1.0), *INF_PARAM_RANGE, "ambient colour Ka"),
@@ -50,6 +61,8 @@ class MaterialStructure:
     #: the material's maps by name, in maps.MAPS's order (shadergen/maps.py); out of the
     #: repr for the same reason
     maps: tuple[str, ...] = field(default=(), repr=False)
+    #: ALPHA_MODES' "opaque", "mask" or "blend"; out of the repr likewise
+    alpha_mode: str = field(default="opaque", repr=False)
 
 
 @dataclass(frozen=True)
@@ -71,6 +84,10 @@ class Material:
     maps: Mapping[str, str] = field(default_factory=dict)
     #: the normal map's scale on the texel's x and y (glTF's normalTexture.scale)
     normal_scale: float = 1.0
+    #: ALPHA_MODES; the base colour's alpha and a mask's cutoff (ALPHA_PARAMS)
+    alpha_mode: str = "opaque"
+    alpha: float = 1.0
+    alpha_cutoff: float = 0.5
 
     @property
     def structure(self) -> MaterialStructure:
@@ -81,6 +98,7 @@ class Material:
             self.kd_source,
             self.double_sided,
             structure_maps(dict(self.maps)),
+            self.alpha_mode,
         )
 
     def uniform_values(self) -> dict[str, Any]:
@@ -95,6 +113,9 @@ class Material:
                 values[f"u{self.quantizer.prefix()}{suffix}"] = v
         if "normal" in self.maps:
             values[NORMAL_SCALE] = self.normal_scale
+        if self.alpha_mode != "opaque":
+            values["uAlpha"] = self.alpha
+            values["uAlphaCutoff"] = self.alpha_cutoff
         return values
 
     def with_params(self, **changes: object) -> Material:
@@ -119,7 +140,7 @@ class Material:
             qparams = self.quantizer.resolve_params({**qparams, **routed["toon"]})
         return Material(diffuse, specular, self.quantizer, qparams, colours, self.kd_source,
                         self.texture, self.double_sided, self.registry, self.maps,
-                        self.normal_scale)
+                        self.normal_scale, self.alpha_mode, self.alpha, self.alpha_cutoff)
 
     def chosen(self) -> list[tuple[str, type[Module]]]:
         """The chosen terms by role ("diffuse", "specular", "toon"), as :func:`route_flat`
@@ -213,6 +234,9 @@ def material(
     double_sided: bool = False,
     maps: Mapping[str, str] | None = None,
     normal_scale: float = 1.0,
+    alpha_mode: str = "opaque",
+    alpha: float = 1.0,
+    alpha_cutoff: float = 0.5,
     diffuse_params: Mapping[str, object] | None = None,
     specular_params: Mapping[str, object] | None = None,
     toon_params: Mapping[str, object] | None = None,
@@ -233,7 +257,9 @@ def material(
     turned towards it (glTF's doubleSided), else with the front's. ``maps``: map name ->
     image path, for ``normal`` (scaled on x and y by ``normal_scale``),
     ``metallic_roughness`` (the metallic_roughness term's metallic and roughness times its
-    B and G) and ``emissive`` (Ka times its colour), shadergen/maps.py.
+    B and G) and ``emissive`` (Ka times its colour), shadergen/maps.py. ``alpha_mode``
+    (ALPHA_MODES, glTF's alphaMode) with ``alpha`` (times Kd's texture's alpha) and, for
+    "mask", ``alpha_cutoff``.
     """
     # argument checks: a wrong type is a UserError naming the argument
     diffuse = api_checks.check_name_argument(diffuse, "material(diffuse)")
@@ -247,6 +273,12 @@ def material(
     map_images = check_maps(dict(maps) if isinstance(maps, Mapping) else maps,
                             "material(maps)")
     normal_scale = float(MAP_PARAMS["normal_scale"].check("material", normal_scale))  # type: ignore[arg-type]
+    alpha_mode = api_checks.check_name_argument(alpha_mode, "material(alpha_mode)",
+                                                allow_none=False) or "opaque"
+    if alpha_mode not in ALPHA_MODES:
+        raise unknown_name("alpha mode", str(alpha_mode), ALPHA_MODES)
+    alpha = float(ALPHA_PARAMS["alpha"].check("material", alpha))  # type: ignore[arg-type]
+    alpha_cutoff = float(ALPHA_PARAMS["alpha_cutoff"].check("material", alpha_cutoff))  # type: ignore[arg-type]
     diffuse_params, specular_params, toon_params, diffuse_options, specular_options = (
         api_checks.check_mapping_argument(value, f"material({name})") for name, value in (
             ("diffuse_params", diffuse_params), ("specular_params", specular_params),
@@ -299,7 +331,7 @@ def material(
                         f"{METALLIC_ROUGHNESS} term's metallic and roughness, and this "
                         f"material's specular term is {show(s.module.name if s else None)}")
     return Material(d, s, q, qparams, colours, kd_source, texture, double_sided, registry,
-                    map_images, normal_scale)
+                    map_images, normal_scale, alpha_mode, alpha, alpha_cutoff)
 
 
 

@@ -30,7 +30,7 @@ from .compose import PairSpec, compose
 from .errors import UserError
 from .glslang import validate_files
 from .maps import MAPS, METALLIC_ROUGHNESS
-from .material import MaterialStructure
+from .material import ALPHA_MODES, MaterialStructure
 from .matrix_filter import Only, modules_of
 from .output import DITHERS, ENCODINGS, TONE_MAPS, Output
 from .registry import DEFAULT_REGISTRY, Registry
@@ -161,8 +161,9 @@ def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
     change main()'s Kd and N lines and the streams, not the lights' code). Then the maps
     (shadergen/maps.py): every non-empty subset of them on the metallic-roughness term,
     with Kd from its uniform and from a texture, one double-sided with every map, and a
-    Lambert diffuse with a normal map, under an ambient and a directional light (the
-    emissive map needs the ambient's Ka)."""
+    Lambert diffuse with a normal map, and the mask and blend alpha modes on each of those
+    two terms (alpha from Kd's texture, and from its uniform), under an ambient and a
+    directional light (the emissive map needs the ambient's Ka)."""
     readers = [("diffuse", n) for n in registry.diffuse] + \
         [("specular", n) for n, m in registry.specular.items() if m.coloured()]
     for role, name in readers:
@@ -180,7 +181,7 @@ def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
 
 
 def map_structures(registry: Registry = DEFAULT_REGISTRY) -> list[MaterialStructure]:
-    """The material structures kd_source_specs checks the maps on."""
+    """The material structures kd_source_specs checks the maps and alpha modes on."""
     mr = registry.specular.get(METALLIC_ROUGHNESS)
     out = []
     if mr is not None:
@@ -190,10 +191,14 @@ def map_structures(registry: Registry = DEFAULT_REGISTRY) -> list[MaterialStruct
                 for source in ("uniform", "texture"):
                     out.append(MaterialStructure(None, term, None, source, False, subset))
         out.append(MaterialStructure(None, term, None, "texture", True, tuple(MAPS)))
+        out += [MaterialStructure(None, term, None, "texture", False, (), mode)
+                for mode in ALPHA_MODES[1:]]
     lambert = registry.diffuse.get("lambert")
     if lambert is not None:
-        out.append(MaterialStructure(("lambert", lambert.resolve_options(None)), None, None,
-                                     "uniform", False, ("normal",)))
+        term = ("lambert", lambert.resolve_options(None))
+        out.append(MaterialStructure(term, None, None, "uniform", False, ("normal",)))
+        out += [MaterialStructure(term, None, None, "uniform", False, (), mode)
+                for mode in ALPHA_MODES[1:]]
     return out
 
 

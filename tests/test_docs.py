@@ -299,7 +299,8 @@ def _declared_uniforms() -> set[str]:
          s.material("lambert", kd_source="vertex"),
          s.material("lambert", texture="kd.png"),
          s.material(None, "metallic_roughness",
-                    maps={name: f"{name}.png" for name in MAPS})]
+                    maps={name: f"{name}.png" for name in MAPS}),
+         s.material("lambert", alpha_mode="mask")]
     for mat in mats:
         pair = s.compose(mat, {"ambient": 1, "directional": 1})
         sources += [pair.vertex, pair.fragment]

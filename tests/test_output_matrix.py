@@ -55,4 +55,4 @@ def test_cli_docs_quote_the_counts():
     assert f"the output stage's {mediump} mediump pairs ({2 * mediump} sources)" in text
     kd, maps = len(list(matrix.kd_source_specs())), len(matrix.map_structures())
     assert f"and the material maps, add {kd} pairs" in text
-    assert f"and {maps} structures with maps" in text
+    assert f"and {maps} structures with maps or alpha modes" in text

@@ -122,6 +122,10 @@ class Fragment:
     #: metallic-roughness map turns into main's locals (uniform, local)
     maps: tuple[str, ...] = ()
     map_locals: tuple[tuple[str, str], ...] = ()
+    #: the material's alpha mode (material.ALPHA_MODES), and whether alpha is read from
+    #: Kd's texture too
+    alpha: str = "opaque"
+    alpha_texture: bool = False
 
     @staticmethod
     def wrap(line: str) -> str:

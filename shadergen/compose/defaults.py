@@ -5,7 +5,7 @@ from __future__ import annotations
 from typing import Any
 
 from ..maps import MAP_PARAMS
-from ..material import COLOUR_PARAMS
+from ..material import ALPHA_PARAMS, COLOUR_PARAMS
 from ..modules import Module
 from .interface import Interface
 from .plan import Plan
@@ -39,7 +39,7 @@ def defaults(p: Plan, io: Interface) -> dict[str, Any]:
             continue
         owner, name = v.param
         if owner == "material":
-            out[v.name] = _value({**COLOUR_PARAMS, **MAP_PARAMS}[name].default)
+            out[v.name] = _value({**COLOUR_PARAMS, **MAP_PARAMS, **ALPHA_PARAMS}[name].default)
             continue
         mod, count = owners[owner]
         value = _module_default(mod, name)

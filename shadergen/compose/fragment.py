@@ -218,7 +218,7 @@ def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragm
                           p.spec.precision)
     sequenced, writes_color = _sequence(tuple(blocks))
     return Fragment(library, tuple(snippets), brdf, views, sequenced, kd_main, writes_color,
-                    p.maps, map_locals)
+                    p.maps, map_locals, p.alpha_mode, p.alpha_texture)
 
 
 def _map_locals(p: Plan) -> tuple[tuple[str, str], ...]:

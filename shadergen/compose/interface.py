@@ -12,6 +12,7 @@ from dataclasses import dataclass, field
 from typing import Any
 
 from ..maps import MAPS, NORMAL_SCALE
+from ..material import ALPHA_PARAMS
 from ..modules import Derived, Module, Need, camel
 from ..params import PARAM_KINDS
 from ..targets import get_target
@@ -138,7 +139,7 @@ def _fragment_uniforms(p: Plan) -> list[Variable]:
     what = "base colour Kd" if p.diffuse is None else "diffuse colour Kd"
     if kd == "uniform":
         out.append(_colour("uKd", f"{what} (linear RGB)", "kd"))
-    if kd == "texture":
+    if p.samples_kd_map:
         out.append(Variable("uKdMap", "sampler2D", f"{what} texture (unit 0)",
                             stage="fragment",
                             feed={"source": "material", "field": "texture", "how": "texture",
@@ -160,6 +161,12 @@ def _fragment_uniforms(p: Plan) -> list[Variable]:
                                    "field": n, "how": "value"})
                     for n in names]
     out += _map_uniforms(p)
+    if p.alpha_mode != "opaque":
+        out += [Variable(f"u{camel(name)}", "float", ALPHA_PARAMS[name].meaning,
+                         stage="fragment", param=("material", name),
+                         feed={"source": "material", "field": name, "how": "value"})
+                for name in ("alpha", "alpha_cutoff")
+                if name == "alpha" or p.alpha_mode == "mask"]
     for mod, count in p.lights:
         out += _module_uniforms(mod, {"source": "light", "kind": mod.name}, mod.name, count)
     return out
@@ -170,7 +177,7 @@ def _map_uniforms(p: Plan) -> list[Variable]:
     map's scale."""
     out = []
     # each sampler reads the unit of its place among the pair's textures, Kd's first
-    first = 1 if p.kd_source == "texture" else 0
+    first = 1 if p.samples_kd_map else 0
     for unit, name in enumerate(p.maps, first):
         kind = MAPS[name]
         out.append(Variable(kind.uniform, "sampler2D", f"{kind.meaning} (unit {unit})",

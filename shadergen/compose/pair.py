@@ -156,6 +156,7 @@ class ShaderPair:
                 "kd_source": m.kd_source,
                 "double_sided": m.double_sided,
                 "maps": list(m.maps),
+                "alpha_mode": m.alpha_mode,
             },
             "lights": {kind: count for kind, count in self.spec.lights},
             "light_kinds": {name: dict(entry) for name, entry in self.light_kinds.items()},
@@ -243,6 +244,8 @@ def _given(material: Material | None, lights: LightSet | None) -> dict[str, Any]
                 out[material.quantizer.uniform_name(name)] = _json_value(value)
         if "normal" in material.maps:
             out[NORMAL_SCALE] = material.normal_scale
+        if material.alpha_mode != "opaque":
+            out["uAlpha"], out["uAlphaCutoff"] = material.alpha, material.alpha_cutoff
     if lights is not None:
         for kind in dict(lights.counts):
             items = lights.of_kind(kind)

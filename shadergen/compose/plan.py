@@ -59,6 +59,22 @@ class Plan:
                              or (self.specular is not None and self.specular.coloured()))
 
     @property
+    def alpha_mode(self) -> str:
+        """The material's alpha mode (material.ALPHA_MODES): not opaque, main reads alpha
+        whether or not anything is lit (a masked or blended fragment covers by it)."""
+        return self.spec.material.alpha_mode
+
+    @property
+    def alpha_texture(self) -> bool:
+        """Alpha is read from Kd's texture (times uAlpha)."""
+        return self.alpha_mode != "opaque" and self.spec.material.kd_source == "texture"
+
+    @property
+    def samples_kd_map(self) -> bool:
+        """The pair declares uKdMap: for Kd, or for alpha alone."""
+        return self.kd_source == "texture" or self.alpha_texture
+
+    @property
     def kd_source(self) -> str | None:
         """Where Kd comes from, or None when no diffuse term is lit."""
         return self.spec.material.kd_source if self.uses_kd else None
@@ -111,7 +127,7 @@ def plan(spec: PairSpec, registry: Registry) -> Plan:
         if reads_kd and m.kd_source == "texture":
             needs.add(Need.TEXCOORD)
     maps = reaching_maps(m.maps, lit, specular, any(mod.ambient for mod, _ in lights))
-    if maps:
+    if maps or (m.alpha_mode != "opaque" and m.kd_source == "texture"):
         needs.add(Need.TEXCOORD)
     if "normal" in maps:
         # the tangent frame from screen-space derivatives of the position and texcoords

@@ -62,6 +62,8 @@ class PairSpec:
             del fields["material"]["double_sided"]
         if not self.material.maps:
             del fields["material"]["maps"]
+        if self.material.alpha_mode == "opaque":
+            del fields["material"]["alpha_mode"]
         canonical = json.dumps(fields, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
@@ -118,6 +120,8 @@ def pair_name(spec: PairSpec, registry: Registry) -> str:
     if m.double_sided:
         terms.append("twosided")
     terms += [f"{MAP_NAMES[name]}map" for name in m.maps]
+    if m.alpha_mode != "opaque":
+        terms.append(m.alpha_mode)
     lights = "+".join(f"{kind}{count}" for kind, count in spec.lights)
     precision = "" if spec.precision == "highp" else f"-{spec.precision}"
     loops = ""

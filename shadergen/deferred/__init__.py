@@ -133,6 +133,10 @@ def compose_deferred(structures: Sequence[MaterialStructure], lights: LightSet,
         maps = ", ".join(mapped.maps)
         raise UserError(f"deferred shading does not carry a material's maps ({maps}) "
                         "through the G-buffer yet: draw it forward")
+    covered = next((m for m in unique if m.alpha_mode != "opaque"), None)
+    if covered is not None:  # a G-buffer holds one surface a pixel
+        raise UserError(f"deferred shading draws opaque materials only, not alpha mode "
+                        f"{covered.alpha_mode!r}: draw it forward")
     counts: LightCounts = lights.counts
     screen_set, bounded = split_lights(lights)
     if screen_set is not None:  # before anything is composed, as forward's pre-check

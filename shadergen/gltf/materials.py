@@ -69,7 +69,7 @@ def read_material(doc: Document, k: int) -> GltfMaterial:
         emissive=tuple(e * strength for e in emissive),  # type: ignore[arg-type]
         emissive_texture=texture(doc, mat.emissiveTexture, f"{where}.emissiveTexture"),
         alpha_mode=alpha_mode,
-        alpha_cutoff=number(mat.alphaCutoff, f"{where}.alphaCutoff", 0.5, 0),
+        alpha_cutoff=number(mat.alphaCutoff, f"{where}.alphaCutoff", 0.5, 0, 1e6),
         double_sided=boolean(mat.doubleSided, f"{where}.doubleSided", False),
     )
 

@@ -52,3 +52,34 @@ def cull_faces(ctx: moderngl.Context, obj: SceneObject) -> None:
     ctx.enable(moderngl.CULL_FACE)
     ctx.cull_face = "back"
     ctx.front_face = "cw" if np.linalg.det(obj.matM[:3, :3]) < 0 else "ccw"
+
+
+def draw_order(objects: list[SceneObject], mat_v: np.ndarray) -> list[SceneObject]:
+    """The objects in the order a frame draws them: the opaque and masked ones as given,
+    then the blended ones (alpha mode "blend") back to front by the camera-space depth of
+    their bounds' centre, as glTF asks of BLEND (and three.js sorts its transparent
+    objects). Ties keep the order given."""
+    blended = [o for o in objects if o.material.alpha_mode == "blend"]
+    if not blended:
+        return objects
+
+    def depth(obj: SceneObject) -> float:
+        low, high = obj.mesh.positions.min(axis=0), obj.mesh.positions.max(axis=0)
+        centre = mat_v @ obj.matM @ np.append(0.5 * (low + high), 1.0)
+        return float(centre[2])  # camera space looks down -z: the farthest is the least
+
+    return [o for o in objects if o.material.alpha_mode != "blend"] + \
+        sorted(blended, key=depth)
+
+
+def blending(ctx: moderngl.Context, obj: SceneObject) -> None:
+    """Blend state for one object: a blended one over what is drawn (SRC_ALPHA,
+    ONE_MINUS_SRC_ALPHA, depth tested, not written); else none."""
+    if obj.material.alpha_mode == "blend":
+        ctx.enable(moderngl.BLEND)
+        ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
+                          moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
+        ctx.fbo.depth_mask = False
+    else:
+        ctx.disable(moderngl.BLEND)
+        ctx.fbo.depth_mask = True

@@ -23,7 +23,8 @@ from ..targets import DEFAULT_TARGET, get_target
 from ..deferred import check_format, check_pipeline
 from .binding import MaterialBinding
 from .deferred import DeferredRenderer
-from .frame import SceneObject, cull_faces, projection_matrix, view_matrix
+from .frame import (SceneObject, blending, cull_faces, draw_order, projection_matrix,
+                    view_matrix)
 from .mesh import Mesh
 from .output import display_background
 from .resources import Resources
@@ -158,11 +159,14 @@ class Scene:
         mat_v = view_matrix(self.camera)
         mat_p = projection_matrix(self.camera, aspect)
         light_values = self.lights.uniform_values(mat_v)  # once per frame, on the CPU
-        for obj in self.objects:
+        for obj in draw_order(self.objects, mat_v):
             cull_faces(self.ctx, obj)
+            blending(self.ctx, obj)
             obj.binding.set_lights(self.lights, light_values)
             obj.binding.draw(obj.mesh, mat_p, mat_v @ obj.matM)
         self.ctx.disable(moderngl.CULL_FACE)
+        self.ctx.disable(moderngl.BLEND)
+        self.ctx.fbo.depth_mask = True
 
     def release(self) -> None:
         """Free every GPU object this scene made: its meshes' buffers and vertex arrays,

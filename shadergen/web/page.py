@@ -103,6 +103,8 @@ def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,
                         "rotate": list(obj.rotate), "scale": list(obj.scale),
                         "matM": [float(x) for x in m.T.reshape(-1)], "pair": name,
                         "cull_back": not obj.double_sided,
+                        **(_blended(description, obj) if pair.spec.material.alpha_mode
+                           == "blend" else {}),
                         "material": material_values(obj.material, images)})
     files: dict[str, bytes] = {}
     t = get_target(target)
@@ -197,6 +199,8 @@ def material_values(material: Material, images: Mapping[str, int]) -> dict[str, 
         out[f"{name}_map"] = images.get(f"{name}_map")
     if "normal" in material.maps:
         out["normal_scale"] = material.normal_scale
+    if material.alpha_mode != "opaque":
+        out["alpha"], out["alpha_cutoff"] = material.alpha, material.alpha_cutoff
     return out
 
 
@@ -236,6 +240,16 @@ def _meshes(description: SceneDescription, ids: Mapping[str, str],
                             "indices": {"offset": offset, "type": "uint32"}}
         blobs[mesh_id] = b"".join(parts)
     return layouts, blobs
+
+
+def _blended(description: SceneDescription, obj: Any) -> dict[str, Any]:
+    """A blended object's entry: drawn after the others, back to front by the camera-space
+    depth of its bounds' centre (``centre``, object space), as runtime/frame.py orders."""
+    from ..runtime.assemble import description_mesh
+
+    positions = description_mesh(description, obj.mesh).positions
+    centre = 0.5 * (positions.min(axis=0) + positions.max(axis=0))
+    return {"blend": True, "centre": [float(x) for x in centre]}
 
 
 def _texture_path(image: str, folder: Path) -> Path:

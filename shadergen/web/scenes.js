@@ -51,7 +51,8 @@ export class Scene {
         values[field] = textures.get(key);
       }
       return { name: obj.name, mesh: meshes[obj.mesh], matM: Float64Array.from(obj.matM),
-               cullBack: Boolean(obj.cull_back), material: new Material(gl, pair, values, options) };
+               cullBack: Boolean(obj.cull_back), blend: Boolean(obj.blend), centre: obj.centre ?? null,
+               material: new Material(gl, pair, values, options) };
     });
     const out = new Scene(gl, scene, objects, options);
     out.textures = [...textures.values()];
@@ -75,18 +76,47 @@ export class Scene {
     gl.enable(gl.DEPTH_TEST);
     const matV = this.viewMatrix(), matP = this.projectionMatrix(aspect);
     const frame = new LightFrame(this.lights, matV, this.options);
-    for (const obj of this.objects) {
+    for (const obj of drawOrder(this.objects, matV)) {
       cull(gl, obj);
+      blending(gl, obj);
       obj.material.setLights(frame);
       obj.material.exposure = this.exposure;
       obj.mesh.draw(obj.material, matP, multiply4(matV, obj.matM));
     }
     gl.disable(gl.CULL_FACE);
+    gl.disable(gl.BLEND);
+    gl.depthMask(true);
   }
 
   release() {
     for (const m of this.meshes) m.release();
     for (const t of this.textures) t.release();
+  }
+}
+
+/** The opaque and masked objects as given, then the blended ones back to front by the
+ *  camera-space depth of their bounds' centre (shadergen/runtime/frame.py's order). */
+function drawOrder(objects, matV) {
+  const depth = (obj) => {
+    const m = multiply4(matV, obj.matM), c = obj.centre;
+    return m[2] * c[0] + m[6] * c[1] + m[10] * c[2] + m[14];
+  };
+  const blended = objects.filter((o) => o.blend);
+  if (!blended.length) return objects;
+  const keyed = blended.map((o, i) => [depth(o), i, o]).sort((a, b) => a[0] - b[0] || a[1] - b[1]);
+  return [...objects.filter((o) => !o.blend), ...keyed.map((k) => k[2])];
+}
+
+/** A blended object over what is drawn (SRC_ALPHA, ONE_MINUS_SRC_ALPHA, depth tested, not
+ *  written); else no blending. */
+function blending(gl, obj) {
+  if (obj.blend) {
+    gl.enable(gl.BLEND);
+    gl.blendFuncSeparate(gl.SRC_ALPHA, gl.ONE_MINUS_SRC_ALPHA, gl.ONE, gl.ONE_MINUS_SRC_ALPHA);
+    gl.depthMask(false);
+  } else {
+    gl.disable(gl.BLEND);
+    gl.depthMask(true);
   }
 }
 

@@ -261,3 +261,58 @@ def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughnes
     _camera(b, MAPS_CAMERA)
     _lights(b, [MAPS_LIGHT])
     return b.save(folder / (name or f"maps-{'-'.join(maps)}.glb"))
+
+
+#: the alpha planes (alpha_planes): (name, z, alphaMode, baseColorFactor, alphaCutoff,
+#: offset), the blended ones nearest first (a renderer must sort them), each a square of ALPHA_HALF offset in x and y so that they overlap in
+#: part; the masked one's base colour texture is ALPHA_STRIPES
+ALPHA_HALF = 0.7
+ALPHA_PLANES = (("back", -0.6, "OPAQUE", (0.8, 0.7, 0.6, 1.0), None, (0.0, 0.0)),
+                ("mask", -0.3, "MASK", (0.3, 0.6, 0.9, 1.0), 0.5, (-0.35, 0.25)),
+                ("blend near", 0.3, "BLEND", (0.2, 0.9, 0.3, 0.35), None, (0.0, 0.35)),
+                ("blend far", 0.0, "BLEND", (0.9, 0.2, 0.2, 0.5), None, (0.35, -0.2)))
+ALPHA_CAMERA = {"translation": [0.0, 0.0, 3.0],
+                "perspective": {"yfov": 0.9, "znear": 0.1, "zfar": 100.0,
+                                "aspectRatio": 4 / 3}}
+ALPHA_LIGHT = ({"type": "directional", "intensity": 3.0, "name": "sun"},
+               [1.0, 1.0, 3.0], [0.0, 0.0, 0.0])
+
+
+def alpha_stripes(size: int = 16) -> np.ndarray:
+    """White RGBA8 whose alpha runs in vertical stripes 0.2, 0.8 (four of each)."""
+    out = np.full((size, size, 4), 255, np.uint8)
+    stripe = (np.arange(size) // (size // 8)) % 2
+    out[..., 3] = np.where(stripe, 204, 51)[None, :]
+    return out
+
+
+def alpha_planes(folder: Path, name: str = "alpha-planes.glb") -> Path:
+    """ALPHA_PLANES under ALPHA_LIGHT seen by ALPHA_CAMERA: an opaque dielectric at the
+    back, a masked one with ALPHA_STRIPES (the stripes of alpha 0.2 cut), two blended in
+    front; nodes in the order given (the blended ones are sorted by the renderers)."""
+    from .make import png_bytes
+
+    b = Builder()
+    h = ALPHA_HALF
+    positions = np.array([[-h, -h, 0], [h, -h, 0], [h, h, 0], [-h, h, 0]], np.float32)
+    uv = np.array([[0, 1], [1, 1], [1, 0], [0, 0]], np.float32)
+    attributes = {"POSITION": b.accessor(positions),
+                  "NORMAL": b.accessor(np.tile([0.0, 0.0, 1.0], (4, 1))),
+                  "TEXCOORD_0": b.accessor(uv)}
+    indices = b.accessor(np.array([0, 1, 2, 0, 2, 3]), USHORT)
+    b.gltf.images.append(g.Image(bufferView=b.view(png_bytes(alpha_stripes())),
+                                 mimeType="image/png"))
+    b.gltf.textures.append(g.Texture(source=0))
+    for label, z, mode, factor, cutoff, (x, y) in ALPHA_PLANES:
+        pbr = g.PbrMetallicRoughness(baseColorFactor=list(factor), metallicFactor=0.0,
+                                     roughnessFactor=0.6)
+        if mode == "MASK":
+            pbr.baseColorTexture = g.TextureInfo(index=0)
+        b.gltf.materials.append(g.Material(name=label, pbrMetallicRoughness=pbr,
+                                           alphaMode=mode, alphaCutoff=cutoff))
+        prim = g.Primitive(attributes=g.Attributes(**attributes), indices=indices,
+                           material=len(b.gltf.materials) - 1)
+        b.node(mesh=b.mesh([prim], label), name=label, translation=[x, y, z])
+    _camera(b, ALPHA_CAMERA)
+    _lights(b, [ALPHA_LIGHT])
+    return b.save(folder / name)

@@ -29,6 +29,23 @@ def test_the_committed_maps_plane_is_what_the_builder_writes(tmp_path):
         "tests/web/scenes/maps.glb is stale: rewrite it with scenes.maps_plane"
 
 
+def test_the_committed_alpha_planes_are_what_the_builder_writes(tmp_path):
+    made = scenes.alpha_planes(tmp_path, name="alpha.glb")
+    assert made.read_bytes() == (COMMITTED.parent / "alpha.glb").read_bytes(), \
+        "tests/web/scenes/alpha.glb is stale: rewrite it with scenes.alpha_planes"
+
+
+def test_alpha_modes_become_the_materials(tmp_path):
+    d = gltf_scene.describe(scenes.alpha_planes(tmp_path))
+    by_name = {o.name.split("/")[0]: o.material for o in d.objects}  # mesh/primitive
+    for label, _, mode, factor, cutoff, _ in scenes.ALPHA_PLANES:
+        mat = by_name[label]
+        assert mat.alpha_mode == mode.lower() and mat.alpha == factor[3], label
+        if cutoff is not None:
+            assert mat.alpha_cutoff == cutoff
+    assert not [n for n in d.notes if "alphaMode" in n]
+
+
 def test_each_texture_becomes_its_map(tmp_path):
     mat = _material(scenes.maps_plane(tmp_path, EVERY))
     assert mat.structure.maps == tuple(MAPS)  # every map, in the table's order

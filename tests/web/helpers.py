@@ -42,6 +42,8 @@ SCENES: dict[str, Path | None] = {
     # a plane with normal, metallic-roughness, emissive and base colour maps
     # (tests/gltf/scenes.py maps_plane, tests/gltf/test_maps.py keeps it current)
     "gltf_maps": HERE / "scenes" / "maps.glb",
+    # opaque, masked and blended planes (scenes.py alpha_planes, kept current likewise)
+    "gltf_alpha": HERE / "scenes" / "alpha.glb",
 }
 SIZE = (320, 240)
 SHOWCASE_SIZE = (256, 320)  # the showcase's own 4:5: its 35 spheres ~ 40 px wide

@@ -117,3 +117,31 @@ def test_data_maps_filtered_with_8_bit_weights_fail(page, map_assets, monkeypatc
     result = compare(three, _uncached_render(path), mask)
     print(f"data maps as RGBA8: {measured(three, _uncached_render(path), mask)}; {result}")
     assert not result.passes, str(result)
+
+
+def test_alpha_modes_against_three(page, tmp_path, monkeypatch):
+    """The alpha planes (tests/gltf/scenes.py alpha_planes): an opaque plane, a masked
+    one cut in stripes, two blended ones in front, added in that order. Measured: stock
+    three.js within 4/255 but for 49 pixels on the stripes' cut edges, which the two
+    place a fraction of a pixel apart (helpers.displaced; three.js's id image does not
+    cut the stripes, so they are not eroded); 0.22 % beyond 2/255. The dielectrics make
+    its departures negligible here. Sabotages: the blended planes drawn in the file's
+    order (the far one over the near), or the mask not cut."""
+    path = scenes.alpha_planes(tmp_path)
+    mask = eroded(ids_of(page, path)[0], ERODE)
+    three = three_render(page, path, SIZE)
+    result = compare(three, render(path), mask)
+    print(f"alpha planes, stock three.js: {measured(three, render(path), mask)}; {result}")
+    assert result.passes, str(result)
+    import shadergen.runtime.scene as runtime_scene
+
+    monkeypatch.setattr(runtime_scene, "draw_order", lambda objects, mat_v: objects)
+    unsorted = compare(three, _uncached_render(path), mask)
+    print(f"blended planes unsorted: {unsorted}")
+    assert not unsorted.passes and unsorted.max_levels > 16, str(unsorted)
+    monkeypatch.undo()
+    monkeypatch.setattr("shadergen.runtime.frame.blending", lambda ctx, obj: None)
+    monkeypatch.setattr(runtime_scene, "blending", lambda ctx, obj: None)
+    unblended = compare(three, _uncached_render(path), mask)
+    print(f"no blending: {unblended}")
+    assert not unblended.passes and unblended.max_levels > 16, str(unblended)
