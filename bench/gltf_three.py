@@ -2,7 +2,9 @@
 against three.js's own MeshStandardMaterial program, in one headless Chromium.
 
 The asset is tests/gltf/scenes.py's 4 x 4 sphere grid under one KHR_lights_punctual
-light. Three contenders draw it at the same size in one page (tests/web/pages/
+light (``--asset grid``, the default), its maps plane (``--asset maps``: normal,
+metallic-roughness, emissive and base colour maps) or its alpha planes (``--asset alpha``:
+opaque, masked and two blended). Three contenders draw it at the same size in one page (tests/web/pages/
 gltf_bench.html), each on its own WebGL2 context made with the same attributes, sRGB
 output, no antialiasing: **shadergen** (the Scene of the shadergen.js and data.js that
 ``shadergen web ASSET --encoding srgb --gltf-brdf mix`` writes, the page's own draw),
@@ -103,12 +105,25 @@ def rows_of(names: Sequence[str], first: dict[str, list[float]],
     return rows
 
 
+#: the assets by name: what the table calls each, and how tests/gltf/scenes.py makes it
+ASSETS = {"grid": "glTF sphere grid", "maps": "glTF maps plane", "alpha": "glTF alpha planes"}
+
+
+def make_asset(name: str, folder: Path, light: str) -> Path:
+    from tests.gltf import scenes
+
+    if name == "maps":
+        return scenes.maps_plane(folder)
+    if name == "alpha":
+        return scenes.alpha_planes(folder)
+    return scenes.sphere_grid(folder, [light])
+
+
 def measure(size: tuple[int, int], frames: int, warmup: int, light: str,
-            compiles: int = 3) -> dict[str, Any]:
+            compiles: int = 3, asset_name: str = "grid") -> dict[str, Any]:
     """Everything the table says, from one Chromium process."""
     from playwright.sync_api import sync_playwright
 
-    from tests.gltf import scenes
     from tests.web.conftest import CHROMIUM_ARGS, chromium_path
     from tests.web.serve import serve
 
@@ -118,7 +133,7 @@ def measure(size: tuple[int, int], frames: int, warmup: int, light: str,
     started = time.perf_counter()
     load_start = os.getloadavg()[0]
     with tempfile.TemporaryDirectory() as tmp:
-        asset = scenes.sphere_grid(Path(tmp), [light])
+        asset = make_asset(asset_name, Path(tmp), light)
         served, page_file = site(asset)
         said: list[str] = []
         with sync_playwright() as p, serve(served) as url:
@@ -159,6 +174,7 @@ def measure(size: tuple[int, int], frames: int, warmup: int, light: str,
         raise SystemExit(f"{', '.join(blank)} drew nothing (every pixel black)")
     rows = rows_of(names, first, times, means)
     return {"size": list(size), "frames": frames, "warmup": warmup, "light": light,
+            "asset": asset_name,
             "compiles": compiles,
             "rows": rows, "machine": {
                 "cpu": cpu(), "cores": os.cpu_count(),
@@ -174,7 +190,9 @@ def measure(size: tuple[int, int], frames: int, warmup: int, light: str,
 def table(results: dict[str, Any]) -> list[str]:
     m = results["machine"]
     w, h = results["size"]
-    lines = [f"glTF sphere grid, {results['light']} light, {w}x{h}: median of "
+    asset = results.get("asset", "grid")
+    what = ASSETS[asset] + (f", {results['light']} light" if asset == "grid" else "")
+    lines = [f"{what}, {w}x{h}: median of "
              f"{results['frames']} frames per contender, interleaved after "
              f"{results['warmup']} untimed rounds",
              f"{m['browser']} ({' '.join(m['args'])}); {m['gl_renderer']}; {m['gl_version']}",
@@ -205,6 +223,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     p.add_argument("--light", default="directional",
                    help="the grid's light (tests/gltf/scenes.py's GRID_LIGHTS; default "
                         "directional)")
+    p.add_argument("--asset", choices=list(ASSETS), default="grid",
+                   help="the scene: the sphere grid (default), the maps plane, the alpha "
+                        "planes (tests/gltf/scenes.py)")
     p.add_argument("--compiles", type=int, default=3,
                    help="first draws per contender, each on a new context (default 3)")
     p.add_argument("--json", type=Path, help="write the results here too")
@@ -217,7 +238,8 @@ def main(argv: Sequence[str] | None = None) -> int:
         p.error("--frames and --compiles must be at least 1")
     if str(ROOT) not in sys.path:
         sys.path.insert(0, str(ROOT))
-    results = measure((w, h), args.frames, args.warmup, args.light, args.compiles)
+    results = measure((w, h), args.frames, args.warmup, args.light, args.compiles,
+                      args.asset)
     print("\n".join(table(results)))
     if args.json:
         args.json.write_text(json.dumps(results, indent=2) + "\n", encoding="utf-8")

@@ -22,7 +22,8 @@ def _needs(reason: str) -> None:
 
 
 @pytest.mark.full  # a Chromium of its own and three compiles a contender (10-20 s)
-def test_smoke_run_prints_every_row(tmp_path):
+@pytest.mark.parametrize("asset", ["grid", "maps", "alpha"])
+def test_smoke_run_prints_every_row(tmp_path, asset):
     from tests.web.conftest import chromium_path
 
     try:
@@ -36,7 +37,7 @@ def test_smoke_run_prints_every_row(tmp_path):
     out = tmp_path / "gltf_three.json"
     done = subprocess.run([sys.executable, "-m", "bench.gltf_three", "--size", "48x32",
                            "--frames", "3", "--warmup", "1", "--compiles", "2",
-                           "--json", str(out)],
+                           "--asset", asset, "--json", str(out)],
                           cwd=ROOT, capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr
     from bench.gltf_three import LABELS
@@ -45,6 +46,7 @@ def test_smoke_run_prints_every_row(tmp_path):
         assert f"| {label} |" in done.stdout, done.stdout
     assert "shadergen / it" in done.stdout and "SwiftShader" in done.stdout
     results = json.loads(out.read_text())
+    assert results["asset"] == asset
     assert [r["name"] for r in results["rows"]] == list(LABELS)
     for row in results["rows"]:
         assert len(row["first_draws_ms"]) == 2 and row["median_ms"] > 0 and row["mean_level"] > 0
