@@ -25,6 +25,7 @@ import numpy as np
 from .gltf import GltfCamera, GltfLight, GltfMaterial, GltfScene, Primitive, TextureRef
 from .gltf import load as load_gltf
 from .lightset import Light, LightSet, light
+from .maps import Sampling
 from .material import Material, material
 from .output.stages import srgb_exact
 from .scene_checks import check_camera_space
@@ -140,6 +141,9 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
     texture = usable(gm.base_color_texture, "base colour texture")
     stream = texture
     maps: dict[str, str] = {}
+    sampling: dict[str, Sampling] = {}
+    if texture is not None:
+        sampling["texture"] = _sampling(texture, notes)
     for name, field, label in MAP_FIELDS:
         found = usable(getattr(gm, field), label)
         if found is None:
@@ -154,6 +158,7 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
         key = f"{file}#image{id(found.image):x}"
         images.setdefault(key, found.image)
         maps[name] = key
+        sampling[f"{name}_map"] = _sampling(found, notes)
     kd_source, name = "uniform", None
     if texture is not None:
         kd_source = "texture"
@@ -180,10 +185,29 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
                    texture=name, ka=tuple(gm.emissive) if emissive else (0.0, 0.0, 0.0),
                    double_sided=gm.double_sided, maps=maps, normal_scale=gm.normal_scale,
                    alpha_mode=gm.alpha_mode.lower(), alpha=gm.base_color[3],
-                   alpha_cutoff=gm.alpha_cutoff,
+                   alpha_cutoff=gm.alpha_cutoff, sampling=sampling,
                    specular_options={"combine": combine}, metallic=gm.metallic,
                    roughness=gm.roughness)
     return mat, stream, notes
+
+
+#: glTF's sampler enums (GL's) by maps.Sampling's names
+GL_NAMES = {9728: "nearest", 9729: "linear", 9984: "nearest_mipmap_nearest",
+            9985: "linear_mipmap_nearest", 9986: "nearest_mipmap_linear",
+            9987: "linear_mipmap_linear", 10497: "repeat", 33071: "clamp_to_edge",
+            33648: "mirrored_repeat"}
+
+
+def _sampling(texture: TextureRef, notes: list[str]) -> Sampling:
+    """A texture's glTF sampler as a material's Sampling (a mirrored repeat is drawn as a
+    repeat, said)."""
+    smp = texture.sampler
+    out = Sampling(GL_NAMES[smp.min_filter], GL_NAMES[smp.mag_filter], GL_NAMES[smp.wrap_s],
+                   GL_NAMES[smp.wrap_t])
+    if "mirrored_repeat" in (out.wrap_s, out.wrap_t):
+        notes.append("a sampler's MIRRORED_REPEAT is drawn as REPEAT (the runtime's textures "
+                     "have no mirrored wrap)")
+    return out
 
 
 def _colour_key(base: np.ndarray) -> str:

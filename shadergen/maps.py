@@ -66,3 +66,46 @@ def check_maps(maps: object, argument: str) -> dict[str, str]:
 def structure_maps(maps: dict[str, str]) -> tuple[str, ...]:
     """The maps' names in the table's order: the structure's (and the key's) part."""
     return tuple(name for name in MAPS if name in maps)
+
+
+#: the texture filters and wraps a sampler takes, by their manifest names (GL's, lower case)
+MIN_FILTERS = ("nearest", "linear", "nearest_mipmap_nearest", "linear_mipmap_nearest",
+               "nearest_mipmap_linear", "linear_mipmap_linear")
+MAG_FILTERS = ("nearest", "linear")
+WRAPS = ("repeat", "clamp_to_edge", "mirrored_repeat")
+
+
+@dataclass(frozen=True)
+class Sampling:
+    """How one texture of a material is sampled (glTF's sampler): a value, as its image
+    is, so not in the structure. The defaults are the manifest's textures' own."""
+
+    min_filter: str = "linear_mipmap_linear"
+    mag_filter: str = "linear"
+    wrap_s: str = "repeat"
+    wrap_t: str = "repeat"
+
+    def __post_init__(self) -> None:
+        for name, value, allowed in (("min_filter", self.min_filter, MIN_FILTERS),
+                                     ("mag_filter", self.mag_filter, MAG_FILTERS),
+                                     ("wrap_s", self.wrap_s, WRAPS),
+                                     ("wrap_t", self.wrap_t, WRAPS)):
+            if value not in allowed:
+                raise unknown_name(f"texture {name}", str(value), allowed)
+
+    @property
+    def mipmaps(self) -> bool:
+        return "mipmap" in self.min_filter
+
+
+def check_sampling(sampling: object, argument: str) -> dict[str, Sampling]:
+    """``{field: Sampling}``, field ``texture`` (Kd's) or a map's ``NAME_map``."""
+    if sampling is None:
+        return {}
+    fields = ("texture", *(f"{name}_map" for name in MAPS))
+    if not isinstance(sampling, dict) or not all(
+            isinstance(k, str) and k in fields and isinstance(v, Sampling)
+            for k, v in sampling.items()):
+        raise UserError(f"{argument} = {show(sampling)} must map {', '.join(fields)} to "
+                        "Sampling(...) values")
+    return dict(sampling)

@@ -9,7 +9,8 @@ from typing import Any
 
 from . import api_checks
 from .errors import UserError, show, type_name, unknown_name
-from .maps import MAP_PARAMS, METALLIC_ROUGHNESS, NORMAL_SCALE, check_maps, structure_maps
+from .maps import (MAP_PARAMS, METALLIC_ROUGHNESS, NORMAL_SCALE, Sampling, check_maps,
+                   check_sampling, structure_maps)
 from .modules import BrdfModule, Module, QuantizerModule, camel
 from .params import INF_PARAM_RANGE, Param, Value
 from .registry import DEFAULT_REGISTRY, Registry
@@ -88,6 +89,9 @@ class Material:
     alpha_mode: str = "opaque"
     alpha: float = 1.0
     alpha_cutoff: float = 0.5
+    #: how each texture is sampled, by its field (``texture``, ``normal_map``, ...);
+    #: absent: maps.Sampling()'s defaults
+    sampling: Mapping[str, Sampling] = field(default_factory=dict)
 
     @property
     def structure(self) -> MaterialStructure:
@@ -140,7 +144,8 @@ class Material:
             qparams = self.quantizer.resolve_params({**qparams, **routed["toon"]})
         return Material(diffuse, specular, self.quantizer, qparams, colours, self.kd_source,
                         self.texture, self.double_sided, self.registry, self.maps,
-                        self.normal_scale, self.alpha_mode, self.alpha, self.alpha_cutoff)
+                        self.normal_scale, self.alpha_mode, self.alpha, self.alpha_cutoff,
+                        self.sampling)
 
     def chosen(self) -> list[tuple[str, type[Module]]]:
         """The chosen terms by role ("diffuse", "specular", "toon"), as :func:`route_flat`
@@ -237,6 +242,7 @@ def material(
     alpha_mode: str = "opaque",
     alpha: float = 1.0,
     alpha_cutoff: float = 0.5,
+    sampling: Mapping[str, Sampling] | None = None,
     diffuse_params: Mapping[str, object] | None = None,
     specular_params: Mapping[str, object] | None = None,
     toon_params: Mapping[str, object] | None = None,
@@ -259,7 +265,8 @@ def material(
     ``metallic_roughness`` (the metallic_roughness term's metallic and roughness times its
     B and G) and ``emissive`` (Ka times its colour), shadergen/maps.py. ``alpha_mode``
     (ALPHA_MODES, glTF's alphaMode) with ``alpha`` (times Kd's texture's alpha) and, for
-    "mask", ``alpha_cutoff``.
+    "mask", ``alpha_cutoff``. ``sampling``: a texture's filters and wraps by its field
+    (``texture``, ``normal_map``, ...: maps.Sampling), glTF's samplers.
     """
     # argument checks: a wrong type is a UserError naming the argument
     diffuse = api_checks.check_name_argument(diffuse, "material(diffuse)")
@@ -279,6 +286,8 @@ def material(
         raise unknown_name("alpha mode", str(alpha_mode), ALPHA_MODES)
     alpha = float(ALPHA_PARAMS["alpha"].check("material", alpha))  # type: ignore[arg-type]
     alpha_cutoff = float(ALPHA_PARAMS["alpha_cutoff"].check("material", alpha_cutoff))  # type: ignore[arg-type]
+    samplings = check_sampling(dict(sampling) if isinstance(sampling, Mapping) else sampling,
+                               "material(sampling)")
     diffuse_params, specular_params, toon_params, diffuse_options, specular_options = (
         api_checks.check_mapping_argument(value, f"material({name})") for name, value in (
             ("diffuse_params", diffuse_params), ("specular_params", specular_params),
@@ -331,7 +340,7 @@ def material(
                         f"{METALLIC_ROUGHNESS} term's metallic and roughness, and this "
                         f"material's specular term is {show(s.module.name if s else None)}")
     return Material(d, s, q, qparams, colours, kd_source, texture, double_sided, registry,
-                    map_images, normal_scale, alpha_mode, alpha, alpha_cutoff)
+                    map_images, normal_scale, alpha_mode, alpha, alpha_cutoff, samplings)
 
 
 

@@ -12,8 +12,8 @@ import numpy as np
 from ..errors import show
 from .checks import GltfError, boolean, integer, item, number, numbers, table, text
 from .images import read_image
-from .model import (CLAMP_TO_EDGE, LINEAR, MIRRORED_REPEAT, NEAREST, REPEAT, GltfMaterial,
-                    Sampler, TextureRef)
+from .model import (CLAMP_TO_EDGE, LINEAR, LINEAR_MIPMAP_LINEAR, MIRRORED_REPEAT, NEAREST,
+                    REPEAT, GltfMaterial, Sampler, TextureRef)
 from .read import Document
 
 WRAPS = (REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT)
@@ -137,4 +137,4 @@ def sampler(doc: Document, s: Any, where: str) -> Sampler:
     return Sampler(enum(smp.wrapS, "wrapS", WRAPS, REPEAT),
                    enum(smp.wrapT, "wrapT", WRAPS, REPEAT),
                    enum(smp.magFilter, "magFilter", MAG_FILTERS, LINEAR),
-                   enum(smp.minFilter, "minFilter", MIN_FILTERS, LINEAR))
+                   enum(smp.minFilter, "minFilter", MIN_FILTERS, LINEAR_MIPMAP_LINEAR))

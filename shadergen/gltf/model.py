@@ -15,6 +15,9 @@ import numpy as np
 #: glTF's sampler constants (the GL enums) and the defaults used when a value is absent
 REPEAT, CLAMP_TO_EDGE, MIRRORED_REPEAT = 10497, 33071, 33648
 NEAREST, LINEAR = 9728, 9729
+#: a sampler's minFilter when the file leaves it undefined ("auto filtering", the spec
+#: says): trilinear, as three.js and the runtime's textures' default
+LINEAR_MIPMAP_LINEAR = 9987
 
 
 @dataclass(frozen=True)
@@ -22,7 +25,7 @@ class Sampler:
     wrap_s: int = REPEAT
     wrap_t: int = REPEAT
     mag_filter: int = LINEAR
-    min_filter: int = LINEAR
+    min_filter: int = LINEAR_MIPMAP_LINEAR
 
 
 @dataclass(frozen=True)

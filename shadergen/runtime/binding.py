@@ -23,7 +23,7 @@ from ..compose import ShaderPair, compose
 from ..compose.forms import parse_form
 from ..errors import UserError
 from ..lightset import LightSet
-from ..maps import MAPS
+from ..maps import MAPS, Sampling
 from ..material import Material
 from ..output import Output, check_output
 from ..targets import DEFAULT_TARGET
@@ -184,6 +184,8 @@ def material_texture(material: Material, resources: Resources, folder: Path | No
     decoded by the sampler for colours, as stored for the data maps."""
     kind = next((m for m in MAPS.values() if m.uniform == sampler), None)
     path = material.texture if kind is None else material.maps.get(kind.name)
+    sampling = material.sampling.get("texture" if kind is None else f"{kind.name}_map",
+                                     Sampling())
     if path is None:  # a sampler with no image: a bug of the caller
         if kind is not None:
             raise UserError(f"the material's structure has a {kind.name} map but it names no "
@@ -193,4 +195,5 @@ def material_texture(material: Material, resources: Resources, folder: Path | No
     p = Path(path)
     if not p.is_absolute() and folder is not None:
         p = folder / p
-    return resources.texture(p, srgb=kind is None or kind.colour_space == "srgb")
+    return resources.texture(p, srgb=kind is None or kind.colour_space == "srgb",
+                             sampling=sampling)

@@ -14,15 +14,23 @@ import moderngl
 import numpy as np
 
 from ..compose import ShaderPair
+from ..maps import Sampling
 
 GL_SRGB8_ALPHA8 = 0x8C43  # sampling decodes sRGB to linear, as Kd is linear RGB
+DEFAULT_SAMPLING = Sampling()
+#: maps.MIN_FILTERS' and MAG_FILTERS' names as GL's
+GL_FILTERS = {"nearest": moderngl.NEAREST, "linear": moderngl.LINEAR,
+              "nearest_mipmap_nearest": moderngl.NEAREST_MIPMAP_NEAREST,
+              "linear_mipmap_nearest": moderngl.LINEAR_MIPMAP_NEAREST,
+              "nearest_mipmap_linear": moderngl.NEAREST_MIPMAP_LINEAR,
+              "linear_mipmap_linear": moderngl.LINEAR_MIPMAP_LINEAR}
 
 
 class Resources:
     def __init__(self, ctx: moderngl.Context) -> None:
         self.ctx = ctx
         self._programs: dict[str, moderngl.Program] = {}
-        self._textures: dict[tuple[Path, bool], moderngl.Texture] = {}
+        self._textures: dict[tuple[Path, bool, Sampling], moderngl.Texture] = {}
         self._images: dict[Path, np.ndarray] = {}  # held images by the path they stand at
         self.compilations = 0
 
@@ -44,15 +52,18 @@ class Resources:
         at ``path`` instead of reading a file there (a glTF file's images)."""
         self._images[Path(path).resolve()] = rgba
 
-    def texture(self, path: str | Path, srgb: bool = True) -> moderngl.Texture:
+    def texture(self, path: str | Path, srgb: bool = True,
+                sampling: Sampling = DEFAULT_SAMPLING) -> moderngl.Texture:
         """An image file as a texture with mipmaps, loaded once per path and colour space:
         ``srgb``, decoded to linear by the sampler (a colour: Kd, emission); else its
-        bytes as they are (data: a normal or metallic-roughness map).
+        bytes as they are (data: a normal or metallic-roughness map); filtered and wrapped
+        as ``sampling`` says (a mirrored repeat is drawn as a repeat: moderngl has no
+        mirrored wrap).
 
         Rows are flipped so that texcoord (0, 0) is the image's bottom-left corner,
         the OpenGL convention that OBJ and glTF loaders (trimesh) follow."""
         key = Path(path).resolve()
-        tex = self._textures.get((key, srgb))
+        tex = self._textures.get((key, srgb, sampling))
         if tex is None:
             from .loading import texture_rgba
 
@@ -62,10 +73,12 @@ class Resources:
             held = self._images.get(key)
             rgba = (held if held is not None else texture_rgba(key, path))[::-1]
             tex = self.upload(rgba, srgb)
-            tex.build_mipmaps()
-            tex.filter = (moderngl.LINEAR_MIPMAP_LINEAR, moderngl.LINEAR)
-            tex.repeat_x = tex.repeat_y = True
-            self._textures[(key, srgb)] = tex
+            if sampling.mipmaps:
+                tex.build_mipmaps()
+            tex.filter = (GL_FILTERS[sampling.min_filter], GL_FILTERS[sampling.mag_filter])
+            tex.repeat_x = sampling.wrap_s != "clamp_to_edge"
+            tex.repeat_y = sampling.wrap_t != "clamp_to_edge"
+            self._textures[(key, srgb, sampling)] = tex
         return tex
 
     def upload(self, rgba: np.ndarray, srgb: bool) -> moderngl.Texture:

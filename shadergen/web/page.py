@@ -201,6 +201,8 @@ def material_values(material: Material, images: Mapping[str, int]) -> dict[str, 
         out["normal_scale"] = material.normal_scale
     if material.alpha_mode != "opaque":
         out["alpha"], out["alpha_cutoff"] = material.alpha, material.alpha_cutoff
+    if material.sampling:  # a texture sampled otherwise than the manifest's default
+        out["sampling"] = {name: asdict(value) for name, value in material.sampling.items()}
     return out
 
 

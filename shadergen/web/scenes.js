@@ -46,8 +46,10 @@ export class Scene {
       for (const [i, spec] of (pair.manifest.textures || []).entries()) {
         const field = pair.manifest.uniforms.find((u) => u.feed.how === "texture" && u.feed.texture === i).feed.field;
         const image = values[field];
-        const key = `${image}\u0000${JSON.stringify(spec)}`;
-        if (!textures.has(key)) textures.set(key, new Texture(gl, images[image], spec, options));
+        // the object's sampler for this texture (glTF's), over the manifest's default
+        const sampled = { ...spec, ...(obj.material.sampling?.[field] || {}) };
+        const key = `${image}\u0000${JSON.stringify(sampled)}`;
+        if (!textures.has(key)) textures.set(key, new Texture(gl, images[image], sampled, options));
         values[field] = textures.get(key);
       }
       return { name: obj.name, mesh: meshes[obj.mesh], matM: Float64Array.from(obj.matM),

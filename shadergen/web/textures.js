@@ -59,6 +59,13 @@ export class Texture {
     for (const [field, known] of [["min_filter", Object.keys(FILTERS)], ["mag_filter", ["nearest", "linear"]], ["wrap", Object.keys(WRAPS)]]) {
       if (!known.includes(spec[field])) throw new Error(`Texture: spec.${field} is ${shown(spec[field])}, not one of ${known.join(", ")}`);
     }
+    // a material's sampler may wrap s and t apart (glTF's wrapS, wrapT); a mirrored repeat
+    // is drawn as a repeat, as shadergen render draws it (moderngl has no mirrored wrap)
+    const wrapOf = (axis) => {
+      const w = spec[`wrap_${axis}`] ?? spec.wrap;
+      if (!Object.hasOwn(WRAPS, w)) throw new Error(`Texture: spec.wrap_${axis} is ${shown(w)}, not one of ${Object.keys(WRAPS).join(", ")}`);
+      return w === "mirrored_repeat" ? "repeat" : w;
+    };
     if (typeof HTMLImageElement !== "undefined" && image instanceof HTMLImageElement && !(image.complete && image.naturalWidth > 0)) {
       throw new Error(`Texture: image ${image.src.length > 60 ? `...${image.src.slice(-57)}` : image.src} has not loaded (or failed to): wait for loadImage(url)`);
     }
@@ -85,8 +92,8 @@ export class Texture {
     }
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MIN_FILTER, gl[FILTERS[spec.min_filter]]);
     gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_MAG_FILTER, gl[FILTERS[spec.mag_filter]]);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl[WRAPS[spec.wrap]]);
-    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl[WRAPS[spec.wrap]]);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_S, gl[WRAPS[wrapOf("s")]]);
+    gl.texParameteri(gl.TEXTURE_2D, gl.TEXTURE_WRAP_T, gl[WRAPS[wrapOf("t")]]);
   }
 
   _uploadLevels(gl, level, spec) {

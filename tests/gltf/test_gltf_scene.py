@@ -14,6 +14,7 @@ import pygltflib as g
 import pytest
 
 from shadergen import gltf_scene
+from shadergen.maps import Sampling
 from shadergen.output.stages import srgb_exact
 from shadergen.runtime.transforms import look_at, perspective
 
@@ -142,7 +143,12 @@ def test_the_base_colour_texture_and_its_transform(tmp_path):
     np.testing.assert_allclose(arrays.texcoords[:, 1], 1.0 - moved[:, 1], atol=1e-6)
     assert d.lights.lights[0].kind == "ambient"
     assert obj.material.colours["ka"] == pytest.approx((0.5 * 4, 0.25 * 4, 0.0))
-    assert any("alphaMode MASK" in note for note in d.notes)
+    # alphaMode MASK with alphaCutoff 0.3 is the material's mask; the sampler (clamped s,
+    # mirrored t, nearest) its sampling, the mirror drawn as a repeat and said
+    assert (obj.material.alpha_mode, obj.material.alpha_cutoff) == ("mask", 0.3)
+    assert obj.material.sampling["texture"] == Sampling("nearest", "nearest", "clamp_to_edge",
+                                                        "mirrored_repeat")
+    assert any("MIRRORED_REPEAT is drawn as REPEAT" in note for note in d.notes)
 
 
 def test_a_base_colour_factor_is_baked_within_half_a_level():

@@ -178,7 +178,8 @@ def test_no_texture_transform_is_identity_and_default_sampler(tmp_path):
     np.testing.assert_array_equal(tex.transform, np.eye(3))
     assert tex.texcoord == 0
     assert (tex.sampler.wrap_s, tex.sampler.wrap_t) == (10497, 10497)
-    assert (tex.sampler.mag_filter, tex.sampler.min_filter) == (9729, 9729)
+    # an undefined minFilter is "auto filtering": trilinear, as three.js takes it
+    assert (tex.sampler.mag_filter, tex.sampler.min_filter) == (9729, 9987)
 
 
 def test_image_from_a_file_and_from_a_buffer_view(tmp_path):

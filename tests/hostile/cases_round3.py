@@ -140,6 +140,7 @@ def _api() -> list[ApiCase]:
     import shadergen as s
     from shadergen.deferred import compose_deferred
     from shadergen.expressions import evaluate
+    from shadergen.maps import Sampling
     from shadergen.params import Derived
 
     mat = s.material()
@@ -215,6 +216,17 @@ def _api() -> list[ApiCase]:
                 "material.alpha_cutoff = -1 is outside"),
         ApiCase("material(alpha=inf)", lambda: s.material(alpha=float("inf")),
                 "material.alpha = inf"),
+        ApiCase("material(sampling={'bump': ...})",
+                lambda: s.material(sampling={"bump": Sampling()}),
+                "material(sampling) = {'bump': "),
+        ApiCase("material(sampling={'texture': 'nearest'})",
+                lambda: s.material(sampling={"texture": "nearest"}),
+                "must map texture, normal_map, metallic_roughness_map, emissive_map to "
+                "Sampling(...) values"),
+        ApiCase("Sampling('trilinear')", lambda: Sampling("trilinear"),
+                "unknown texture min_filter 'trilinear'"),
+        ApiCase("Sampling(wrap_s='mirror')", lambda: Sampling(wrap_s="mirror"),
+                "unknown texture wrap_s 'mirror'"),
         ApiCase("compose_deferred of a blended structure",
                 lambda: compose_deferred([s.material(alpha_mode="blend").structure],
                                          s.LightSet([s.light("spot")])),

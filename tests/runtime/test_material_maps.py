@@ -167,3 +167,24 @@ def test_each_map_reaches_a_program_only_where_its_value_is_read(ctx):
 def test_a_metallic_roughness_map_needs_its_term():
     with pytest.raises(UserError, match="metallic_roughness map feeds"):
         s.material("lambert", "cook_torrance", maps={"metallic_roughness": "mr.png"})
+
+
+def test_a_texture_is_sampled_as_its_sampling_says(ctx, tmp_path):
+    """Kd's texture of 2 x 2 texels (black, white): at the plane's centre, between all
+    four, a linear filter gives their mean and a nearest one a texel itself."""
+    from PIL import Image
+
+    from shadergen.maps import Sampling
+
+    Image.fromarray(np.array([[[0, 0, 0], [255, 255, 255]], [[0, 0, 0], [255, 255, 255]]],
+                             np.uint8), "RGB").save(tmp_path / "kd.png")
+    light = s.light("directional", direction=(0.0, 0.0, 1.0))
+    centre = {}
+    for name, sampling in (("linear", Sampling("linear", "linear")),
+                           ("nearest", Sampling("nearest", "nearest"))):
+        mat = s.material("lambert", kd=(1.0, 1.0, 1.0), texture=str(tmp_path / "kd.png"),
+                         sampling={"texture": sampling})
+        centre[name] = _draw(ctx, [light], mat)[CENTRE[1], CENTRE[0]]
+    # GL's sRGB decode happens before filtering: the mean of 0 and 1 in linear light
+    assert centre["linear"] == pytest.approx([0.5] * 3, abs=TOL)
+    assert centre["nearest"].tolist() in ([0.0] * 3, [1.0] * 3)

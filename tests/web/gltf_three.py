@@ -75,12 +75,33 @@ def _drawn(page: Any, gltf: Path, size: tuple[int, int], **query: str) -> Iterat
     assert not [s for s in said if s.startswith(("error", "pageerror"))], said
 
 
+def framing(gltf: Path) -> dict[str, str]:
+    """The page's query for a file without a camera or lights: the camera shadergen frames
+    it with and its headlight (gltf_scene's), so that both draw the same view and light."""
+    import json
+
+    from shadergen import gltf_scene
+    from shadergen.gltf import load
+
+    scene = load(gltf)
+    out: dict[str, str] = {}
+    if scene.camera is None or not scene.lights:
+        c = gltf_scene.describe(gltf).camera
+        out["eye"] = json.dumps({"position": list(c.position), "look_at": list(c.look_at),
+                                 "up": list(c.up), "fov": c.fov, "near": c.near,
+                                 "far": c.far})
+    if not scene.lights:
+        out["headlight"] = repr(gltf_scene.HEADLIGHT_LUX)
+    return out
+
+
 def three_render(page: Any, gltf: Path, size: tuple[int, int], encoding: str = "srgb",
                  neutral: Sequence[str] = ()) -> np.ndarray:
     """three.js's drawing of ``gltf`` at ``size`` (w, h) as uint8 RGB (h, w, 3), top row
     first, encoded ``srgb`` or ``linear``; ``neutral`` names the departures from glTF the
-    page turns off (gltf_three.html's NEUTRAL), none by default."""
-    query = {"encoding": encoding}
+    page turns off (gltf_three.html's NEUTRAL), none by default. A file without a camera
+    or lights is seen and lit as shadergen frames it (:func:`framing`)."""
+    query = {"encoding": encoding, **framing(gltf)}
     if neutral:
         query["neutral"] = ",".join(neutral)
     with _drawn(page, gltf, size, **query):
@@ -90,7 +111,7 @@ def three_render(page: Any, gltf: Path, size: tuple[int, int], encoding: str = "
 def three_ids(page: Any, gltf: Path, size: tuple[int, int]) -> tuple[np.ndarray, list[str]]:
     """Which mesh covers each pixel in three.js's drawing (-1: none), (h, w) ints, and
     the meshes' names in that numbering (three.js's traversal of the scene)."""
-    with _drawn(page, gltf, size, mode="mask"):
+    with _drawn(page, gltf, size, mode="mask", **framing(gltf)):
         red = read_canvas(page)[..., 0].astype(int)
         names = page.evaluate("() => shadergenPage.meshes")
     return red - 1, names

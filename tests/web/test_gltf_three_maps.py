@@ -145,3 +145,41 @@ def test_alpha_modes_against_three(page, tmp_path, monkeypatch):
     unblended = compare(three, _uncached_render(path), mask)
     print(f"no blending: {unblended}")
     assert not unblended.passes and unblended.max_levels > 16, str(unblended)
+
+
+SAMPLES = Path(__file__).resolve().parents[1] / "gltf" / "samples"
+
+
+@pytest.mark.parametrize("name", ["BoxTextured", "BoxVertexColors", "Cameras",
+                                  "AnimatedTriangle"])
+def test_khronos_samples_against_three(page, name):
+    """Khronos's own files (tests/gltf/samples): a base colour texture under its sampler,
+    vertex colours, a file's cameras, an animated triangle's bind pose. Those without a
+    camera or lights are seen and lit by three.js as shadergen frames and lights them
+    (gltf_three.framing). Measured: within 1/255 with three.js's departures off, 3/255
+    on BoxTextured (0.07 % beyond 2/255). Stock three.js, BoxTextured passes as it
+    stands (3/255); the others leave metallic at glTF's default 1, a rough metal, and
+    differ by three.js's compensation (up to 85/255), as the maps plane does."""
+    path = SAMPLES / name / f"{name}.gltf"
+    mask = eroded(ids_of(page, path)[0], ERODE)
+    ours = render(path)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    result = compare(three, ours, mask)
+    print(f"{name}, three.js without its departures: {measured(three, ours, mask)}; {result}")
+    assert result.passes, str(result)
+
+
+def test_a_sampler_ignored_fails(page, monkeypatch):
+    """BoxTextured's sampler minifies NEAREST_MIPMAP_LINEAR: drawn with the default
+    trilinear filter instead (as render did before it read samplers), its logo's texels
+    differ by up to 119/255 from three.js's, which honours the sampler."""
+    import shadergen.gltf_scene as gltf_scene
+    from shadergen.maps import Sampling
+
+    path = SAMPLES / "BoxTextured" / "BoxTextured.gltf"
+    mask = eroded(ids_of(page, path)[0], ERODE)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    monkeypatch.setattr(gltf_scene, "_sampling", lambda texture, notes: Sampling())
+    result = compare(three, _uncached_render(path), mask)
+    print(f"BoxTextured, its sampler ignored: {result}")
+    assert not result.passes and result.max_levels > 32, str(result)
