@@ -316,3 +316,73 @@ def alpha_planes(folder: Path, name: str = "alpha-planes.glb") -> Path:
     _camera(b, ALPHA_CAMERA)
     _lights(b, [ALPHA_LIGHT])
     return b.save(folder / name)
+
+
+#: the cases row (cases_row): a plane a case, side by side along x, each CASES_HALF wide
+CASES_HALF = 0.45
+CASES = ("double_sided", "texture_transform", "vertex_colours", "emissive_strength")
+CASES_CAMERA = {"translation": [0.0, 0.0, 4.0],
+                "perspective": {"yfov": 0.75, "znear": 0.1, "zfar": 100.0,
+                                "aspectRatio": 4 / 3}}
+CASES_LIGHTS = (({"type": "directional", "intensity": 2.5, "name": "sun"},
+                 [1.0, 2.0, 3.0], [0.0, 0.0, 0.0]),
+                ({"type": "point", "intensity": 4.0, "range": 5.0, "name": "bulb"},
+                 [0.0, 0.6, -1.0], None))
+#: the texture transform case's KHR_texture_transform (texCoord 0)
+CASES_TRANSFORM = {"offset": [0.2, -0.1], "rotation": 0.5, "scale": [1.5, 0.75]}
+
+
+def _checker(size: int = 8) -> np.ndarray:
+    """RGBA8 checks of two colours, 2 x 2 texels each."""
+    cells = (np.add.outer(np.arange(size) // 2, np.arange(size) // 2) % 2).astype(bool)
+    out = np.full((size, size, 4), 255, np.uint8)
+    out[..., :3] = np.where(cells[..., None], [230, 180, 60], [40, 90, 200])
+    return out
+
+
+def cases_row(folder: Path, name: str = "cases.glb") -> Path:
+    """CASES side by side under CASES_LIGHTS (a sun in front, a bounded bulb behind):
+    a double-sided plane turned to face away (its back is seen, lit by the sun), a
+    checker under CASES_TRANSFORM, vertex colours at the corners, and an emissive plane
+    with KHR_materials_emissive_strength 3."""
+    from .make import png_bytes
+
+    b = Builder()
+    h = CASES_HALF
+    positions = np.array([[-h, -h, 0], [h, -h, 0], [h, h, 0], [-h, h, 0]], np.float32)
+    uv = np.array([[0, 1], [1, 1], [1, 0], [0, 0]], np.float32)
+    corners = np.array([[1.0, 0.1, 0.1, 1.0], [0.1, 1.0, 0.1, 1.0], [0.1, 0.1, 1.0, 1.0],
+                        [1.0, 1.0, 0.2, 1.0]], np.float32)
+    base = {"POSITION": b.accessor(positions),
+            "NORMAL": b.accessor(np.tile([0.0, 0.0, 1.0], (4, 1))),
+            "TEXCOORD_0": b.accessor(uv)}
+    coloured = {**base, "COLOR_0": b.accessor(corners)}
+    indices = b.accessor(np.array([0, 1, 2, 0, 2, 3]), USHORT)
+    b.gltf.images.append(g.Image(bufferView=b.view(png_bytes(_checker())),
+                                 mimeType="image/png"))
+    b.gltf.textures.append(g.Texture(source=0))
+    b.gltf.extensionsUsed += ["KHR_texture_transform", "KHR_materials_emissive_strength"]
+    for i, case in enumerate(CASES):
+        pbr = g.PbrMetallicRoughness(baseColorFactor=[0.8, 0.8, 0.8, 1.0], metallicFactor=0.0,
+                                     roughnessFactor=0.5)
+        mat = g.Material(name=case, pbrMetallicRoughness=pbr)
+        rotation = None
+        if case == "double_sided":
+            mat.doubleSided = True
+            rotation = [0.0, 1.0, 0.0, 0.0]  # half a turn about y: its back faces the camera
+        elif case == "texture_transform":
+            pbr.baseColorTexture = g.TextureInfo(
+                index=0, extensions={"KHR_texture_transform": dict(CASES_TRANSFORM)})
+        elif case == "emissive_strength":
+            mat.emissiveFactor = [0.2, 0.1, 0.05]
+            mat.extensions = {"KHR_materials_emissive_strength": {"emissiveStrength": 3.0}}
+        b.gltf.materials.append(mat)
+        attributes = coloured if case == "vertex_colours" else base
+        prim = g.Primitive(attributes=g.Attributes(**attributes), indices=indices,
+                           material=len(b.gltf.materials) - 1)
+        x = (i - (len(CASES) - 1) / 2) * 2.2 * h
+        b.node(mesh=b.mesh([prim], case), name=case, translation=[x, 0.0, 0.0],
+               rotation=rotation)
+    _camera(b, CASES_CAMERA)
+    _lights(b, list(CASES_LIGHTS))
+    return b.save(folder / name)

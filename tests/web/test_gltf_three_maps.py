@@ -183,3 +183,30 @@ def test_a_sampler_ignored_fails(page, monkeypatch):
     result = compare(three, _uncached_render(path), mask)
     print(f"BoxTextured, its sampler ignored: {result}")
     assert not result.passes and result.max_levels > 32, str(result)
+
+
+def test_the_cases_row_against_three(page, tmp_path, monkeypatch):
+    """tests/gltf/scenes.py cases_row: a double-sided plane seen from its back, a checker
+    under KHR_texture_transform, vertex colours, KHR_materials_emissive_strength. Its
+    sabotage: the double-sided plane's normal not turned (the back shaded as the front,
+    which faces away from the sun)."""
+    path = scenes.cases_row(tmp_path)
+    mask = eroded(ids_of(page, path)[0], ERODE)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    result = compare(three, render(path), mask)
+    print(f"cases row, three.js without its departures: {measured(three, render(path), mask)}"
+          f"; {result}")
+    assert result.passes, str(result)
+    stock = compare(three_render(page, path, SIZE), render(path), mask)
+    print(f"cases row, stock three.js: {stock}")
+    assert stock.passes, str(stock)  # dielectrics: three.js's departures are small here
+    import shadergen.gltf_scene as gltf_scene
+    from shadergen.material import material
+
+    def one_sided_normal(*args, **kwargs):  # both sides still drawn (the object's flag)
+        return material(*args, **{**kwargs, "double_sided": False})
+
+    monkeypatch.setattr(gltf_scene, "material", one_sided_normal)
+    unturned = compare(three, _uncached_render(path), mask)
+    print(f"cases row, the back's normal not turned: {unturned}")
+    assert not unturned.passes and unturned.max_levels > 32, str(unturned)
