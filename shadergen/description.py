@@ -80,6 +80,8 @@ class MeshArrays:
     normals: np.ndarray | None = None
     texcoords: np.ndarray | None = None
     colors: np.ndarray | None = None  # linear RGB
+    tangents: np.ndarray | None = None  # (n, 3)
+    bitangents: np.ndarray | None = None  # (n, 3), glTF's cross(normal, tangent) * w
 
 
 @dataclass(frozen=True)

@@ -87,6 +87,7 @@ HELPERS: dict[str, str] = {
     "saturate": "saturate",
     "rangeWindow": "range_window",
     "perturbNormal": "normal_map",
+    "tangentNormal": "normal_map_tangents",
 }
 
 _COMMENT = re.compile(r"//[^\n]*|/\*.*?\*/", re.S)

@@ -169,9 +169,6 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
             notes.append(f"{prim.name}: COLOR_0 beside a base colour texture is not drawn")
     elif prim.colors is not None:
         kd_source = "vertex"
-    if "normal" in maps and prim.tangents is not None:
-        notes.append("TANGENT is not read: a normal map's frame is built from screen-space "
-                     "derivatives of the position and texcoords (docs/gltf.md)")
     if "emissive" in maps and not any(gm.emissive):
         del maps["emissive"]  # emission = factor x texture: a zero factor emits nothing
     if gm.occlusion_texture is not None:
@@ -186,6 +183,10 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
                    double_sided=gm.double_sided, maps=maps, normal_scale=gm.normal_scale,
                    alpha_mode=gm.alpha_mode.lower(), alpha=gm.base_color[3],
                    alpha_cutoff=gm.alpha_cutoff, sampling=sampling,
+                   # TANGENT where the primitive has it, else screen-space derivatives
+                   # (glTF ignores TANGENT where NORMAL is not given)
+                   tangent_frame="normal" in maps and prim.tangents is not None
+                   and prim.normals is not None,
                    specular_options={"combine": combine}, metallic=gm.metallic,
                    roughness=gm.roughness)
     return mat, stream, notes
@@ -243,8 +244,15 @@ def _arrays(prim: Primitive, texture: TextureRef | None, gm: GltfMaterial,
     colors = None
     if prim.colors is not None and vertex_colours:
         colors = (prim.colors[:, :3] * np.asarray(gm.base_color[:3], np.float32))
+    tangents = bitangents = None
+    if prim.tangents is not None and prim.normals is not None:
+        # glTF's bitangent: cross(normal, tangent.xyz) * tangent.w, at each vertex
+        t = prim.tangents.astype(np.float64)
+        tangents = t[:, :3].astype(np.float32)
+        bitangents = (np.cross(prim.normals.astype(np.float64), t[:, :3])
+                      * np.where(t[:, 3:] < 0, -1.0, 1.0)).astype(np.float32)
     return MeshArrays(prim.positions, np.asarray(indices, np.uint32).reshape(-1, 3),
-                      prim.normals, texcoords, colors)
+                      prim.normals, texcoords, colors, tangents, bitangents)
 
 
 def _light(lt: GltfLight) -> Light:

@@ -64,6 +64,9 @@ class MaterialStructure:
     maps: tuple[str, ...] = field(default=(), repr=False)
     #: ALPHA_MODES' "opaque", "mask" or "blend"; out of the repr likewise
     alpha_mode: str = field(default="opaque", repr=False)
+    #: a normal map's frame from the mesh's tangents (glTF's TANGENT), not from
+    #: screen-space derivatives; out of the repr likewise
+    tangent_frame: bool = field(default=False, repr=False)
 
 
 @dataclass(frozen=True)
@@ -92,6 +95,9 @@ class Material:
     #: how each texture is sampled, by its field (``texture``, ``normal_map``, ...);
     #: absent: maps.Sampling()'s defaults
     sampling: Mapping[str, Sampling] = field(default_factory=dict)
+    #: a normal map's frame from the mesh's tangents and bitangents (runtime.mesh.Mesh),
+    #: not from screen-space derivatives
+    tangent_frame: bool = False
 
     @property
     def structure(self) -> MaterialStructure:
@@ -103,6 +109,7 @@ class Material:
             self.double_sided,
             structure_maps(dict(self.maps)),
             self.alpha_mode,
+            self.tangent_frame and "normal" in self.maps,
         )
 
     def uniform_values(self) -> dict[str, Any]:
@@ -145,7 +152,7 @@ class Material:
         return Material(diffuse, specular, self.quantizer, qparams, colours, self.kd_source,
                         self.texture, self.double_sided, self.registry, self.maps,
                         self.normal_scale, self.alpha_mode, self.alpha, self.alpha_cutoff,
-                        self.sampling)
+                        self.sampling, self.tangent_frame)
 
     def chosen(self) -> list[tuple[str, type[Module]]]:
         """The chosen terms by role ("diffuse", "specular", "toon"), as :func:`route_flat`
@@ -243,6 +250,7 @@ def material(
     alpha: float = 1.0,
     alpha_cutoff: float = 0.5,
     sampling: Mapping[str, Sampling] | None = None,
+    tangent_frame: bool = False,
     diffuse_params: Mapping[str, object] | None = None,
     specular_params: Mapping[str, object] | None = None,
     toon_params: Mapping[str, object] | None = None,
@@ -266,7 +274,9 @@ def material(
     B and G) and ``emissive`` (Ka times its colour), shadergen/maps.py. ``alpha_mode``
     (ALPHA_MODES, glTF's alphaMode) with ``alpha`` (times Kd's texture's alpha) and, for
     "mask", ``alpha_cutoff``. ``sampling``: a texture's filters and wraps by its field
-    (``texture``, ``normal_map``, ...: maps.Sampling), glTF's samplers.
+    (``texture``, ``normal_map``, ...: maps.Sampling), glTF's samplers. ``tangent_frame``:
+    a normal map's frame from the mesh's tangents (glTF's TANGENT) rather than from
+    screen-space derivatives.
     """
     # argument checks: a wrong type is a UserError naming the argument
     diffuse = api_checks.check_name_argument(diffuse, "material(diffuse)")
@@ -286,6 +296,7 @@ def material(
         raise unknown_name("alpha mode", str(alpha_mode), ALPHA_MODES)
     alpha = float(ALPHA_PARAMS["alpha"].check("material", alpha))  # type: ignore[arg-type]
     alpha_cutoff = float(ALPHA_PARAMS["alpha_cutoff"].check("material", alpha_cutoff))  # type: ignore[arg-type]
+    tangent_frame = api_checks.check_bool_argument(tangent_frame, "material(tangent_frame)")
     samplings = check_sampling(dict(sampling) if isinstance(sampling, Mapping) else sampling,
                                "material(sampling)")
     diffuse_params, specular_params, toon_params, diffuse_options, specular_options = (
@@ -340,7 +351,8 @@ def material(
                         f"{METALLIC_ROUGHNESS} term's metallic and roughness, and this "
                         f"material's specular term is {show(s.module.name if s else None)}")
     return Material(d, s, q, qparams, colours, kd_source, texture, double_sided, registry,
-                    map_images, normal_scale, alpha_mode, alpha, alpha_cutoff, samplings)
+                    map_images, normal_scale, alpha_mode, alpha, alpha_cutoff, samplings,
+                    tangent_frame)
 
 
 

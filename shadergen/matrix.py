@@ -161,8 +161,9 @@ def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
     change main()'s Kd and N lines and the streams, not the lights' code). Then the maps
     (shadergen/maps.py): every non-empty subset of them on the metallic-roughness term,
     with Kd from its uniform and from a texture, one double-sided with every map, and a
-    Lambert diffuse with a normal map, and the mask and blend alpha modes on each of those
-    two terms (alpha from Kd's texture, and from its uniform), under an ambient and a
+    Lambert diffuse with a normal map, each of the two with a normal map in the mesh's
+    tangent frame (Lambert's double-sided), and the mask and blend alpha modes on each of
+    those two terms (alpha from Kd's texture, and from its uniform), under an ambient and a
     directional light (the emissive map needs the ambient's Ka)."""
     readers = [("diffuse", n) for n in registry.diffuse] + \
         [("specular", n) for n, m in registry.specular.items() if m.coloured()]
@@ -193,10 +194,14 @@ def map_structures(registry: Registry = DEFAULT_REGISTRY) -> list[MaterialStruct
         out.append(MaterialStructure(None, term, None, "texture", True, tuple(MAPS)))
         out += [MaterialStructure(None, term, None, "texture", False, (), mode)
                 for mode in ALPHA_MODES[1:]]
+        out.append(MaterialStructure(None, term, None, "texture", False, tuple(MAPS),
+                                     tangent_frame=True))
     lambert = registry.diffuse.get("lambert")
     if lambert is not None:
         term = ("lambert", lambert.resolve_options(None))
         out.append(MaterialStructure(term, None, None, "uniform", False, ("normal",)))
+        out.append(MaterialStructure(term, None, None, "uniform", True, ("normal",),
+                                     tangent_frame=True))
         out += [MaterialStructure(term, None, None, "uniform", False, (), mode)
                 for mode in ALPHA_MODES[1:]]
     return out

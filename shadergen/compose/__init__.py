@@ -143,7 +143,9 @@ def _title(p: Plan) -> str:
         parts.append(p.quantizer.title)
     if m.kd_source != "uniform":
         parts.append(f"Kd from {m.kd_source}")
-    parts += [f"{name.replace('_', '-')} map" for name in p.maps]
+    parts += [f"{name.replace('_', '-')} map" + (" (mesh tangents)" if name == "normal"
+                                                  and p.tangent_frame else "")
+              for name in p.maps]
     lights = ", ".join(f"{count} {mod.name}" for mod, count in p.lights)
     return f"{' + '.join(parts) or 'no BRDF'}; lights: {lights}"
 
@@ -186,7 +188,8 @@ def _compose(p: Plan, registry: Registry) -> ShaderPair:
         "varying_names": varying_names,
         # normals and tangents leave the vertex stage unit length, exactly, whatever
         # the model's scale
-        "library": library_for(["unitVector" if varying_names & {"vNormal", "vTangent"}
+        "library": library_for(["unitVector" if varying_names & {"vNormal", "vTangent",
+                                                                  "vBitangent"}
                                 else ""], "highp"),
         "read": read_snippet,
     })

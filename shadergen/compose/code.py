@@ -126,6 +126,8 @@ class Fragment:
     #: Kd's texture too
     alpha: str = "opaque"
     alpha_texture: bool = False
+    #: the normal map's frame is the mesh's (tangents, bitangents), not the derivatives'
+    tangent_frame: bool = False
 
     @staticmethod
     def wrap(line: str) -> str:

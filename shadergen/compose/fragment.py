@@ -212,13 +212,13 @@ def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragm
     named = {"safeNormalize"} if p.needs & {Need.N, Need.V, Need.TANGENT, Need.H} else set()
     named.add("MAX_VALUE")  # main clamps the output (inf past the largest float)
     if "normal" in p.maps:
-        named.add("perturbNormal")
+        named.add("tangentNormal" if p.tangent_frame else "perturbNormal")
     library = library_for([s.source for s in snippets] + list(output_sources)
                           + [" ".join(sorted(named))],
                           p.spec.precision)
     sequenced, writes_color = _sequence(tuple(blocks))
     return Fragment(library, tuple(snippets), brdf, views, sequenced, kd_main, writes_color,
-                    p.maps, map_locals, p.alpha_mode, p.alpha_texture)
+                    p.maps, map_locals, p.alpha_mode, p.alpha_texture, p.tangent_frame)
 
 
 def _map_locals(p: Plan) -> tuple[tuple[str, str], ...]:

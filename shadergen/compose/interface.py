@@ -61,8 +61,9 @@ class Stream:
     varying_space: str
 
 
-#: (stream, the need that brings it in; None: Kd from vertex colours)
-STREAMS: tuple[tuple[Stream, Need | None], ...] = (
+#: (stream, the need that brings it in, or the Plan property that does: vertex_colours,
+#: tangent_frame)
+STREAMS: tuple[tuple[Stream, Need | str], ...] = (
     (Stream("aPosition", "vPosition", "positions", "vec3", "vertex position", "object",
             "fragment position", "camera"), Need.POSITION),
     (Stream("aNormal", "vNormal", "normals", "vec3", "vertex normal", "object",
@@ -70,10 +71,14 @@ STREAMS: tuple[tuple[Stream, Need | None], ...] = (
     (Stream("aTexcoord", "vTexcoord", "texcoords", "vec2", "texture coordinates", "",
             "texture coordinates", ""), Need.TEXCOORD),
     (Stream("aColor", "vColor", "colors", "vec3", "vertex colour, used as Kd (linear RGB)", "",
-            "vertex colour", ""), None),
+            "vertex colour", ""), "vertex_colours"),
     (Stream("aTangent", "vTangent", "tangents", "vec3", "vertex tangent", "object",
             "unit tangent at the vertices (interpolated: not unit length)", "camera"),
      Need.TANGENT),
+    (Stream("aBitangent", "vBitangent", "bitangents", "vec3",
+            "vertex bitangent (glTF's cross(normal, tangent) * tangent.w)", "object",
+            "unit bitangent at the vertices (interpolated: not unit length)", "camera"),
+     "tangent_frame"),
 )
 
 
@@ -95,7 +100,7 @@ class Interface:
 def interface(p: Plan) -> Interface:
     locations = get_target(p.spec.target).locations
     streams = [s for s, need in STREAMS
-               if (need in p.needs if need is not None else p.kd_source == "vertex")]
+               if (need in p.needs if isinstance(need, Need) else getattr(p, need))]
     # the position attribute is always read (gl_Position), its varying only when needed
     attributes = [s for s, _ in STREAMS if s.attribute == "aPosition" or s in streams]
     return Interface(

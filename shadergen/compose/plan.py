@@ -59,6 +59,15 @@ class Plan:
                              or (self.specular is not None and self.specular.coloured()))
 
     @property
+    def tangent_frame(self) -> bool:
+        """A normal map reaches the pair in the mesh's frame (tangents and bitangents)."""
+        return "normal" in self.maps and self.spec.material.tangent_frame
+
+    @property
+    def vertex_colours(self) -> bool:
+        return self.kd_source == "vertex"
+
+    @property
     def alpha_mode(self) -> str:
         """The material's alpha mode (material.ALPHA_MODES): not opaque, main reads alpha
         whether or not anything is lit (a masked or blended fragment covers by it)."""
@@ -129,7 +138,9 @@ def plan(spec: PairSpec, registry: Registry) -> Plan:
     maps = reaching_maps(m.maps, lit, specular, any(mod.ambient for mod, _ in lights))
     if maps or (m.alpha_mode != "opaque" and m.kd_source == "texture"):
         needs.add(Need.TEXCOORD)
-    if "normal" in maps:
+    if "normal" in maps and m.tangent_frame:
+        needs.add(Need.TANGENT)  # the mesh's frame: its tangents (and bitangents)
+    elif "normal" in maps:
         # the tangent frame from screen-space derivatives of the position and texcoords
         needs.add(Need.POSITION)
     if Need.H in needs:

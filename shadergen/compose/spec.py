@@ -64,6 +64,8 @@ class PairSpec:
             del fields["material"]["maps"]
         if self.material.alpha_mode == "opaque":
             del fields["material"]["alpha_mode"]
+        if not self.material.tangent_frame:
+            del fields["material"]["tangent_frame"]
         canonical = json.dumps(fields, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
@@ -120,6 +122,8 @@ def pair_name(spec: PairSpec, registry: Registry) -> str:
     if m.double_sided:
         terms.append("twosided")
     terms += [f"{MAP_NAMES[name]}map" for name in m.maps]
+    if m.tangent_frame:
+        terms.append("tangents")
     if m.alpha_mode != "opaque":
         terms.append(m.alpha_mode)
     lights = "+".join(f"{kind}{count}" for kind, count in spec.lights)

@@ -60,7 +60,8 @@ def description_mesh(description: SceneDescription, name: str) -> Mesh:
 
 def _held(name: str, arrays: MeshArrays) -> Mesh:
     return Mesh(arrays.positions, arrays.indices, normals=arrays.normals,
-                texcoords=arrays.texcoords, colors=arrays.colors, name=name)
+                texcoords=arrays.texcoords, colors=arrays.colors, tangents=arrays.tangents,
+                bitangents=arrays.bitangents, name=name)
 
 
 

@@ -25,9 +25,10 @@ def smooth_normals(positions: np.ndarray, indices: np.ndarray) -> np.ndarray:
 
 
 def tangents(positions: np.ndarray, normals: np.ndarray, texcoords: np.ndarray,
-             indices: np.ndarray) -> np.ndarray:
+             indices: np.ndarray, along: int = 0) -> np.ndarray:
     """Unit tangents along +u (Lengyel's method): per triangle dP/du from the edge
-    and texcoord differences, summed per vertex, made orthogonal to the normal."""
+    and texcoord differences, summed per vertex, made orthogonal to the normal
+    (``along=1``: the same along +v, the bitangent direction)."""
     p = positions.astype(np.float64)
     uv = texcoords.astype(np.float64)
     n = normals.astype(np.float64)
@@ -37,9 +38,24 @@ def tangents(positions: np.ndarray, normals: np.ndarray, texcoords: np.ndarray,
     det = d1[:, 0] * d2[:, 1] - d2[:, 0] * d1[:, 1]
     # where: a triangle with degenerate texcoords (det = 0) contributes nothing
     inv = np.where(det != 0.0, 1.0 / np.where(det != 0.0, det, 1.0), 0.0)
-    face = (e1 * d2[:, 1:2] - e2 * d1[:, 1:2]) * inv[:, None]
+    if along == 0:
+        face = (e1 * d2[:, 1:2] - e2 * d1[:, 1:2]) * inv[:, None]
+    else:
+        face = (e2 * d1[:, 0:1] - e1 * d2[:, 0:1]) * inv[:, None]
     acc = np.zeros_like(p)
     for corner in range(3):
         np.add.at(acc, tri[:, corner], face)
     acc -= n * np.sum(acc * n, axis=1, keepdims=True)  # Gram-Schmidt against N
     return _normalize_rows(acc).astype(np.float32)
+
+
+def bitangents(positions: np.ndarray, normals: np.ndarray, texcoords: np.ndarray,
+               indices: np.ndarray, tangent: np.ndarray) -> np.ndarray:
+    """glTF's bitangents cross(N, T) * w, w the handedness of the texcoords at each vertex
+    (the sign of cross(N, T) against dP/dv, summed as :func:`tangents` sums), as
+    MikkTSpace's w says."""
+    n = normals.astype(np.float64)
+    b = np.cross(n, tangent.astype(np.float64))
+    along_v = tangents(positions, normals, texcoords, indices, along=1).astype(np.float64)
+    w = np.where(np.sum(b * along_v, axis=1, keepdims=True) < 0.0, -1.0, 1.0)
+    return (b * w).astype(np.float32)

@@ -14,23 +14,25 @@ import numpy as np
 
 from ..errors import UserError
 from ..params import FLOAT32_MAX
+from .geometry import bitangents as geometry_bitangents
 from .geometry import smooth_normals, tangents
 
 #: the attributes a program may declare, with their width (floats per vertex)
 ATTRIBUTES: dict[str, int] = {"aPosition": 3, "aNormal": 3, "aTexcoord": 2, "aColor": 3,
-                              "aTangent": 3}
+                              "aTangent": 3, "aBitangent": 3}
 
 
 class Mesh:
     """Triangles: ``positions`` (n, 3), ``indices`` (m, 3) and optional per-vertex
     ``normals`` (n, 3), ``texcoords`` (n, 2), ``colors`` (n, 3, linear RGB) and
-    ``tangents`` (n, 3). Missing normals are computed (area-weighted smooth);
-    missing tangents are computed from texcoords when a program needs them."""
+    ``tangents`` (n, 3) with ``bitangents`` (n, 3). Missing normals are computed
+    (area-weighted smooth); missing tangents are computed from texcoords when a program
+    needs them, missing bitangents as cross(normal, tangent)."""
 
     def __init__(self, positions: np.ndarray, indices: np.ndarray, *,
                  normals: np.ndarray | None = None, texcoords: np.ndarray | None = None,
                  colors: np.ndarray | None = None, tangents: np.ndarray | None = None,
-                 name: str = "mesh") -> None:
+                 bitangents: np.ndarray | None = None, name: str = "mesh") -> None:
         self.name = name
         self.positions = _vertex_array(positions, 3, "positions", name)
         n = len(self.positions)
@@ -48,6 +50,8 @@ class Mesh:
         self.colors = None if colors is None else _vertex_array(colors, 3, "colors", name, n)
         self._tangents = None if tangents is None else _vertex_array(tangents, 3, "tangents",
                                                                      name, n)
+        self._bitangents = None if bitangents is None else _vertex_array(
+            bitangents, 3, "bitangents", name, n)
         if len(self.indices) and not has_area(self.positions, self.indices):
             raise UserError(f"mesh {name}: all its {len(self.indices)} triangles have zero "
                             "area (their corners on a line or a point): nothing to draw")
@@ -75,6 +79,17 @@ class Mesh:
                                       self.indices)
         return self._tangents
 
+    @property
+    def bitangents(self) -> np.ndarray:
+        """Per-vertex bitangents: as given (glTF's cross(normal, tangent) * tangent.w), else
+        cross(normal, tangent) turned along +v (geometry.bitangents)."""
+        if self._bitangents is None:
+            tangent = self.tangents  # computed first where not given (needs texcoords)
+            assert self.texcoords is not None
+            self._bitangents = geometry_bitangents(self.positions, self.normals,
+                                                   self.texcoords, self.indices, tangent)
+        return self._bitangents
+
     def attribute_data(self, name: str) -> np.ndarray:
         """The numpy array behind attribute ``name`` (``aNormal`` ...)."""
         if name == "aPosition":
@@ -83,6 +98,8 @@ class Mesh:
             return self.normals
         if name == "aTangent":
             return self.tangents
+        if name == "aBitangent":
+            return self.bitangents
         data = {"aTexcoord": self.texcoords, "aColor": self.colors}.get(name)
         if data is None:
             what = {"aTexcoord": "texture coordinates", "aColor": "vertex colours"}.get(name)

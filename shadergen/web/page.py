@@ -54,8 +54,9 @@ GENERATOR = '<meta name="generator" content="shadergen web">'
 
 #: a manifest stream -> the runtime Mesh's attribute that holds it
 STREAMS = {"positions": "aPosition", "normals": "aNormal", "texcoords": "aTexcoord",
-           "colors": "aColor", "tangents": "aTangent"}
-WIDTHS = {"positions": 3, "normals": 3, "texcoords": 2, "colors": 3, "tangents": 3}
+           "colors": "aColor", "tangents": "aTangent", "bitangents": "aBitangent"}
+WIDTHS = {"positions": 3, "normals": 3, "texcoords": 2, "colors": 3, "tangents": 3,
+          "bitangents": 3}
 
 
 def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,

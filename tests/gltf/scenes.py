@@ -222,11 +222,14 @@ def maps_images(size: int = MAPS_SIZE) -> dict[str, np.ndarray]:
 
 def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughness",
                                                     "emissive", "base_color"),
-               name: str | None = None, scale: float = 1.0) -> Path:
+               name: str | None = None, scale: float = 1.0,
+               tangent_w: float | None = None) -> Path:
     """The plane with the images of ``maps`` (maps_images), every one read through
     TEXCOORD_0 (u right, v down the image, as glTF's uv), MAPS_BASE_COLOR, MAPS_METALLIC
     and MAPS_ROUGHNESS as factors, MAPS_EMISSIVE where it emits, normalTexture.scale
-    ``scale``; no TANGENT (both renderers build the frame from derivatives)."""
+    ``scale``; no TANGENT (both renderers build the frame from derivatives), or with
+    ``tangent_w`` a TANGENT of (1, 0, 0, tangent_w) at every vertex (-1: a mirrored
+    frame, its bitangent down the image)."""
     from .make import png_bytes
 
     b = Builder()
@@ -237,6 +240,8 @@ def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughnes
         POSITION=b.accessor(positions), NORMAL=b.accessor(np.tile([0.0, 0.0, 1.0], (4, 1))),
         TEXCOORD_0=b.accessor(uv)), indices=b.accessor(np.array([0, 1, 2, 0, 2, 3]), USHORT),
         material=0)
+    if tangent_w is not None:
+        prim.attributes.TANGENT = b.accessor(np.tile([1.0, 0.0, 0.0, tangent_w], (4, 1)))
     images = maps_images()
     infos = {}
     for i, which in enumerate(maps):

@@ -29,6 +29,12 @@ def test_the_committed_maps_plane_is_what_the_builder_writes(tmp_path):
         "tests/web/scenes/maps.glb is stale: rewrite it with scenes.maps_plane"
 
 
+def test_the_committed_maps_plane_with_tangents_is_what_the_builder_writes(tmp_path):
+    made = scenes.maps_plane(tmp_path, EVERY, tangent_w=-1.0, name="maps_tangents.glb")
+    assert made.read_bytes() == (COMMITTED.parent / "maps_tangents.glb").read_bytes(), \
+        "tests/web/scenes/maps_tangents.glb is stale: rewrite it with scenes.maps_plane"
+
+
 def test_the_committed_alpha_planes_are_what_the_builder_writes(tmp_path):
     made = scenes.alpha_planes(tmp_path, name="alpha.glb")
     assert made.read_bytes() == (COMMITTED.parent / "alpha.glb").read_bytes(), \
@@ -101,20 +107,27 @@ def test_a_zero_emissive_factor_emits_nothing_and_occlusion_is_said(tmp_path):
     assert any("occlusionTexture scales indirect light only" in n for n in d.notes)
 
 
-def test_tangents_are_said_not_read(tmp_path):
-    """A primitive's TANGENT beside a normal map: the frame is the derivatives' (said)."""
-    notes = gltf_scene.describe(_with_tangents(tmp_path)).notes
-    assert any("TANGENT is not read" in n for n in notes), notes
+def test_tangents_give_the_normal_maps_frame(tmp_path):
+    """A primitive's TANGENT beside a normal map: the frame is the mesh's, its bitangents
+    glTF's cross(normal, tangent) * w (w = -1 here: a mirrored frame)."""
+    d = gltf_scene.describe(_with_tangents(tmp_path))
+    (obj,) = d.objects
+    assert obj.material.tangent_frame and obj.material.structure.tangent_frame
+    arrays = d.meshes[obj.mesh]
+    np.testing.assert_array_equal(arrays.tangents, np.tile([1.0, 0.0, 0.0], (4, 1)))
+    np.testing.assert_array_equal(arrays.bitangents, np.tile([0.0, -1.0, 0.0], (4, 1)))
+    plain = gltf_scene.describe(scenes.maps_plane(tmp_path, EVERY, name="plain.glb"))
+    assert not plain.objects[0].material.tangent_frame
 
 
 def _with_tangents(folder: Path) -> Path:
-    """The maps plane with a TANGENT accessor of (1, 0, 0, 1) at every vertex."""
+    """The maps plane with a TANGENT accessor of (1, 0, 0, -1) at every vertex."""
     path = scenes.maps_plane(folder, EVERY, name="tangents.glb")
     doc = g.GLTF2().load(str(path))
     blob = bytearray(doc.binary_blob())
     while len(blob) % 4:
         blob.append(0)
-    data = np.tile(np.array([1, 0, 0, 1], np.float32), (4, 1)).tobytes()
+    data = np.tile(np.array([1, 0, 0, -1], np.float32), (4, 1)).tobytes()
     doc.bufferViews.append(g.BufferView(buffer=0, byteOffset=len(blob), byteLength=len(data)))
     blob += data
     doc.accessors.append(g.Accessor(bufferView=len(doc.bufferViews) - 1,

@@ -188,3 +188,71 @@ def test_a_texture_is_sampled_as_its_sampling_says(ctx, tmp_path):
     # GL's sRGB decode happens before filtering: the mean of 0 and 1 in linear light
     assert centre["linear"] == pytest.approx([0.5] * 3, abs=TOL)
     assert centre["nearest"].tolist() in ([0.0] * 3, [1.0] * 3)
+
+
+def test_the_mesh_frame_is_the_normal_maps_where_asked(ctx, tmp_path):
+    """tangent_frame: the map's x along the mesh's tangents, y along its bitangents. The
+    plane's tangents along +y and bitangents along +x (a mirrored frame, glTF's w = -1)
+    turn a texel tilted towards x into a normal tilted towards y, where the derivatives'
+    frame (+u = +x, +v = +y) keeps it towards x."""
+    from shadergen.runtime.mesh import Mesh
+
+    base = primitives.plane(size=2.0)
+    n_vertices = len(base.positions)
+    # object space: FACING turns -z to +y and +x stays +x
+    framed = Mesh(base.positions, base.indices, normals=base.normals, texcoords=base.texcoords,
+                  tangents=np.tile([0.0, 0.0, -1.0], (n_vertices, 1)),
+                  bitangents=np.tile([1.0, 0.0, 0.0], (n_vertices, 1)))
+    rgb, kd = (220, 128, 200), (0.8, 0.8, 0.8)
+    to_light = unit((0.2, 1.0, 1.0))
+    image = _image(tmp_path / "n.png", rgb)
+    n = _texel_normal(rgb)
+    for tangent_frame, world in ((True, n[[1, 0, 2]]), (False, n)):
+        mat = s.material("lambert", kd=kd, maps={"normal": image},
+                         tangent_frame=tangent_frame)
+        scene = make_scene(ctx, [s.light("directional", direction=tuple(to_light))], CAMERA,
+                           [(framed, mat, FACING)])
+        img = draw8(scene, SIZE)
+        expected = np.multiply(kd, max(0.0, float(world @ to_light)))
+        assert img[CENTRE[1], CENTRE[0]] == pytest.approx(expected, abs=TOL), tangent_frame
+
+
+def test_the_two_frames_differ_by_the_mappings_stretch(ctx, tmp_path):
+    """Screen-space derivatives against the mesh's tangents (Lengyel's, with MikkTSpace's
+    handedness w), on a UV sphere under the maps plane's normal map of waves, 128 x 128:
+    the derivatives' cotangent frame keeps the mapping's stretch (T and B scaled by one
+    factor), a tangent frame is unit along both. The sphere's texcoords run 2:1 (u once
+    around, v pole to pole), and its equator differs by up to ~30/255; with u doubled the
+    stretch is 1:1 there and the two agree within 2/255 (8-bit rounding and the
+    interpolated frame)."""
+    from PIL import Image
+
+    from gltf import scenes  # tests/gltf
+    from shadergen.runtime.mesh import Mesh
+    from shadergen.runtime.render import render_linear
+
+    Image.fromarray(scenes.maps_images()["normal"], "RGBA").save(tmp_path / "n.png")
+    sphere = primitives.uv_sphere()
+    camera = Camera(position=(0.0, 0.0, 3.0), fov=45.0)
+    size = (128, 128)
+
+    def frames_apart(texcoords: np.ndarray) -> np.ndarray:
+        mesh = Mesh(sphere.positions, sphere.indices, normals=sphere.normals,
+                    texcoords=texcoords)
+        drawn = []
+        for tangent_frame in (False, True):
+            mat = s.material("lambert", kd=(0.8, 0.8, 0.8), tangent_frame=tangent_frame,
+                             maps={"normal": str(tmp_path / "n.png")})
+            scene = make_scene(ctx, [s.light("directional", direction=(0.5, 0.6, 1.0))],
+                               camera, [(mesh, mat, None)])
+            drawn.append(np.rint(np.clip(render_linear(scene, size, 0), 0, 1) * 255))
+        # the equator's rows, within ~7 degrees of it (the sphere's radius ~52 px): the
+        # stretch, sin of the angle from the pole, stays within 1 % of its value there
+        band = slice(size[1] * 9 // 20, size[1] * 11 // 20)
+        lit = drawn[0][band].max(axis=-1) > 0
+        return np.abs(drawn[1][band] - drawn[0][band]).max(axis=-1)[lit]
+
+    stretched = frames_apart(sphere.texcoords)
+    even = frames_apart(sphere.texcoords * np.array([2.0, 1.0]))
+    assert stretched.max() > 16 and (stretched > 2).mean() > 0.5
+    assert even.max() <= 2

@@ -42,6 +42,8 @@ SCENES: dict[str, Path | None] = {
     # a plane with normal, metallic-roughness, emissive and base colour maps
     # (tests/gltf/scenes.py maps_plane, tests/gltf/test_maps.py keeps it current)
     "gltf_maps": HERE / "scenes" / "maps.glb",
+    # the same with TANGENT (w = -1): the mesh's frame, its bitangent stream
+    "gltf_maps_tangents": HERE / "scenes" / "maps_tangents.glb",
     # opaque, masked and blended planes (scenes.py alpha_planes, kept current likewise)
     "gltf_alpha": HERE / "scenes" / "alpha.glb",
 }

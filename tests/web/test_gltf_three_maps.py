@@ -48,6 +48,9 @@ def map_assets(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
             for name, maps in MAP_ASSETS.items()}
     made["maps-all-flipped"] = scenes.maps_plane(folder, MAP_ASSETS["maps-all"], scale=-1.0,
                                                  name="maps-all-flipped.glb")
+    for w, label in ((1.0, "tangents"), (-1.0, "tangents-mirrored")):
+        made[f"maps-all-{label}"] = scenes.maps_plane(folder, MAP_ASSETS["maps-all"],
+                                                      tangent_w=w, name=f"maps-{label}.glb")
     return made
 
 
@@ -84,6 +87,24 @@ def test_maps_against_stock_three(page, map_assets, name):
     print(f"{name}, stock three.js: {measured(three, ours, mask)}; {result}")
     assert not result.passes
     assert (three.astype(int) - ours.astype(int))[mask].mean() > 0.5
+
+
+@pytest.mark.parametrize("label", ["tangents", "tangents-mirrored"])
+def test_the_mesh_tangents_against_three(page, map_assets, label):
+    """The maps plane with a TANGENT of (1, 0, 0, w): both take the mesh's frame (three.js
+    its vertex tangents, vBitangent = cross(normal, tangent) * w). w = 1 is the frame the
+    derivatives build on this plane, so the picture is the derivatives' one; w = -1
+    mirrors the bitangent, and both renderers draw it mirrored."""
+    path = map_assets[f"maps-all-{label}"]
+    mask = eroded(ids_of(page, path)[0], ERODE)
+    ours = render(path)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    result = compare(three, ours, mask)
+    print(f"maps plane, {label}, three.js without its departures: "
+          f"{measured(three, ours, mask)}; {result}")
+    assert result.passes, str(result)
+    derivatives = compare(render(map_assets["maps-all"]), ours, mask)
+    assert derivatives.passes == (label == "tangents"), str(derivatives)
 
 
 def test_a_flipped_normal_map_fails(page, map_assets):
