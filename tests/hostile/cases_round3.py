@@ -141,6 +141,7 @@ def _api() -> list[ApiCase]:
     from shadergen.deferred import compose_deferred
     from shadergen.expressions import evaluate
     from shadergen.maps import Sampling
+    from shadergen.runtime.mesh import Mesh
     from shadergen.params import Derived
 
     mat = s.material()
@@ -227,6 +228,17 @@ def _api() -> list[ApiCase]:
                 "unknown texture min_filter 'trilinear'"),
         ApiCase("Sampling(wrap_s='mirror')", lambda: Sampling(wrap_s="mirror"),
                 "unknown texture wrap_s 'mirror'"),
+        ApiCase("material(tangent_frame='yes')",
+                lambda: s.material(maps={"normal": "n.png"}, tangent_frame="yes"),
+                "material(tangent_frame) = 'yes' must be True or False"),
+        ApiCase("Mesh(bitangents of 2 components)",
+                lambda: Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [0, 1, 2],
+                             bitangents=[[1, 0], [1, 0], [1, 0]]),
+                "bitangents"),
+        ApiCase("Mesh(bitangents with a NaN)",
+                lambda: Mesh([[0, 0, 0], [1, 0, 0], [0, 1, 0]], [0, 1, 2],
+                             bitangents=[[1, 0, 0], [float("nan"), 0, 0], [1, 0, 0]]),
+                "bitangents"),
         ApiCase("compose_deferred of a blended structure",
                 lambda: compose_deferred([s.material(alpha_mode="blend").structure],
                                          s.LightSet([s.light("spot")])),
