@@ -154,7 +154,10 @@ def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragm
                           for m in p.terms if m.view_function)
         params: tuple[tuple[str, str], ...] = ()
         if not inline:
-            names = [NAMES[n] for n in (Need.N, Need.TANGENT, Need.L, Need.V) if n in p.needs]
+            # T only where a term reads it (a normal map's frame reads it in main alone)
+            terms_read = set().union(*(m.needs for m in p.terms))
+            names = [NAMES[n] for n in (Need.N, Need.TANGENT, Need.L, Need.V) if n in p.needs
+                     and (n != Need.TANGENT or n in terms_read)]
             params = tuple(("vec3", n) for n in names)
             if kd_main is not None:
                 params += (("vec3", "Kd"),)
