@@ -41,7 +41,7 @@ export interface ManifestAttribute {
   type: string;
   meaning?: string;
   space?: string;
-  /** the mesh stream it reads: positions, normals, texcoords, colors, tangents */
+  /** the mesh stream it reads: positions, normals, texcoords, colors, tangents, bitangents */
   mesh: string;
 }
 /** A manifest's `textures[i]`: how its image is sampled. */
@@ -51,6 +51,9 @@ export interface TextureSpec {
   min_filter: string;
   mag_filter: "nearest" | "linear";
   wrap: string;
+  /** a material's sampler may wrap s and t apart (glTF's); else `wrap` for both */
+  wrap_s?: string;
+  wrap_t?: string;
   unit: number;
   [field: string]: unknown;
 }
@@ -64,6 +67,8 @@ export interface Manifest {
   attributes: ManifestAttribute[];
   uniforms: ManifestUniform[];
   textures?: TextureSpec[];
+  /** GLSL extensions the shaders enable (WebGL1: getExtension before compiling) */
+  extensions?: string[];
   [field: string]: unknown;
 }
 /** A pair: the text of its .vert and .frag files and its parsed manifest. */
@@ -182,6 +187,15 @@ export interface MaterialValues {
   diffuse_params?: Record<string, number>;
   specular_params?: Record<string, number>;
   toon_params?: Record<string, number>;
+  /** Kd's texture and the maps' (a Texture each), the normal map's scale, a masked or
+   *  blended material's alpha and cutoff (the manifest's feeds name them) */
+  texture?: Texture;
+  normal_map?: Texture;
+  metallic_roughness_map?: Texture;
+  emissive_map?: Texture;
+  normal_scale?: number;
+  alpha?: number;
+  alpha_cutoff?: number;
   [parameter: string]: unknown;
 }
 export interface Options {
