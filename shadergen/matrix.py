@@ -34,6 +34,7 @@ from .material import ALPHA_MODES, MaterialStructure
 from .matrix_filter import Only, modules_of
 from .output import DITHERS, ENCODINGS, TONE_MAPS, Output
 from .registry import DEFAULT_REGISTRY, Registry
+from .signals import let_signals_in, signals_held
 from .targets import TARGETS, get_target
 
 TermChoice = tuple[str, tuple[tuple[str, str], ...]] | None
@@ -378,9 +379,10 @@ def validate_all(jobs: int | None = None, progress: bool = False,
     with tempfile.TemporaryDirectory(prefix="shadergen-matrix-") as work:
         _WORKDIR = work
         try:
-            with ProcessPoolExecutor(max_workers=jobs,
+            with ProcessPoolExecutor(max_workers=jobs, initializer=let_signals_in,
                                      mp_context=multiprocessing.get_context("fork")) as pool:
-                parts = pool.map(check_chunk, [chunk for _, chunk in chunks])
+                with signals_held():  # the workers are forked in here
+                    parts = pool.map(check_chunk, [chunk for _, chunk in chunks])
                 for (is_mediump, _), part in zip(chunks, parts):
                     (medium if is_mediump else total).add(part)
                     bar.update(part.pairs)

@@ -32,6 +32,9 @@ from .pair import ShaderPair
 from .plan import Plan, plan
 from .spec import PairSpec, pair_name, spec_of
 
+#: GLSL ES 1.00's extension for dFdx and dFdy (WebGL1's OES_standard_derivatives)
+DERIVATIVES = "GL_OES_standard_derivatives"
+
 __all__ = ["Interface", "PairSpec", "Plan", "ShaderPair", "Variable", "cache_size",
            "clear_cache", "compose", "compose_spec", "describe_counts", "spec_of"]
 
@@ -193,6 +196,9 @@ def _compose(p: Plan, registry: Registry) -> ShaderPair:
                                 else ""], "highp"),
         "read": read_snippet,
     })
+    # ES 1.00 has dFdx behind an extension: a normal map in the derivatives' frame needs it
+    extensions = (DERIVATIVES,) if t.legacy and "normal" in p.maps and not p.tangent_frame \
+        else ()
     frag = render("fragment.glsl.j2", {
         **common,
         "uniforms": io.fragment_uniforms,
@@ -205,6 +211,7 @@ def _compose(p: Plan, registry: Registry) -> ShaderPair:
         "ka": "Ka" if "emissive" in p.maps else "uKa",
         "inputs": (),  # main reads its inputs from the varyings and uniforms
         "output": stage,
+        "extensions": extensions,
     })
     options = {role: dict(mod.resolve_options(None))
                for role, mod in (("diffuse", p.diffuse), ("specular", p.specular)) if mod}
@@ -214,7 +221,7 @@ def _compose(p: Plan, registry: Registry) -> ShaderPair:
                       options,
                       {role: mod.departures for role, mod in (("diffuse", p.diffuse),
                                                               ("specular", p.specular)) if mod},
-                      limits.limits(io, t), _light_kinds(p))
+                      limits.limits(io, t), _light_kinds(p), extensions)
 
 
 def _light_kinds(p: Plan) -> dict[str, dict[str, Any]]:

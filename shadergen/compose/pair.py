@@ -77,6 +77,9 @@ class ShaderPair:
     #: the manifest's ``light_kinds``: per light of ``spec.lights`` (by its spelling,
     #: ``sphere_karis``), its kind and options (``sphere``, approximation karis)
     light_kinds: Mapping[str, Mapping[str, Any]] = field(default_factory=dict, compare=False)
+    #: the GLSL extensions the shaders enable (``#extension NAME : enable``), the
+    #: manifest's ``extensions``: an ES 1.00 normal map's derivatives
+    extensions: tuple[str, ...] = field(default=(), compare=False)
 
     @property
     def key(self) -> str:
@@ -90,12 +93,6 @@ class ShaderPair:
     def samplers(self) -> tuple[Variable, ...]:
         """The sampler uniforms, in the order of the manifest's ``textures``."""
         return tuple(v for v in self.uniforms if v.glsl_type == "sampler2D")
-
-    @property
-    def extensions(self) -> list[str]:
-        """The ``#extension`` names the shaders enable."""
-        return [line.split()[1] for source in (self.vertex, self.fragment)
-                for line in source.splitlines() if line.startswith("#extension ")]
 
     @staticmethod
     def texture_unit(sampler: Variable) -> int:
@@ -169,7 +166,7 @@ class ShaderPair:
             "uniforms": uniforms,
             "textures": textures,
             # the GLSL extensions the fragment shader enables (ES 1.00's derivatives)
-            "extensions": self.extensions,
+            "extensions": list(self.extensions),
             "guards": [{"name": c.name, "value": float(c.value(precision)), "why": c.why,
                         **({"changes_model": c.changes_model} if c.changes_model else {})}
                        for c in self.constants],

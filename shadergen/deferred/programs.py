@@ -262,7 +262,7 @@ def lighting_program(structure: MaterialStructure, index: int, counts: LightCoun
     frag = render("fragment.glsl.j2", {
         **common, "varyings": (), "uniforms": uniforms[2:] if proxy else uniforms, "f": f,
         "needs_normal": False, "needs_view": False, "needs_tangent": False,
-        "ka": "Ka", "inputs": tuple(lines)})
+        "ka": "Ka", "inputs": tuple(lines), "extensions": ()})
     return DeferredProgram(name, "lighting", key, title, vertex, frag, attributes, (),
                            uniforms, lights=counts, material=index)
 
