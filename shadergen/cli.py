@@ -135,6 +135,20 @@ def build_parser() -> Any:
     return parser
 
 
+def script() -> NoReturn:
+    """The ``shadergen`` command (and ``python -m shadergen``): :func:`main`, then out. A
+    command stopped by Ctrl-C or SIGTERM leaves at once once it has said so, without the
+    interpreter's exit, which joins the threads a stopped process pool leaves (its feeder
+    may be blocked writing to workers that are gone: a hang)."""
+    status = main()
+    if status in (INTERRUPTED, TERMINATED):
+        try:
+            sys.stderr.flush()
+        finally:
+            os._exit(status)
+    sys.exit(status)
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     with _interrupt_handling(), _guarded_stdout():
         command = "shadergen"

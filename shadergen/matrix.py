@@ -184,8 +184,7 @@ def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
 
 def map_structures(registry: Registry = DEFAULT_REGISTRY) -> list[MaterialStructure]:
     """The material structures kd_source_specs checks the maps and alpha modes on."""
-    mr = registry.specular.get(METALLIC_ROUGHNESS)
-    out = []
+    mr, out = registry.specular.get(METALLIC_ROUGHNESS), []
     if mr is not None:
         term = (mr.name, mr.resolve_options(None))
         for k in range(1, len(MAPS) + 1):
@@ -197,8 +196,7 @@ def map_structures(registry: Registry = DEFAULT_REGISTRY) -> list[MaterialStruct
                 for mode in ALPHA_MODES[1:]]
         out.append(MaterialStructure(None, term, None, "texture", False, tuple(MAPS),
                                      tangent_frame=True))
-    lambert = registry.diffuse.get("lambert")
-    if lambert is not None:
+    if (lambert := registry.diffuse.get("lambert")) is not None:
         term = ("lambert", lambert.resolve_options(None))
         out.append(MaterialStructure(term, None, None, "uniform", False, ("normal",)))
         out.append(MaterialStructure(term, None, None, "uniform", True, ("normal",),
@@ -378,14 +376,20 @@ def validate_all(jobs: int | None = None, progress: bool = False,
     bar.set_postfix_str("")
     with tempfile.TemporaryDirectory(prefix="shadergen-matrix-") as work:
         _WORKDIR = work
+        pool = ProcessPoolExecutor(max_workers=jobs, initializer=let_signals_in,
+                                   mp_context=multiprocessing.get_context("fork"))
         try:
-            with ProcessPoolExecutor(max_workers=jobs, initializer=let_signals_in,
-                                     mp_context=multiprocessing.get_context("fork")) as pool:
-                with signals_held():  # the workers are forked in here
-                    parts = pool.map(check_chunk, [chunk for _, chunk in chunks])
-                for (is_mediump, _), part in zip(chunks, parts):
-                    (medium if is_mediump else total).add(part)
-                    bar.update(part.pairs)
+            with signals_held():  # the workers are forked in here
+                parts = pool.map(check_chunk, [chunk for _, chunk in chunks])
+            for (is_mediump, _), part in zip(chunks, parts):
+                (medium if is_mediump else total).add(part)
+                bar.update(part.pairs)
+        except BaseException:  # Ctrl-C, SIGTERM (cli.py stopped the workers), a failure:
+            # waiting would join the pool's feeder, maybe blocked on workers that are gone
+            pool.shutdown(wait=False, cancel_futures=True)
+            raise
+        else:
+            pool.shutdown(wait=True)
         finally:
             _WORKDIR = None
             bar.close()

@@ -72,14 +72,17 @@ def draw_order(objects: list[SceneObject], mat_v: np.ndarray) -> list[SceneObjec
         sorted(blended, key=depth)
 
 
-def blending(ctx: moderngl.Context, obj: SceneObject) -> None:
+def blending(ctx: moderngl.Context, obj: SceneObject | None) -> None:
     """Blend state for one object: a blended one over what is drawn (SRC_ALPHA,
-    ONE_MINUS_SRC_ALPHA, depth tested, not written); else none."""
-    if obj.material.alpha_mode == "blend":
+    ONE_MINUS_SRC_ALPHA, depth tested, not written); else (and for None, after the frame)
+    none. Depth writes are the bound framebuffer's (moderngl's ctx.fbo, which a caller's
+    own GL set-up may leave unset: then they stay as they are)."""
+    blend = obj is not None and obj.material.alpha_mode == "blend"
+    if blend:
         ctx.enable(moderngl.BLEND)
         ctx.blend_func = (moderngl.SRC_ALPHA, moderngl.ONE_MINUS_SRC_ALPHA,
                           moderngl.ONE, moderngl.ONE_MINUS_SRC_ALPHA)
-        ctx.fbo.depth_mask = False
     else:
         ctx.disable(moderngl.BLEND)
-        ctx.fbo.depth_mask = True
+    if ctx.fbo is not None:
+        ctx.fbo.depth_mask = not blend

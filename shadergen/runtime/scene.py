@@ -159,14 +159,17 @@ class Scene:
         mat_v = view_matrix(self.camera)
         mat_p = projection_matrix(self.camera, aspect)
         light_values = self.lights.uniform_values(mat_v)  # once per frame, on the CPU
+        # blend state is touched only in a frame that blends (a caller's GL state stays)
+        blends = any(obj.material.alpha_mode == "blend" for obj in self.objects)
         for obj in draw_order(self.objects, mat_v):
             cull_faces(self.ctx, obj)
-            blending(self.ctx, obj)
+            if blends:
+                blending(self.ctx, obj)
             obj.binding.set_lights(self.lights, light_values)
             obj.binding.draw(obj.mesh, mat_p, mat_v @ obj.matM)
         self.ctx.disable(moderngl.CULL_FACE)
-        self.ctx.disable(moderngl.BLEND)
-        self.ctx.fbo.depth_mask = True
+        if blends:
+            blending(self.ctx, None)
 
     def release(self) -> None:
         """Free every GPU object this scene made: its meshes' buffers and vertex arrays,
