@@ -26,7 +26,7 @@ from .gltf import GltfCamera, GltfLight, GltfMaterial, GltfScene, Primitive, Tex
 from .gltf import load as load_gltf
 from .lightset import Light, LightSet, light
 from .maps import Sampling
-from .material import Material, material
+from .material import KD_COLOURED, Material, material
 from .output.stages import srgb_exact
 from .scene_checks import check_camera_space
 from .description import Camera, MeshArrays, SceneDescription, SceneObject
@@ -80,7 +80,7 @@ def objects_of(path: str | os.PathLike[str], scene: GltfScene | None = None, *,
         key = f"{p.name}#{prim.name}"
         if key in meshes and meshes[key].positions is not prim.positions:
             key = f"{key}.{k}"  # two meshes of one name
-        meshes.setdefault(key, _arrays(prim, texture, gm, mat.kd_source == "vertex"))
+        meshes.setdefault(key, _arrays(prim, texture, gm, mat.kd_source))
         objects.append(SceneObject(prim.name, key, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
                                    (1.0, 1.0, 1.0), mat, matrix=prim.world,
                                    double_sided=gm.double_sided))
@@ -166,7 +166,7 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
         if name not in images:
             images[name] = _baked(texture.image, base)
         if prim.colors is not None:
-            notes.append(f"{prim.name}: COLOR_0 beside a base colour texture is not drawn")
+            kd_source = "texture_vertex"  # glTF multiplies the two (and the factor)
     elif prim.colors is not None:
         kd_source = "vertex"
     if "emissive" in maps and not any(gm.emissive):
@@ -174,7 +174,7 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
     if gm.occlusion_texture is not None:
         notes.append(f"material {gm.name!r}: its occlusionTexture scales indirect light "
                      "only, which punctual lights do not bring: not drawn")
-    if gm.alpha_mode != "OPAQUE" and kd_source == "vertex" and prim.colors is not None \
+    if gm.alpha_mode != "OPAQUE" and kd_source in KD_COLOURED and prim.colors is not None \
             and prim.colors.shape[1] == 4 and np.any(prim.colors[:, 3] != 1):
         notes.append(f"{prim.name}: COLOR_0's alpha is not drawn (the base colour factor's "
                      "is)")
@@ -229,11 +229,12 @@ def _baked(image: np.ndarray, factor: np.ndarray) -> np.ndarray:
 
 
 def _arrays(prim: Primitive, texture: TextureRef | None, gm: GltfMaterial,
-            vertex_colours: bool) -> MeshArrays:
+            kd_source: str) -> MeshArrays:
     """The primitive's streams: texcoords of its textures' set, moved by their
     KHR_texture_transform (affine in uv, so exact per vertex) and turned to GL's origin at
-    the bottom (the runtime's textures have row 0 at the bottom); vertex colours times the
-    base colour factor (glTF multiplies both)."""
+    the bottom (the runtime's textures have row 0 at the bottom); vertex colours where Kd
+    reads them, times the base colour factor unless a texture carries it (glTF multiplies
+    all three)."""
     n = len(prim.positions)
     indices = prim.indices if prim.indices is not None else np.arange(n, dtype=np.uint32)
     texcoords = None
@@ -242,8 +243,10 @@ def _arrays(prim: Primitive, texture: TextureRef | None, gm: GltfMaterial,
         moved = uv @ texture.transform[:2, :2].T + texture.transform[:2, 2]
         texcoords = np.column_stack([moved[:, 0], 1.0 - moved[:, 1]]).astype(np.float32)
     colors = None
-    if prim.colors is not None and vertex_colours:
-        colors = (prim.colors[:, :3] * np.asarray(gm.base_color[:3], np.float32))
+    if prim.colors is not None and kd_source == "vertex":
+        colors = prim.colors[:, :3] * np.asarray(gm.base_color[:3], np.float32)
+    elif prim.colors is not None and kd_source == "texture_vertex":
+        colors = prim.colors[:, :3]  # the factor is baked into the texture (_baked)
     tangents = bitangents = None
     if prim.tangents is not None and prim.normals is not None:
         # glTF's bitangent: cross(normal, tangent.xyz) * tangent.w, at each vertex

@@ -15,7 +15,12 @@ from .modules import BrdfModule, Module, QuantizerModule, camel
 from .params import INF_PARAM_RANGE, Param, Value
 from .registry import DEFAULT_REGISTRY, Registry
 
-KD_SOURCES = ("uniform", "texture", "vertex")
+#: where Kd comes from: its uniform, a texture, the vertex colours, or a texture times the
+#: vertex colours (glTF's baseColorTexture beside COLOR_0)
+KD_SOURCES = ("uniform", "texture", "vertex", "texture_vertex")
+#: the sources that sample Kd's texture, and those that read the vertex colours
+KD_TEXTURED = ("texture", "texture_vertex")
+KD_COLOURED = ("vertex", "texture_vertex")
 #: how a material's alpha (its base colour's: uAlpha times Kd's texture's) covers: glTF's
 #: alphaMode. "mask" discards a fragment below the cutoff, "blend" writes it as the output's
 #: alpha, for a back-to-front draw with blending (runtime.scene)
@@ -267,7 +272,8 @@ def material(
     ``specular_params`` and ``toon_params`` (the older, nested shape) are accepted too;
     a name given both ways, in no chosen model, or in two of them is a UserError that
     shows the shape this material takes. ``texture`` is an image path and implies
-    ``kd_source="texture"``. ``double_sided``: a back face is shaded with its normal
+    ``kd_source="texture"`` unless ``kd_source="texture_vertex"`` (the texture times the
+    vertex colours, as glTF multiplies baseColorTexture and COLOR_0). ``double_sided``: a back face is shaded with its normal
     turned towards it (glTF's doubleSided), else with the front's. ``maps``: map name ->
     image path, for ``normal`` (scaled on x and y by ``normal_scale``),
     ``metallic_roughness`` (the metallic_roughness term's metallic and roughness times its
@@ -305,7 +311,7 @@ def material(
             ("toon_params", toon_params), ("diffuse_options", diffuse_options),
             ("specular_options", specular_options)))
     api_checks.check_registry_argument(registry, "material(registry)")
-    if texture is not None:
+    if texture is not None and kd_source not in KD_TEXTURED:
         kd_source = "texture"
     if kd_source not in KD_SOURCES:
         raise unknown_name("kd source", str(kd_source), KD_SOURCES)

@@ -155,7 +155,8 @@ def output_specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] |
 
 def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
                     targets: Sequence[str] | None = None) -> Iterator[PairSpec]:
-    """Kd from a texture and from vertex colours, and a double-sided material (the normal
+    """Kd from a texture, from vertex colours and from their product, and a double-sided
+    material (the normal
     turned towards a back face), on every target: each model that reads Kd (each diffuse
     term, and each coloured specular term, whose base colour Kd is: glTF's
     metallic-roughness) in its default variants, alone, under one directional light (these
@@ -171,7 +172,7 @@ def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
     for role, name in readers:
         term = (name, registry.brdf(role, name).resolve_options(None))
         for source, double_sided in (("texture", False), ("vertex", False),
-                                     ("uniform", True)):
+                                     ("texture_vertex", False), ("uniform", True)):
             structure = MaterialStructure(term if role == "diffuse" else None,
                                           term if role == "specular" else None, None, source,
                                           double_sided)

@@ -56,7 +56,7 @@ from .compose.forms import parse_form
 from .errors import UserError, show, show_path, unknown_name
 from .files import check_file_name, check_path_text
 from .lightset import Light, LightSet, light
-from .material import COLOUR_PARAMS, KD_SOURCES, Material, material, route_flat
+from .material import COLOUR_PARAMS, KD_SOURCES, KD_TEXTURED, Material, material, route_flat
 from .modules import Module
 from .output import output_from_table
 from .params import Param
@@ -289,8 +289,8 @@ def _object(table: Mapping[str, Any], index: int, where: str, registry: Registry
         raise UserError(f"{where}.mesh = {show(mesh)} must name a primitive or a mesh file")
     translate, rotate, scale = _placement(table, name, where)
     mat = material_from_table(table.get("material", {}), f"{where}.material", registry)
-    if mat.kd_source == "texture" and mat.texture is None:  # render would have no image
-        raise UserError(f"{where}.material: kd_source = 'texture' needs texture = "
+    if mat.kd_source in KD_TEXTURED and mat.texture is None:  # render would have no image
+        raise UserError(f"{where}.material: kd_source = '{mat.kd_source}' needs texture = "
                         "\"FILE.png\" (the image Kd is read from)")
     return SceneObject(name, mesh, translate, rotate, scale, mat)  # type: ignore[arg-type]
 

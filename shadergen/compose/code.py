@@ -114,7 +114,8 @@ class Fragment:
     brdf: Brdf | None
     views: tuple[View, ...]  # computed in main before the lights (light loops only)
     blocks: tuple[Block, ...]
-    #: where main's ``vec3 Kd`` comes from: "texture", "vertex", or None (uKd or no Kd)
+    #: where main's ``vec3 Kd`` comes from: "texture", "vertex", "texture_vertex", or None
+    #: (uKd or no Kd)
     kd: str | None
     #: main ends by writing ``color`` out (False: the one contribution was written out)
     writes_color: bool = True

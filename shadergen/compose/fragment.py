@@ -136,7 +136,7 @@ def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragm
     """``output_sources``: the output stage's snippets, whose library names count too."""
     loops = p.spec.light_loops
     kd_source = p.kd_source
-    kd_main = kd_source if kd_source in ("texture", "vertex") else None
+    kd_main = kd_source if kd_source not in (None, "uniform") else None
     kd = ref("uKd") if kd_source == "uniform" else ref("Kd")
     step = p.spec.light_step
     evaluations = sum(step + n % step if p.loop(n) else n for _, n in p.incident) \

@@ -11,6 +11,7 @@ from dataclasses import dataclass
 
 from ..errors import UserError
 from ..maps import METALLIC_ROUGHNESS
+from ..material import KD_COLOURED, KD_TEXTURED
 from ..modules import BrdfModule, LightModule, Need, QuantizerModule
 from ..registry import Registry
 from .spec import PairSpec
@@ -65,7 +66,7 @@ class Plan:
 
     @property
     def vertex_colours(self) -> bool:
-        return self.kd_source == "vertex"
+        return self.kd_source in KD_COLOURED
 
     @property
     def alpha_mode(self) -> str:
@@ -76,12 +77,12 @@ class Plan:
     @property
     def alpha_texture(self) -> bool:
         """Alpha is read from Kd's texture (times uAlpha)."""
-        return self.alpha_mode != "opaque" and self.spec.material.kd_source == "texture"
+        return self.alpha_mode != "opaque" and self.spec.material.kd_source in KD_TEXTURED
 
     @property
     def samples_kd_map(self) -> bool:
         """The pair declares uKdMap: for Kd, or for alpha alone."""
-        return self.kd_source == "texture" or self.alpha_texture
+        return self.kd_source in KD_TEXTURED or self.alpha_texture
 
     @property
     def kd_source(self) -> str | None:
@@ -133,10 +134,10 @@ def plan(spec: PairSpec, registry: Registry) -> Plan:
         if quantizer is not None:
             needs |= quantizer.requires()
         reads_kd = diffuse is not None or (specular is not None and specular.coloured())
-        if reads_kd and m.kd_source == "texture":
+        if reads_kd and m.kd_source in KD_TEXTURED:
             needs.add(Need.TEXCOORD)
     maps = reaching_maps(m.maps, lit, specular, any(mod.ambient for mod, _ in lights))
-    if maps or (m.alpha_mode != "opaque" and m.kd_source == "texture"):
+    if maps or (m.alpha_mode != "opaque" and m.kd_source in KD_TEXTURED):
         needs.add(Need.TEXCOORD)
     if "normal" in maps and m.tangent_frame:
         needs.add(Need.TANGENT)  # the mesh's frame: its tangents (and bitangents)

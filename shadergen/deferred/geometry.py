@@ -14,7 +14,7 @@ from ..compose.interface import Variable, interface
 from ..compose.spec import pair_name
 from ..glsl import library_for
 from ..lightset import LightCounts
-from ..material import MaterialStructure
+from ..material import KD_TEXTURED, MaterialStructure
 from ..modules import Need
 from ..registry import Registry
 from ..templating import render
@@ -34,13 +34,13 @@ def geometry_program(structure: MaterialStructure, index: int, counts: LightCoun
         needs.add(Need.N)
     if layout.stores_position and Need.POSITION in p.needs:
         needs.add(Need.POSITION)
-    if p.kd_source == "texture":
+    if p.kd_source in KD_TEXTURED:
         needs.add(Need.TEXCOORD)
     io = interface(replace(p, needs=frozenset(needs)))
     # the Kd texture's sampler belongs to no module's params: material_uniforms leaves it
     # out, and a textured material's G-buffer program read an undeclared uKdMap
     uniforms = tuple(material_uniforms(io)) + tuple(
-        v for v in io.fragment_uniforms if v.name == "uKdMap" and p.kd_source == "texture")
+        v for v in io.fragment_uniforms if v.name == "uKdMap" and p.kd_source in KD_TEXTURED)
     values: dict[str, str] = {}  # field name -> the GLSL expression of its value
     lines: list[str] = []
     if Need.N in needs:
@@ -53,7 +53,8 @@ def geometry_program(structure: MaterialStructure, index: int, counts: LightCoun
     if Need.POSITION in needs:
         values["P"] = "vPosition"
     kd = {"uniform": "uKd", "texture": "texture(uKdMap, vTexcoord).rgb",
-          "vertex": "vColor"}.get(p.kd_source or "")
+          "vertex": "vColor", "texture_vertex": "texture(uKdMap, vTexcoord).rgb * vColor"
+          }.get(p.kd_source or "")
     if kd is not None:
         values["Kd"] = kd
     for v in uniforms:

@@ -222,7 +222,7 @@ def lighting_program(structure: MaterialStructure, index: int, counts: LightCoun
     renames = {v.name: _local(v) for v in material if v.glsl_type != "sampler2D"}
     renames["vPosition"] = "P"
     types = {_local(v): v.glsl_type for v in material if v.glsl_type != "sampler2D"}
-    if p.kd_source in ("texture", "vertex"):
+    if p.kd_source not in (None, "uniform"):
         types["Kd"] = "vec3"
     f = fragment(p)
     f = rebind(f, renames, types)

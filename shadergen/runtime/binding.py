@@ -190,7 +190,8 @@ def material_texture(material: Material, resources: Resources, folder: Path | No
         if kind is not None:
             raise UserError(f"the material's structure has a {kind.name} map but it names no "
                             f"image: give material(..., maps={{{kind.name!r}: PATH}})")
-        raise UserError("the material reads Kd from a texture (kd_source = 'texture') but names "
+        raise UserError(f"the material reads Kd from a texture (kd_source = "
+                        f"'{material.kd_source}') but names "
                         "no image: give material(..., texture=PATH)")
     p = Path(path)
     if not p.is_absolute() and folder is not None:

@@ -325,8 +325,9 @@ def alpha_planes(folder: Path, name: str = "alpha-planes.glb") -> Path:
 
 #: the cases row (cases_row): a plane a case, side by side along x, each CASES_HALF wide
 CASES_HALF = 0.45
-CASES = ("double_sided", "texture_transform", "vertex_colours", "emissive_strength")
-CASES_CAMERA = {"translation": [0.0, 0.0, 4.0],
+CASES = ("double_sided", "texture_transform", "vertex_colours", "textured_vertex_colours",
+         "emissive_strength")
+CASES_CAMERA = {"translation": [0.0, 0.0, 5.0],
                 "perspective": {"yfov": 0.75, "znear": 0.1, "zfar": 100.0,
                                 "aspectRatio": 4 / 3}}
 CASES_LIGHTS = (({"type": "directional", "intensity": 2.5, "name": "sun"},
@@ -348,7 +349,8 @@ def _checker(size: int = 8) -> np.ndarray:
 def cases_row(folder: Path, name: str = "cases.glb") -> Path:
     """CASES side by side under CASES_LIGHTS (a sun in front, a bounded bulb behind):
     a double-sided plane turned to face away (its back is seen, lit by the sun), a
-    checker under CASES_TRANSFORM, vertex colours at the corners, and an emissive plane
+    checker under CASES_TRANSFORM, vertex colours at the corners, the checker times those
+    vertex colours (glTF multiplies baseColorTexture and COLOR_0), and an emissive plane
     with KHR_materials_emissive_strength 3."""
     from .make import png_bytes
 
@@ -378,11 +380,13 @@ def cases_row(folder: Path, name: str = "cases.glb") -> Path:
         elif case == "texture_transform":
             pbr.baseColorTexture = g.TextureInfo(
                 index=0, extensions={"KHR_texture_transform": dict(CASES_TRANSFORM)})
+        elif case == "textured_vertex_colours":
+            pbr.baseColorTexture = g.TextureInfo(index=0)
         elif case == "emissive_strength":
             mat.emissiveFactor = [0.2, 0.1, 0.05]
             mat.extensions = {"KHR_materials_emissive_strength": {"emissiveStrength": 3.0}}
         b.gltf.materials.append(mat)
-        attributes = coloured if case == "vertex_colours" else base
+        attributes = coloured if case.endswith("vertex_colours") else base
         prim = g.Primitive(attributes=g.Attributes(**attributes), indices=indices,
                            material=len(b.gltf.materials) - 1)
         x = (i - (len(CASES) - 1) / 2) * 2.2 * h

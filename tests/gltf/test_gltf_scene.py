@@ -128,7 +128,8 @@ def test_the_base_colour_texture_and_its_transform(tmp_path):
     a white ambient light."""
     d = gltf_scene.describe(make.textured_quad(tmp_path))
     (obj,) = d.objects
-    assert obj.material.kd_source == "texture" and obj.material.texture in d.images
+    # COLOR_0 beside the texture: their product
+    assert obj.material.kd_source == "texture_vertex" and obj.material.texture in d.images
     # the image itself: a base colour factor of 1 bakes nothing in
     np.testing.assert_array_equal(d.images[obj.material.texture], make.QUAD_PIXELS)
     t = make.TEXTURE_TRANSFORM
@@ -179,6 +180,31 @@ def test_vertex_colours_times_the_factor(tmp_path):
     assert obj.material.kd_source == "vertex"
     np.testing.assert_allclose(d.meshes[obj.mesh].colors, colours * [0.5, 0.5, 2.0 / 3.0],
                                rtol=1e-6)
+
+
+def test_vertex_colours_beside_a_texture_multiply_it(tmp_path):
+    """COLOR_0 beside a baseColorTexture: Kd = texture x COLOR_0 per fragment. The factor
+    is baked into the texture (_baked), so the colours keep their own values: a factor on
+    both would count it twice."""
+    b = make.Builder()
+    colours = np.array([[1.0, 0.5, 0.25], [0.2, 0.4, 0.6], [0.0, 1.0, 0.0]], np.float32)
+    b.gltf.images.append(g.Image(bufferView=b.view(make.png_bytes()), mimeType="image/png"))
+    b.gltf.textures.append(g.Texture(source=0))
+    prim = g.Primitive(attributes=g.Attributes(
+        POSITION=b.accessor(make.TRIANGLE), COLOR_0=b.accessor(colours),
+        TEXCOORD_0=b.accessor(make.TRIANGLE[:, :2])), material=0)
+    factor = [0.5, 0.5, 2.0 / 3.0]
+    b.gltf.materials = [g.Material(pbrMetallicRoughness=g.PbrMetallicRoughness(
+        baseColorFactor=[*factor, 1.0], baseColorTexture=g.TextureInfo(index=0)))]
+    b.node(mesh=b.mesh([prim]))
+    d = gltf_scene.describe(b.save(tmp_path / "textured-colours.gltf"))
+    (obj,) = d.objects
+    assert obj.material.kd_source == "texture_vertex"
+    np.testing.assert_array_equal(d.meshes[obj.mesh].colors, colours)
+    baked = d.images[obj.material.texture]
+    np.testing.assert_array_equal(baked, gltf_scene._baked(make.QUAD_PIXELS,
+                                                           np.asarray(factor)))
+    assert not any("COLOR_0" in note for note in d.notes)
 
 
 def _shadergen(*args: str) -> subprocess.CompletedProcess:

@@ -619,6 +619,9 @@ def _scenes() -> list[Case]:
         out.append(Case(f"a Kd texture without an image ({command})", (command, "bad.toml"),
                         "objects[0].material: kd_source = 'texture' needs texture",
                         untextured))
+    out.append(Case("a Kd texture times vertex colours without an image", ("render", "bad.toml"),
+                    "objects[0].material: kd_source = 'texture_vertex' needs texture",
+                    scene(objects="[[objects]]\nmaterial = { kd_source = 'texture_vertex' }\n")))
     for what, material, expect in (
             ("an empty texture path", '{ texture = "" }', "texture = '' must name an image"),
             ("a texture path that is a number", "{ texture = 5 }", "texture = 5 must be a string"),

@@ -267,12 +267,15 @@ def test_an_ambient_only_scene_renders_deferred_as_forward(gl, material, gbuffer
     _check(c, f"{material} {gbuffer}")
 
 
+@pytest.mark.parametrize("kd_source", ["texture", "texture_vertex"])
 @pytest.mark.parametrize("gbuffer", ["precise", "compact"])
-def test_a_textured_material_renders_deferred_as_forward(gl, tmp_path, gbuffer):
+def test_a_textured_material_renders_deferred_as_forward(gl, tmp_path, gbuffer, kd_source):
     """The G-buffer program of a Kd texture read uKdMap without declaring it: no
-    textured material could be drawn deferred (a GLSL compile error)."""
+    textured material could be drawn deferred (a GLSL compile error). With vertex
+    colours too (in [0, 1], so Kd stays <= 1), the G-buffer holds their product."""
     from PIL import Image
 
+    from shadergen.runtime.mesh import Mesh
     from shadergen.runtime.primitives import uv_sphere
     from shadergen.runtime.scene import Scene
 
@@ -280,10 +283,19 @@ def test_a_textured_material_renders_deferred_as_forward(gl, tmp_path, gbuffer):
     image[::2, :] = (200, 40, 20)
     image[1::2, :] = (20, 160, 220)
     Image.fromarray(image).save(tmp_path / "kd.png")
+
+    def sphere() -> Mesh:
+        mesh = uv_sphere(1.0, 32, 16)
+        if kd_source == "texture":
+            return mesh
+        t = (mesh.positions[:, 1:2] + 1.0) / 2.0  # a colour varying along its height
+        return Mesh(mesh.positions, mesh.indices, normals=mesh.normals,
+                    texcoords=mesh.texcoords, colors=np.hstack([t, 1.0 - t, 0.5 + 0 * t]))
+
     def draw(**pipeline) -> np.ndarray:
         scene = Scene(gl, [s.light("directional", direction=(0.3, 0.6, 1.0))], **pipeline)
-        scene.add(uv_sphere(1.0, 32, 16),
-                  s.material("lambert", texture=str(tmp_path / "kd.png")))
+        scene.add(sphere(), s.material("lambert", kd_source=kd_source,
+                                   texture=str(tmp_path / "kd.png")))
         try:
             return render_linear(scene, (48, 40), 0)
         finally:

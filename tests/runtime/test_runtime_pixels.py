@@ -185,6 +185,33 @@ def test_texture_is_decoded_from_srgb_and_vertex_colours_feed_kd(ctx, tmp_path):
     assert quad.buffers_created == {"aPosition", "aNormal", "aTexcoord", "aColor"}
 
 
+def test_texture_times_vertex_colours_feeds_kd(ctx, tmp_path):
+    """kd_source = "texture_vertex": Kd is the decoded texel times the vertex colour (glTF's
+    baseColorTexture times COLOR_0); the texture alone is not it (the test tells them
+    apart)."""
+    from PIL import Image
+
+    Image.new("RGB", (4, 4), (128, 64, 200)).save(tmp_path / "kd.png")
+    colour = np.array([0.2, 0.5, 0.7])
+    base = primitives.plane(size=2.0)
+    quad = Mesh(base.positions, base.indices, normals=base.normals, texcoords=base.texcoords,
+                colors=np.tile(colour, (4, 1)))
+    both = s.material("lambert", kd_source="texture_vertex", texture=str(tmp_path / "kd.png"))
+    assert both.kd_source == "texture_vertex"
+    camera = Camera(position=(0.0, 0.0, 6.0), fov=40.0)
+    scene = make_scene(ctx, [s.light("directional", direction=(0.0, 0.0, 1.0))], camera,
+                       [(quad, both, model_matrix(rotation=(90, 0, 0)))])
+    size = (48, 48)
+    img = draw8(scene, size)
+    x, y = project(camera, size, (0, 0, 0))
+    srgb = np.array([128, 64, 200]) / 255.0
+    linear = np.where(srgb <= 0.04045, srgb / 12.92, ((srgb + 0.055) / 1.055) ** 2.4)
+    assert np.abs(linear - linear * colour).max() > 20 * TOL
+    # N.L = 1: the 8-bit sRGB decode (exact on llvmpipe) times the colour, within TOL
+    assert img[y, x] == pytest.approx(linear * colour, abs=TOL)
+    assert quad.buffers_created == {"aPosition", "aNormal", "aTexcoord", "aColor"}
+
+
 def test_a_16_bit_grey_texture_draws_its_8_bit_level(ctx, tmp_path):
     """A hostile-input find: Pillow's convert("RGBA") clips 16-bit greys at 255, so a
     16-bit PNG of level 0.25 drew white. Its level rounded to 8 bits draws as the 8-bit

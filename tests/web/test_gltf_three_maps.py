@@ -208,9 +208,10 @@ def test_a_sampler_ignored_fails(page, monkeypatch):
 
 def test_the_cases_row_against_three(page, tmp_path, monkeypatch):
     """tests/gltf/scenes.py cases_row: a double-sided plane seen from its back, a checker
-    under KHR_texture_transform, vertex colours, KHR_materials_emissive_strength. Its
-    sabotage: the double-sided plane's normal not turned (the back shaded as the front,
-    which faces away from the sun)."""
+    under KHR_texture_transform, vertex colours, a checker times vertex colours,
+    KHR_materials_emissive_strength. Its sabotages: the double-sided plane's normal not
+    turned (the back shaded as the front, which faces away from the sun); the checker's
+    vertex colours left out."""
     path = scenes.cases_row(tmp_path)
     mask = eroded(ids_of(page, path)[0], ERODE)
     three = three_render(page, path, SIZE, neutral=DEPARTURES)
@@ -231,3 +232,13 @@ def test_the_cases_row_against_three(page, tmp_path, monkeypatch):
     unturned = compare(three, _uncached_render(path), mask)
     print(f"cases row, the back's normal not turned: {unturned}")
     assert not unturned.passes and unturned.max_levels > 32, str(unturned)
+
+    def texture_alone(*args, **kwargs):  # COLOR_0 beside the texture not drawn
+        if kwargs.get("kd_source") == "texture_vertex":
+            kwargs["kd_source"] = "texture"
+        return material(*args, **kwargs)
+
+    monkeypatch.setattr(gltf_scene, "material", texture_alone)
+    uncoloured = compare(three, _uncached_render(path), mask)
+    print(f"cases row, the textured plane's vertex colours left out: {uncoloured}")
+    assert not uncoloured.passes and uncoloured.max_levels > 32, str(uncoloured)
