@@ -41,6 +41,12 @@ def test_the_committed_alpha_planes_are_what_the_builder_writes(tmp_path):
         "tests/web/scenes/alpha.glb is stale: rewrite it with scenes.alpha_planes"
 
 
+def test_the_committed_cases_row_is_what_the_builder_writes(tmp_path):
+    made = scenes.cases_row(tmp_path, name="cases.glb")
+    assert made.read_bytes() == (COMMITTED.parent / "cases.glb").read_bytes(), \
+        "tests/web/scenes/cases.glb is stale: rewrite it with scenes.cases_row"
+
+
 def test_alpha_modes_become_the_materials(tmp_path):
     d = gltf_scene.describe(scenes.alpha_planes(tmp_path))
     by_name = {o.name.split("/")[0]: o.material for o in d.objects}  # mesh/primitive

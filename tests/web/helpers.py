@@ -46,6 +46,9 @@ SCENES: dict[str, Path | None] = {
     "gltf_maps_tangents": HERE / "scenes" / "maps_tangents.glb",
     # opaque, masked and blended planes (scenes.py alpha_planes, kept current likewise)
     "gltf_alpha": HERE / "scenes" / "alpha.glb",
+    # double-sided, texture transform, vertex colours, texture x vertex colours, emissive
+    # strength (scenes.py cases_row, kept current likewise)
+    "gltf_cases": HERE / "scenes" / "cases.glb",
 }
 SIZE = (320, 240)
 SHOWCASE_SIZE = (256, 320)  # the showcase's own 4:5: its 35 spheres ~ 40 px wide
