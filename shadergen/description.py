@@ -82,6 +82,7 @@ class MeshArrays:
     colors: np.ndarray | None = None  # linear RGB
     tangents: np.ndarray | None = None  # (n, 3)
     bitangents: np.ndarray | None = None  # (n, 3), glTF's cross(normal, tangent) * w
+    texcoords1: np.ndarray | None = None  # (n, 2), the maps' second set (or transform)
 
 
 @dataclass(frozen=True)

@@ -75,12 +75,12 @@ def objects_of(path: str | os.PathLike[str], scene: GltfScene | None = None, *,
     objects = []
     for k, prim in enumerate(scene.primitives):
         gm = scene.materials[prim.material] if prim.material is not None else DEFAULT_MATERIAL
-        mat, texture, notes_k = _material(gm, prim, p.name, combine, emissive, images)
+        mat, streams, notes_k = _material(gm, prim, p.name, combine, emissive, images)
         notes += notes_k
         key = f"{p.name}#{prim.name}"
         if key in meshes and meshes[key].positions is not prim.positions:
             key = f"{key}.{k}"  # two meshes of one name
-        meshes.setdefault(key, _arrays(prim, texture, gm, mat.kd_source))
+        meshes.setdefault(key, _arrays(prim, streams, gm, mat.kd_source))
         objects.append(SceneObject(prim.name, key, (0.0, 0.0, 0.0), (0.0, 0.0, 0.0),
                                    (1.0, 1.0, 1.0), mat, matrix=prim.world,
                                    double_sided=gm.double_sided))
@@ -123,11 +123,14 @@ MAP_FIELDS = (("metallic_roughness", "metallic_roughness_texture", "metallicRoug
 
 
 def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissive: bool,
-              images: dict[str, np.ndarray]) -> tuple[Material, TextureRef | None, list[str]]:
+              images: dict[str, np.ndarray]
+              ) -> tuple[Material, list[TextureRef], list[str]]:
     """The material of one primitive: base colour from the factor, times the texture
-    (baked into it) or the vertex colours; its maps; and the notes of what it leaves out.
-    Every texture is read through one texcoord stream (the first texture's set, moved by
-    its KHR_texture_transform): a map on another set or transform is left out, said."""
+    (baked into it) and the vertex colours; its maps; the texture references its two
+    texcoord streams are made from; and the notes of what it leaves out. A stream is a
+    texcoord set moved by a KHR_texture_transform: the first is the base colour
+    texture's (else the first map's), the second that of the first map on another set or
+    transform; a map on a third is left out, said."""
     notes = []
     base = np.asarray(gm.base_color[:3], np.float64)
 
@@ -139,22 +142,24 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
         return texture
 
     texture = usable(gm.base_color_texture, "base colour texture")
-    stream = texture
+    streams = [texture] if texture is not None else []
     maps: dict[str, str] = {}
+    second: dict[str, int] = {}
     sampling: dict[str, Sampling] = {}
     if texture is not None:
         sampling["texture"] = _sampling(texture, notes)
     for name, field, label in MAP_FIELDS:
         found = usable(getattr(gm, field), label)
-        if found is None:
+        if found is None or (name == "emissive" and not any(gm.emissive)):
+            continue  # emission = factor x texture: a zero factor emits nothing
+        index = _stream(found, streams)
+        if index is None:
+            notes.append(f"material {gm.name!r}: its {label} reads a third texcoord set or "
+                         "texture transform (two texcoord streams are drawn): drawn without "
+                         "it")
             continue
-        if stream is not None and (found.texcoord != stream.texcoord
-                                   or not np.array_equal(found.transform, stream.transform)):
-            notes.append(f"material {gm.name!r}: its {label} reads TEXCOORD_{found.texcoord} "
-                         "or a texture transform the base colour texture does not (one "
-                         "texcoord stream is drawn): drawn without it")
-            continue
-        stream = stream or found
+        if index == 1:
+            second[name] = 1
         key = f"{file}#image{id(found.image):x}"
         images.setdefault(key, found.image)
         maps[name] = key
@@ -169,8 +174,6 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
             kd_source = "texture_vertex"  # glTF multiplies the two (and the factor)
     elif prim.colors is not None:
         kd_source = "vertex"
-    if "emissive" in maps and not any(gm.emissive):
-        del maps["emissive"]  # emission = factor x texture: a zero factor emits nothing
     if gm.occlusion_texture is not None:
         notes.append(f"material {gm.name!r}: its occlusionTexture scales indirect light "
                      "only, which punctual lights do not bring: not drawn")
@@ -186,10 +189,22 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
                    # TANGENT where the primitive has it, else screen-space derivatives
                    # (glTF ignores TANGENT where NORMAL is not given)
                    tangent_frame="normal" in maps and prim.tangents is not None
-                   and prim.normals is not None,
+                   and prim.normals is not None, map_texcoords=second,
                    specular_options={"combine": combine}, metallic=gm.metallic,
                    roughness=gm.roughness)
-    return mat, stream, notes
+    return mat, streams, notes
+
+
+def _stream(texture: TextureRef, streams: list[TextureRef]) -> int | None:
+    """The texcoord stream ``texture`` reads (its set and transform), added to ``streams``
+    if new and there is room for a second; None where both are taken by others."""
+    for i, s in enumerate(streams):
+        if s.texcoord == texture.texcoord and np.array_equal(s.transform, texture.transform):
+            return i
+    if len(streams) == 2:
+        return None
+    streams.append(texture)
+    return len(streams) - 1
 
 
 #: glTF's sampler enums (GL's) by maps.Sampling's names
@@ -228,20 +243,17 @@ def _baked(image: np.ndarray, factor: np.ndarray) -> np.ndarray:
     return out
 
 
-def _arrays(prim: Primitive, texture: TextureRef | None, gm: GltfMaterial,
+def _arrays(prim: Primitive, streams: Sequence[TextureRef], gm: GltfMaterial,
             kd_source: str) -> MeshArrays:
-    """The primitive's streams: texcoords of its textures' set, moved by their
+    """The primitive's streams: its one or two texcoord streams, each a set moved by a
     KHR_texture_transform (affine in uv, so exact per vertex) and turned to GL's origin at
     the bottom (the runtime's textures have row 0 at the bottom); vertex colours where Kd
     reads them, times the base colour factor unless a texture carries it (glTF multiplies
     all three)."""
     n = len(prim.positions)
     indices = prim.indices if prim.indices is not None else np.arange(n, dtype=np.uint32)
-    texcoords = None
-    if texture is not None:
-        uv = prim.texcoords[texture.texcoord].astype(np.float64)
-        moved = uv @ texture.transform[:2, :2].T + texture.transform[:2, 2]
-        texcoords = np.column_stack([moved[:, 0], 1.0 - moved[:, 1]]).astype(np.float32)
+    texcoords, texcoords1 = (_texcoords(prim, s) if s is not None else None
+                             for s in (*streams, None, None)[:2])
     colors = None
     if prim.colors is not None and kd_source == "vertex":
         colors = prim.colors[:, :3] * np.asarray(gm.base_color[:3], np.float32)
@@ -255,7 +267,13 @@ def _arrays(prim: Primitive, texture: TextureRef | None, gm: GltfMaterial,
         bitangents = (np.cross(prim.normals.astype(np.float64), t[:, :3])
                       * np.where(t[:, 3:] < 0, -1.0, 1.0)).astype(np.float32)
     return MeshArrays(prim.positions, np.asarray(indices, np.uint32).reshape(-1, 3),
-                      prim.normals, texcoords, colors, tangents, bitangents)
+                      prim.normals, texcoords, colors, tangents, bitangents, texcoords1)
+
+
+def _texcoords(prim: Primitive, texture: TextureRef) -> np.ndarray:
+    uv = prim.texcoords[texture.texcoord].astype(np.float64)
+    moved = uv @ texture.transform[:2, :2].T + texture.transform[:2, 2]
+    return np.column_stack([moved[:, 0], 1.0 - moved[:, 1]]).astype(np.float32)
 
 
 def _light(lt: GltfLight) -> Light:

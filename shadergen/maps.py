@@ -63,6 +63,30 @@ def check_maps(maps: object, argument: str) -> dict[str, str]:
     return out
 
 
+#: the texcoord streams a map may read: 0, the mesh's ``texcoords`` (Kd's texture's too), and
+#: 1, its ``texcoords1`` (glTF's second set, or another KHR_texture_transform)
+TEXCOORD_STREAMS = (0, 1)
+
+
+def check_map_texcoords(texcoords: object, maps: dict[str, str],
+                        argument: str) -> tuple[str, ...]:
+    """``{map name: stream}`` checked (a map of the material's, a stream of
+    TEXCOORD_STREAMS); returns the maps that read stream 1, in MAPS's order."""
+    if texcoords is None:
+        return ()
+    if not isinstance(texcoords, dict):
+        raise UserError(f"{argument} = {show(texcoords)} must be a mapping of map name to "
+                        f"texcoord stream (0 or 1), not {type_name(texcoords)}")
+    for name, stream in texcoords.items():
+        if not isinstance(name, str) or name not in maps:
+            raise UserError(f"{argument}: {show(name)} is not one of the material's maps "
+                            f"({', '.join(maps) or 'it has none'})")
+        if isinstance(stream, bool) or stream not in TEXCOORD_STREAMS:
+            raise UserError(f"{argument}[{name!r}] = {stream!r} must be a texcoord "
+                            "stream: 0 (texcoords) or 1 (texcoords1)")
+    return tuple(name for name in MAPS if texcoords.get(name) == 1)
+
+
 def structure_maps(maps: dict[str, str]) -> tuple[str, ...]:
     """The maps' names in the table's order: the structure's (and the key's) part."""
     return tuple(name for name in MAPS if name in maps)

@@ -9,8 +9,8 @@ from typing import Any
 
 from . import api_checks
 from .errors import UserError, show, type_name, unknown_name
-from .maps import (MAP_PARAMS, METALLIC_ROUGHNESS, NORMAL_SCALE, Sampling, check_maps,
-                   check_sampling, structure_maps)
+from .maps import (MAP_PARAMS, METALLIC_ROUGHNESS, NORMAL_SCALE, Sampling, check_map_texcoords,
+                   check_maps, check_sampling, structure_maps)
 from .modules import BrdfModule, Module, QuantizerModule, camel
 from .params import INF_PARAM_RANGE, Param, Value
 from .registry import DEFAULT_REGISTRY, Registry
@@ -72,6 +72,9 @@ class MaterialStructure:
     #: a normal map's frame from the mesh's tangents (glTF's TANGENT), not from
     #: screen-space derivatives; out of the repr likewise
     tangent_frame: bool = field(default=False, repr=False)
+    #: the maps read through the second texcoord stream (texcoords1), in maps.MAPS's
+    #: order; out of the repr likewise
+    second_texcoords: tuple[str, ...] = field(default=(), repr=False)
 
 
 @dataclass(frozen=True)
@@ -103,6 +106,8 @@ class Material:
     #: a normal map's frame from the mesh's tangents and bitangents (runtime.mesh.Mesh),
     #: not from screen-space derivatives
     tangent_frame: bool = False
+    #: the maps that read the mesh's second texcoord stream (texcoords1)
+    second_texcoords: tuple[str, ...] = ()
 
     @property
     def structure(self) -> MaterialStructure:
@@ -115,6 +120,7 @@ class Material:
             structure_maps(dict(self.maps)),
             self.alpha_mode,
             self.tangent_frame and "normal" in self.maps,
+            self.second_texcoords,
         )
 
     def uniform_values(self) -> dict[str, Any]:
@@ -157,7 +163,7 @@ class Material:
         return Material(diffuse, specular, self.quantizer, qparams, colours, self.kd_source,
                         self.texture, self.double_sided, self.registry, self.maps,
                         self.normal_scale, self.alpha_mode, self.alpha, self.alpha_cutoff,
-                        self.sampling, self.tangent_frame)
+                        self.sampling, self.tangent_frame, self.second_texcoords)
 
     def chosen(self) -> list[tuple[str, type[Module]]]:
         """The chosen terms by role ("diffuse", "specular", "toon"), as :func:`route_flat`
@@ -256,6 +262,7 @@ def material(
     alpha_cutoff: float = 0.5,
     sampling: Mapping[str, Sampling] | None = None,
     tangent_frame: bool = False,
+    map_texcoords: Mapping[str, int] | None = None,
     diffuse_params: Mapping[str, object] | None = None,
     specular_params: Mapping[str, object] | None = None,
     toon_params: Mapping[str, object] | None = None,
@@ -282,7 +289,9 @@ def material(
     "mask", ``alpha_cutoff``. ``sampling``: a texture's filters and wraps by its field
     (``texture``, ``normal_map``, ...: maps.Sampling), glTF's samplers. ``tangent_frame``:
     a normal map's frame from the mesh's tangents (glTF's TANGENT) rather than from
-    screen-space derivatives.
+    screen-space derivatives. ``map_texcoords``: map name -> the texcoord stream it reads,
+    0 (the mesh's ``texcoords``, Kd's texture's, the default) or 1 (its ``texcoords1``:
+    glTF's second set, or a transform of its own).
     """
     # argument checks: a wrong type is a UserError naming the argument
     diffuse = api_checks.check_name_argument(diffuse, "material(diffuse)")
@@ -303,6 +312,9 @@ def material(
     alpha = float(ALPHA_PARAMS["alpha"].check("material", alpha))  # type: ignore[arg-type]
     alpha_cutoff = float(ALPHA_PARAMS["alpha_cutoff"].check("material", alpha_cutoff))  # type: ignore[arg-type]
     tangent_frame = api_checks.check_bool_argument(tangent_frame, "material(tangent_frame)")
+    second_texcoords = check_map_texcoords(
+        dict(map_texcoords) if isinstance(map_texcoords, Mapping) else map_texcoords,
+        map_images, "material(map_texcoords)")
     samplings = check_sampling(dict(sampling) if isinstance(sampling, Mapping) else sampling,
                                "material(sampling)")
     diffuse_params, specular_params, toon_params, diffuse_options, specular_options = (
@@ -358,7 +370,7 @@ def material(
                         f"material's specular term is {show(s.module.name if s else None)}")
     return Material(d, s, q, qparams, colours, kd_source, texture, double_sided, registry,
                     map_images, normal_scale, alpha_mode, alpha, alpha_cutoff, samplings,
-                    tangent_frame)
+                    tangent_frame, second_texcoords)
 
 
 

@@ -4,9 +4,9 @@ Diffuse choices are 'none' plus every diffuse model in each of its formula varia
 same for specular; toon on and off; every non-empty subset of the light kinds with 1 and
 with 3 lights of each kind present; every target. The light-loop form is checked on the
 pairs with 3 lights per kind (default formula variants), the mediump forms on the ES
-targets, the output stage's every tone map x encoding on one material (output_specs), Kd
-from a texture and from vertex colours, and double-sided, for each model that reads Kd
-(kd_source_specs).
+targets, the output stage's every tone map x encoding on one material (output_specs), and
+the material structures beside the terms: Kd's sources, double-sided, the maps and alpha
+modes (matrix_materials.py).
 Pairs that would light nothing (no BRDF and no ambient light) are refused by the
 composer and counted apart.
 """
@@ -29,9 +29,9 @@ from pathlib import Path
 from .compose import PairSpec, compose
 from .errors import UserError
 from .glslang import validate_files
-from .maps import MAPS, METALLIC_ROUGHNESS
-from .material import ALPHA_MODES, MaterialStructure
+from .material import MaterialStructure
 from .matrix_filter import Only, modules_of
+from .matrix_materials import kd_source_specs
 from .output import DITHERS, ENCODINGS, TONE_MAPS, Output
 from .registry import DEFAULT_REGISTRY, Registry
 from .signals import let_signals_in, signals_held
@@ -151,60 +151,6 @@ def output_specs(registry: Registry = DEFAULT_REGISTRY, targets: Sequence[str] |
             for form in forms:
                 yield PairSpec(structure, (("directional", 1),), target, precision,
                                output=form)
-
-
-def kd_source_specs(registry: Registry = DEFAULT_REGISTRY,
-                    targets: Sequence[str] | None = None) -> Iterator[PairSpec]:
-    """Kd from a texture, from vertex colours and from their product, and a double-sided
-    material (the normal
-    turned towards a back face), on every target: each model that reads Kd (each diffuse
-    term, and each coloured specular term, whose base colour Kd is: glTF's
-    metallic-roughness) in its default variants, alone, under one directional light (these
-    change main()'s Kd and N lines and the streams, not the lights' code). Then the maps
-    (shadergen/maps.py): every non-empty subset of them on the metallic-roughness term,
-    with Kd from its uniform and from a texture, one double-sided with every map, and a
-    Lambert diffuse with a normal map, each of the two with a normal map in the mesh's
-    tangent frame (Lambert's double-sided), and the mask and blend alpha modes on each of
-    those two terms (alpha from Kd's texture, and from its uniform), under an ambient and a
-    directional light (the emissive map needs the ambient's Ka)."""
-    readers = [("diffuse", n) for n in registry.diffuse] + \
-        [("specular", n) for n, m in registry.specular.items() if m.coloured()]
-    for role, name in readers:
-        term = (name, registry.brdf(role, name).resolve_options(None))
-        for source, double_sided in (("texture", False), ("vertex", False),
-                                     ("texture_vertex", False), ("uniform", True)):
-            structure = MaterialStructure(term if role == "diffuse" else None,
-                                          term if role == "specular" else None, None, source,
-                                          double_sided)
-            for target in targets or list(TARGETS):
-                yield PairSpec(structure, (("directional", 1),), target, "highp")
-    for structure in map_structures(registry):
-        for target in targets or list(TARGETS):
-            yield PairSpec(structure, (("ambient", 1), ("directional", 1)), target, "highp")
-
-
-def map_structures(registry: Registry = DEFAULT_REGISTRY) -> list[MaterialStructure]:
-    """The material structures kd_source_specs checks the maps and alpha modes on."""
-    mr, out = registry.specular.get(METALLIC_ROUGHNESS), []
-    if mr is not None:
-        term = (mr.name, mr.resolve_options(None))
-        for k in range(1, len(MAPS) + 1):
-            for subset in itertools.combinations(MAPS, k):
-                for source in ("uniform", "texture"):
-                    out.append(MaterialStructure(None, term, None, source, False, subset))
-        out.append(MaterialStructure(None, term, None, "texture", True, tuple(MAPS)))
-        out += [MaterialStructure(None, term, None, "texture", False, (), mode)
-                for mode in ALPHA_MODES[1:]]
-        out.append(MaterialStructure(None, term, None, "texture", False, tuple(MAPS),
-                                     tangent_frame=True))
-    if (lambert := registry.diffuse.get("lambert")) is not None:
-        term = ("lambert", lambert.resolve_options(None))
-        out.append(MaterialStructure(term, None, None, "uniform", False, ("normal",)))
-        out.append(MaterialStructure(term, None, None, "uniform", True, ("normal",),
-                                     tangent_frame=True))
-        out += [MaterialStructure(term, None, None, "uniform", False, (), mode)
-                for mode in ALPHA_MODES[1:]]
-    return out
 
 
 @dataclass

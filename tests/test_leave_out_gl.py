@@ -122,13 +122,13 @@ def test_light_loop_pairs_declare_only_what_is_active(gl, composed_matrix):
 
 @pytest.mark.parametrize("target", targets())
 def test_map_structures_declare_only_what_is_active(gl, target):
-    """Every structure validate --all checks the maps on (matrix.map_structures), under
+    """Every structure validate --all checks the maps on (matrix_materials.map_structures), under
     light sets that light it with and without an ambient light, and under an ambient light
     alone: what the pair declares is active, and each map's sampler is there exactly where
     its value is read (plan.reaching_maps' rule: a lit term for the normal map, the lit
     metallic-roughness term for its map, an ambient light for the emissive map)."""
     from shadergen.maps import MAPS
-    from shadergen.matrix import map_structures
+    from shadergen.matrix_materials import map_structures
 
     checked = 0
     for structure in map_structures():

@@ -35,6 +35,21 @@ def test_every_manifest_of_the_matrix_follows_the_schema(composed_matrix, valida
     assert checked > 0
 
 
+def test_every_manifest_of_the_material_structures_follows_the_schema(validate):
+    """Kd's sources, the maps, their texcoord streams and the alpha modes on every target
+    (matrix_materials.kd_source_specs): the composed matrix above holds none of them, and
+    the schema's streams once lacked the tangent frame's bitangents."""
+    from shadergen.matrix_materials import kd_source_specs
+
+    streams = set()
+    for spec in kd_source_specs():
+        pair = s.compose(spec.material, dict(spec.lights), spec.target)
+        manifest = json.loads(pair.manifest_json())
+        validate(manifest)
+        streams |= {a["mesh"] for a in manifest["attributes"]}
+    assert {"texcoords1", "bitangents", "colors"} <= streams  # what it covers
+
+
 def test_the_schema_check_bites(validate):
     manifest = s.compose(s.material("lambert"), {"spot": 2}).manifest
     broken = json.loads(json.dumps(manifest))

@@ -7,6 +7,7 @@ from __future__ import annotations
 import itertools
 
 from shadergen import matrix
+from shadergen.matrix_materials import map_structures
 from shadergen.output import DITHERS, ENCODINGS, TONE_MAPS
 from shadergen.targets import TARGETS, get_target
 
@@ -53,6 +54,6 @@ def test_cli_docs_quote_the_counts():
             f"encoding ({len(TONE_MAPS)} x {len(ENCODINGS)}), and each encoding dithered "
             f"({len(ENCODINGS)} x {len(DITHERS) - 1})") in text
     assert f"the output stage's {mediump} mediump pairs ({2 * mediump} sources)" in text
-    kd, maps = len(list(matrix.kd_source_specs())), len(matrix.map_structures())
+    kd, maps = len(list(matrix.kd_source_specs())), len(map_structures())
     assert f"and the material maps, add {kd} pairs" in text
     assert f"and {maps} structures with maps or alpha modes" in text

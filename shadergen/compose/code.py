@@ -129,6 +129,12 @@ class Fragment:
     alpha_texture: bool = False
     #: the normal map's frame is the mesh's (tangents, bitangents), not the derivatives'
     tangent_frame: bool = False
+    #: the varying each map reads its texcoords from, by map name (vTexcoord, vTexcoord1)
+    map_texcoords: tuple[tuple[str, str], ...] = ()
+
+    def uv(self, name: str) -> str:
+        """The texcoord varying map ``name`` reads."""
+        return dict(self.map_texcoords).get(name, "vTexcoord")
 
     @staticmethod
     def wrap(line: str) -> str:

@@ -221,7 +221,8 @@ def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragm
                           p.spec.precision)
     sequenced, writes_color = _sequence(tuple(blocks))
     return Fragment(library, tuple(snippets), brdf, views, sequenced, kd_main, writes_color,
-                    p.maps, map_locals, p.alpha_mode, p.alpha_texture, p.tangent_frame)
+                    p.maps, map_locals, p.alpha_mode, p.alpha_texture, p.tangent_frame,
+                    tuple((name, p.texcoord(name)) for name in p.maps))
 
 
 def _map_locals(p: Plan) -> tuple[tuple[str, str], ...]:

@@ -61,8 +61,8 @@ class Stream:
     varying_space: str
 
 
-#: (stream, the need that brings it in, or the Plan property that does: vertex_colours,
-#: tangent_frame)
+#: (stream, the need that brings it in, or the Plan property that does: second_texcoords,
+#: vertex_colours, tangent_frame)
 STREAMS: tuple[tuple[Stream, Need | str], ...] = (
     (Stream("aPosition", "vPosition", "positions", "vec3", "vertex position", "object",
             "fragment position", "camera"), Need.POSITION),
@@ -70,6 +70,9 @@ STREAMS: tuple[tuple[Stream, Need | str], ...] = (
             "unit normal at the vertices (interpolated: not unit length)", "camera"), Need.N),
     (Stream("aTexcoord", "vTexcoord", "texcoords", "vec2", "texture coordinates", "",
             "texture coordinates", ""), Need.TEXCOORD),
+    (Stream("aTexcoord1", "vTexcoord1", "texcoords1", "vec2",
+            "second texture coordinates (glTF's second set, or another texture transform)",
+            "", "second texture coordinates", ""), "second_texcoords"),
     (Stream("aColor", "vColor", "colors", "vec3", "vertex colour, used as Kd (linear RGB)", "",
             "vertex colour", ""), "vertex_colours"),
     (Stream("aTangent", "vTangent", "tangents", "vec3", "vertex tangent", "object",

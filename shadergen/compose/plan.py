@@ -65,6 +65,15 @@ class Plan:
         return "normal" in self.maps and self.spec.material.tangent_frame
 
     @property
+    def second_texcoords(self) -> bool:
+        """A map that reaches the pair reads the mesh's second texcoord stream."""
+        return any(name in self.spec.material.second_texcoords for name in self.maps)
+
+    def texcoord(self, name: str) -> str:
+        """The varying a map (or Kd's texture, ``texture``) reads its texcoords from."""
+        return "vTexcoord1" if name in self.spec.material.second_texcoords else "vTexcoord"
+
+    @property
     def vertex_colours(self) -> bool:
         return self.kd_source in KD_COLOURED
 
@@ -137,7 +146,10 @@ def plan(spec: PairSpec, registry: Registry) -> Plan:
         if reads_kd and m.kd_source in KD_TEXTURED:
             needs.add(Need.TEXCOORD)
     maps = reaching_maps(m.maps, lit, specular, any(mod.ambient for mod, _ in lights))
-    if maps or (m.alpha_mode != "opaque" and m.kd_source in KD_TEXTURED):
+    # the first texcoord stream where Kd's texture or a map on it is read (a map on the
+    # second one brings that stream in: Plan.second_texcoords)
+    if any(name not in m.second_texcoords for name in maps) or (
+            m.alpha_mode != "opaque" and m.kd_source in KD_TEXTURED):
         needs.add(Need.TEXCOORD)
     if "normal" in maps and m.tangent_frame:
         needs.add(Need.TANGENT)  # the mesh's frame: its tangents (and bitangents)

@@ -66,6 +66,8 @@ class PairSpec:
             del fields["material"]["alpha_mode"]
         if not self.material.tangent_frame:
             del fields["material"]["tangent_frame"]
+        if not self.material.second_texcoords:
+            del fields["material"]["second_texcoords"]
         canonical = json.dumps(fields, sort_keys=True, separators=(",", ":"))
         return hashlib.sha256(canonical.encode()).hexdigest()[:16]
 
@@ -121,7 +123,9 @@ def pair_name(spec: PairSpec, registry: Registry) -> str:
         terms.append(f"kd{m.kd_source}")
     if m.double_sided:
         terms.append("twosided")
-    terms += [f"{MAP_NAMES[name]}map" for name in m.maps]
+    # a map on the second texcoord stream: _uv1
+    terms += [f"{MAP_NAMES[name]}map" + ("_uv1" if name in m.second_texcoords else "")
+              for name in m.maps]
     if m.tangent_frame:
         terms.append("tangents")
     if m.alpha_mode != "opaque":

@@ -61,7 +61,7 @@ def description_mesh(description: SceneDescription, name: str) -> Mesh:
 def _held(name: str, arrays: MeshArrays) -> Mesh:
     return Mesh(arrays.positions, arrays.indices, normals=arrays.normals,
                 texcoords=arrays.texcoords, colors=arrays.colors, tangents=arrays.tangents,
-                bitangents=arrays.bitangents, name=name)
+                bitangents=arrays.bitangents, texcoords1=arrays.texcoords1, name=name)
 
 
 

@@ -18,21 +18,23 @@ from .geometry import bitangents as geometry_bitangents
 from .geometry import smooth_normals, tangents
 
 #: the attributes a program may declare, with their width (floats per vertex)
-ATTRIBUTES: dict[str, int] = {"aPosition": 3, "aNormal": 3, "aTexcoord": 2, "aColor": 3,
-                              "aTangent": 3, "aBitangent": 3}
+ATTRIBUTES: dict[str, int] = {"aPosition": 3, "aNormal": 3, "aTexcoord": 2, "aTexcoord1": 2,
+                              "aColor": 3, "aTangent": 3, "aBitangent": 3}
 
 
 class Mesh:
     """Triangles: ``positions`` (n, 3), ``indices`` (m, 3) and optional per-vertex
-    ``normals`` (n, 3), ``texcoords`` (n, 2), ``colors`` (n, 3, linear RGB) and
-    ``tangents`` (n, 3) with ``bitangents`` (n, 3). Missing normals are computed
+    ``normals`` (n, 3), ``texcoords`` (n, 2), ``texcoords1`` (n, 2: a second set, for maps
+    that read it), ``colors`` (n, 3, linear RGB) and ``tangents`` (n, 3) with
+    ``bitangents`` (n, 3). Missing normals are computed
     (area-weighted smooth); missing tangents are computed from texcoords when a program
     needs them, missing bitangents as cross(normal, tangent)."""
 
     def __init__(self, positions: np.ndarray, indices: np.ndarray, *,
                  normals: np.ndarray | None = None, texcoords: np.ndarray | None = None,
                  colors: np.ndarray | None = None, tangents: np.ndarray | None = None,
-                 bitangents: np.ndarray | None = None, name: str = "mesh") -> None:
+                 bitangents: np.ndarray | None = None, texcoords1: np.ndarray | None = None,
+                 name: str = "mesh") -> None:
         self.name = name
         self.positions = _vertex_array(positions, 3, "positions", name)
         n = len(self.positions)
@@ -47,6 +49,8 @@ class Mesh:
                         else _vertex_array(normals, 3, "normals", name, n))
         self.texcoords = None if texcoords is None else _vertex_array(texcoords, 2, "texcoords",
                                                                       name, n)
+        self.texcoords1 = None if texcoords1 is None else _vertex_array(
+            texcoords1, 2, "texcoords1", name, n)
         self.colors = None if colors is None else _vertex_array(colors, 3, "colors", name, n)
         self._tangents = None if tangents is None else _vertex_array(tangents, 3, "tangents",
                                                                      name, n)
@@ -100,9 +104,12 @@ class Mesh:
             return self.tangents
         if name == "aBitangent":
             return self.bitangents
-        data = {"aTexcoord": self.texcoords, "aColor": self.colors}.get(name)
+        data = {"aTexcoord": self.texcoords, "aTexcoord1": self.texcoords1,
+                "aColor": self.colors}.get(name)
         if data is None:
-            what = {"aTexcoord": "texture coordinates", "aColor": "vertex colours"}.get(name)
+            what = {"aTexcoord": "texture coordinates",
+                    "aTexcoord1": "second texture coordinates (texcoords1)",
+                    "aColor": "vertex colours"}.get(name)
             if what is None:
                 raise UserError(f"mesh {self.name}: no attribute '{name}'; known: "
                                 f"{', '.join(ATTRIBUTES)}")

@@ -13,7 +13,8 @@ import { LightFrame } from "./lights.js";
 import { Texture } from "./textures.js";
 import { outputValue } from "./output.js";
 
-/** Vertex streams (positions, normals, texcoords, colors, tangents: Float32Array) and
+/** Vertex streams (positions, normals, texcoords, texcoords1, colors, tangents, bitangents:
+ *  Float32Array) and
  *  triangle indices; a stream's buffer is made on the first select that needs it. */
 export class Mesh {
   constructor(arrays) {

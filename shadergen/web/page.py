@@ -54,9 +54,10 @@ GENERATOR = '<meta name="generator" content="shadergen web">'
 
 #: a manifest stream -> the runtime Mesh's attribute that holds it
 STREAMS = {"positions": "aPosition", "normals": "aNormal", "texcoords": "aTexcoord",
-           "colors": "aColor", "tangents": "aTangent", "bitangents": "aBitangent"}
-WIDTHS = {"positions": 3, "normals": 3, "texcoords": 2, "colors": 3, "tangents": 3,
-          "bitangents": 3}
+           "texcoords1": "aTexcoord1", "colors": "aColor", "tangents": "aTangent",
+           "bitangents": "aBitangent"}
+WIDTHS = {"positions": 3, "normals": 3, "texcoords": 2, "texcoords1": 2, "colors": 3,
+          "tangents": 3, "bitangents": 3}
 
 
 def build(description: SceneDescription, target: str = DEFAULT_WEB_TARGET,

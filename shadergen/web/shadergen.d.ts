@@ -41,7 +41,8 @@ export interface ManifestAttribute {
   type: string;
   meaning?: string;
   space?: string;
-  /** the mesh stream it reads: positions, normals, texcoords, colors, tangents, bitangents */
+  /** the mesh stream it reads: positions, normals, texcoords, texcoords1, colors, tangents,
+   *  bitangents */
   mesh: string;
 }
 /** A manifest's `textures[i]`: how its image is sampled. */
@@ -139,8 +140,11 @@ export interface MeshArrays {
   indices: ArrayLike<number>;
   normals?: Numbers;
   texcoords?: Numbers;
+  /** a second texcoord set, for the maps that read it */
+  texcoords1?: Numbers;
   colors?: Numbers;
   tangents?: Numbers;
+  bitangents?: Numbers;
 }
 /** A mesh's binary layout in scene.json: each stream's byte offset and components. */
 export interface MeshLayout {

@@ -28,7 +28,8 @@ import { materialValue } from "./values.js";
 
 /** A pair's mesh streams (manifest attributes' `mesh`) by three.js's attribute names. */
 const THREE_ATTRIBUTES = Object.freeze({
-  positions: "position", normals: "normal", texcoords: "uv", colors: "color", tangents: "tangent",
+  positions: "position", normals: "normal", texcoords: "uv", texcoords1: "uv1", colors: "color",
+  tangents: "tangent",
 });
 const ITEM_SIZE = { float: 1, vec2: 2, vec3: 3, vec4: 4 };
 

@@ -187,6 +187,10 @@ MAPS_ROUGHEST = 0.1
 NORMAL_WAVES = ((0.45, 3.0), (0.35, 2.0))
 
 
+#: the KHR_texture_transform of maps_plane's maps on TEXCOORD_1 (``second``)
+SECOND_TRANSFORM = {"offset": [0.1, 0.25], "scale": [1.5, 2.0]}
+
+
 def _texel_grid(size: int = MAPS_SIZE) -> tuple[np.ndarray, np.ndarray]:
     """Texel centres: s to the right, t up the image (row 0 at the top), in [0, 1]."""
     c = (np.arange(size) + 0.5) / size
@@ -223,13 +227,15 @@ def maps_images(size: int = MAPS_SIZE) -> dict[str, np.ndarray]:
 def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughness",
                                                     "emissive", "base_color"),
                name: str | None = None, scale: float = 1.0,
-               tangent_w: float | None = None) -> Path:
+               tangent_w: float | None = None, second: Sequence[str] = ()) -> Path:
     """The plane with the images of ``maps`` (maps_images), every one read through
     TEXCOORD_0 (u right, v down the image, as glTF's uv), MAPS_BASE_COLOR, MAPS_METALLIC
     and MAPS_ROUGHNESS as factors, MAPS_EMISSIVE where it emits, normalTexture.scale
     ``scale``; no TANGENT (both renderers build the frame from derivatives), or with
     ``tangent_w`` a TANGENT of (1, 0, 0, tangent_w) at every vertex (-1: a mirrored
-    frame, its bitangent down the image)."""
+    frame, its bitangent down the image). The maps in ``second`` read TEXCOORD_1 instead
+    (TEXCOORD_0 with u and v swapped: a mirrored mapping) under SECOND_TRANSFORM (their
+    images repeat, a sampler-less texture's wrap)."""
     from .make import png_bytes
 
     b = Builder()
@@ -240,6 +246,9 @@ def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughnes
         POSITION=b.accessor(positions), NORMAL=b.accessor(np.tile([0.0, 0.0, 1.0], (4, 1))),
         TEXCOORD_0=b.accessor(uv)), indices=b.accessor(np.array([0, 1, 2, 0, 2, 3]), USHORT),
         material=0)
+    if second:
+        prim.attributes.TEXCOORD_1 = b.accessor(uv[:, ::-1].copy())
+        b.gltf.extensionsUsed.append("KHR_texture_transform")
     if tangent_w is not None:
         prim.attributes.TANGENT = b.accessor(np.tile([1.0, 0.0, 0.0, tangent_w], (4, 1)))
     images = maps_images()
@@ -251,15 +260,22 @@ def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughnes
         infos[which] = i
     pbr = g.PbrMetallicRoughness(baseColorFactor=[*MAPS_BASE_COLOR, 1.0],
                                  metallicFactor=MAPS_METALLIC, roughnessFactor=MAPS_ROUGHNESS)
+
+    def read(which: str) -> dict[str, Any]:
+        if which not in second:
+            return {"index": infos[which]}
+        return {"index": infos[which], "texCoord": 1,
+                "extensions": {"KHR_texture_transform": dict(SECOND_TRANSFORM)}}
+
     if "base_color" in infos:
-        pbr.baseColorTexture = g.TextureInfo(index=infos["base_color"])
+        pbr.baseColorTexture = g.TextureInfo(**read("base_color"))
     if "metallic_roughness" in infos:
-        pbr.metallicRoughnessTexture = g.TextureInfo(index=infos["metallic_roughness"])
+        pbr.metallicRoughnessTexture = g.TextureInfo(**read("metallic_roughness"))
     mat = g.Material(name="mapped", pbrMetallicRoughness=pbr)
     if "normal" in infos:
-        mat.normalTexture = g.NormalMaterialTexture(index=infos["normal"], scale=scale)
+        mat.normalTexture = g.NormalMaterialTexture(**read("normal"), scale=scale)
     if "emissive" in infos:
-        mat.emissiveTexture = g.TextureInfo(index=infos["emissive"])
+        mat.emissiveTexture = g.TextureInfo(**read("emissive"))
         mat.emissiveFactor = list(MAPS_EMISSIVE)
     b.gltf.materials.append(mat)
     b.node(mesh=b.mesh([prim], "plane"), name="plane")

@@ -41,6 +41,13 @@ def test_the_committed_alpha_planes_are_what_the_builder_writes(tmp_path):
         "tests/web/scenes/alpha.glb is stale: rewrite it with scenes.alpha_planes"
 
 
+def test_the_committed_maps_plane_on_two_texcoord_sets_is_what_the_builder_writes(tmp_path):
+    made = scenes.maps_plane(tmp_path, EVERY, second=("normal", "metallic_roughness"),
+                             name="maps_uv1.glb")
+    assert made.read_bytes() == (COMMITTED.parent / "maps_uv1.glb").read_bytes(), \
+        "tests/web/scenes/maps_uv1.glb is stale: rewrite it with scenes.maps_plane"
+
+
 def test_the_committed_cases_row_is_what_the_builder_writes(tmp_path):
     made = scenes.cases_row(tmp_path, name="cases.glb")
     assert made.read_bytes() == (COMMITTED.parent / "cases.glb").read_bytes(), \
@@ -69,28 +76,58 @@ def test_each_texture_becomes_its_map(tmp_path):
     assert not [n for n in d.notes if "Texture" in n]  # nothing left out
 
 
-def test_a_map_on_another_texcoord_set_or_transform_is_left_out_and_said(tmp_path):
-    path = scenes.maps_plane(tmp_path, EVERY, name="maps.gltf")
+def test_maps_on_another_set_or_transform_read_the_second_stream(tmp_path):
+    """A texcoord stream is a set moved by a transform: the base colour texture's is the
+    first; the first map on another set or transform makes the second, each map on it is
+    in second_texcoords, and the mesh's texcoords1 is that set moved (and turned to GL's
+    origin at the bottom, as the first)."""
+    d = gltf_scene.describe(scenes.maps_plane(tmp_path, EVERY, second=("normal", "emissive"),
+                                              name="uv1.glb"))
+    (obj,) = d.objects
+    assert obj.material.structure.maps == tuple(MAPS)  # nothing left out
+    assert obj.material.structure.second_texcoords == ("normal", "emissive")
+    arrays = d.meshes[obj.mesh]
+    uv = np.array([[0, 1], [1, 1], [1, 0], [0, 0]], np.float64)  # maps_plane's TEXCOORD_0
+    t = scenes.SECOND_TRANSFORM
+    moved = uv[:, ::-1] * t["scale"] + t["offset"]  # TEXCOORD_1: u and v swapped
+    np.testing.assert_allclose(arrays.texcoords1, np.column_stack(
+        [moved[:, 0], 1.0 - moved[:, 1]]), atol=1e-6)
+    np.testing.assert_allclose(arrays.texcoords, np.column_stack([uv[:, 0], 1.0 - uv[:, 1]]))
+    assert not [n for n in d.notes if "texcoord" in n], d.notes
+    # one stream only: no second stream in the mesh or the structure
+    one = gltf_scene.describe(scenes.maps_plane(tmp_path, EVERY, name="one.glb"))
+    assert one.meshes[one.objects[0].mesh].texcoords1 is None
+    assert one.objects[0].material.structure.second_texcoords == ()
 
-    def second_set(tree):
-        tree["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_1"] = \
-            tree["meshes"][0]["primitives"][0]["attributes"]["TEXCOORD_0"]
-        tree["materials"][0]["normalTexture"]["texCoord"] = 1
 
-    make.edit_json(path, second_set, tmp_path / "set.gltf")
-    d = gltf_scene.describe(tmp_path / "set.gltf")
-    assert "normal" not in d.objects[0].material.maps
-    assert any("normalTexture reads TEXCOORD_1" in n for n in d.notes), d.notes
+def test_a_map_on_a_third_stream_is_left_out_and_said(tmp_path):
+    """Two streams are drawn: the base colour texture's (TEXCOORD_0), the normal map's
+    (TEXCOORD_1), and the emissive map on TEXCOORD_0 under a transform of its own would be
+    a third."""
+    path = scenes.maps_plane(tmp_path, EVERY, second=("normal",), name="maps.gltf")
 
     def moved(tree):
         tree["materials"][0]["emissiveTexture"]["extensions"] = {
             "KHR_texture_transform": {"offset": [0.5, 0.0]}}
-        tree.setdefault("extensionsUsed", []).append("KHR_texture_transform")
 
     make.edit_json(path, moved, tmp_path / "moved.gltf")
     d = gltf_scene.describe(tmp_path / "moved.gltf")
-    assert set(d.objects[0].material.maps) == {"normal", "metallic_roughness"}
-    assert any("emissiveTexture reads" in n for n in d.notes), d.notes
+    mat = d.objects[0].material
+    assert set(mat.maps) == {"normal", "metallic_roughness"}
+    assert mat.second_texcoords == ("normal",)
+    assert any("emissiveTexture reads a third texcoord set" in n for n in d.notes), d.notes
+
+    def same_set_moved(tree):  # on TEXCOORD_0, moved: the second stream is that
+        tree["materials"][0]["normalTexture"] = {"index": 0, "extensions": {
+            "KHR_texture_transform": {"offset": [0.5, 0.0]}}}
+        tree["meshes"][0]["primitives"][0]["attributes"].pop("TEXCOORD_1")
+
+    make.edit_json(path, same_set_moved, tmp_path / "same.gltf")
+    d = gltf_scene.describe(tmp_path / "same.gltf")
+    mat = d.objects[0].material
+    assert mat.second_texcoords == ("normal",) and set(mat.maps) == set(MAPS)
+    arrays = d.meshes[d.objects[0].mesh]
+    np.testing.assert_allclose(arrays.texcoords1[:, 0], arrays.texcoords[:, 0] + 0.5)
 
 
 def test_without_a_base_colour_texture_the_first_map_gives_the_texcoords(tmp_path):

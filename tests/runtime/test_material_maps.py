@@ -256,3 +256,39 @@ def test_the_two_frames_differ_by_the_mappings_stretch(ctx, tmp_path):
     even = frames_apart(sphere.texcoords * np.array([2.0, 1.0]))
     assert stretched.max() > 16 and (stretched > 2).mean() > 0.5
     assert even.max() <= 2
+
+
+def test_a_map_on_the_second_stream_reads_texcoords1(ctx, tmp_path):
+    """An emissive map of two texels (red | green, nearest): the mesh's texcoords all fall
+    on the red one, its texcoords1 on the green one. map_texcoords={"emissive": 1} draws
+    green, the first stream red; a mesh without texcoords1 is a one-line error."""
+    from PIL import Image
+
+    from shadergen.maps import Sampling
+    from shadergen.runtime.mesh import Mesh
+
+    image = np.array([[[255, 0, 0], [0, 255, 0]]], np.uint8)
+    Image.fromarray(image).save(tmp_path / "e.png")
+    base = primitives.plane(size=2.0)
+    n = base.vertex_count
+    first, second = np.tile([0.25, 0.5], (n, 1)), np.tile([0.75, 0.5], (n, 1))
+    nearest = {"emissive_map": Sampling("nearest", "nearest")}
+    drawn = {}
+    for stream in (0, 1):
+        mat = s.material("lambert", ka=(1.0, 1.0, 1.0), sampling=nearest,
+                         maps={"emissive": str(tmp_path / "e.png")},
+                         map_texcoords={"emissive": stream})
+        mesh = Mesh(base.positions, base.indices, normals=base.normals, texcoords=first,
+                    texcoords1=second)
+        scene = make_scene(ctx, [s.light("ambient", color=(1.0, 1.0, 1.0))], CAMERA,
+                           [(mesh, mat, FACING)])
+        drawn[stream] = draw8(scene, SIZE)[CENTRE[1], CENTRE[0]]
+        assert mesh.buffers_created == {"aPosition", "aTexcoord1" if stream else "aTexcoord"}
+    assert drawn[0] == pytest.approx([1.0, 0.0, 0.0], abs=TOL)
+    assert drawn[1] == pytest.approx([0.0, 1.0, 0.0], abs=TOL)
+    lacking = Mesh(base.positions, base.indices, normals=base.normals, texcoords=first)
+    mat = s.material("lambert", maps={"emissive": str(tmp_path / "e.png")},
+                     map_texcoords={"emissive": 1})
+    scene = make_scene(ctx, [s.light("ambient")], CAMERA, [(lacking, mat, FACING)])
+    with pytest.raises(UserError, match="has no second texture coordinates"):
+        draw8(scene, SIZE)

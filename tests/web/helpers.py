@@ -44,6 +44,8 @@ SCENES: dict[str, Path | None] = {
     "gltf_maps": HERE / "scenes" / "maps.glb",
     # the same with TANGENT (w = -1): the mesh's frame, its bitangent stream
     "gltf_maps_tangents": HERE / "scenes" / "maps_tangents.glb",
+    # the same with its normal and metallic-roughness maps on TEXCOORD_1: texcoords1
+    "gltf_maps_uv1": HERE / "scenes" / "maps_uv1.glb",
     # opaque, masked and blended planes (scenes.py alpha_planes, kept current likewise)
     "gltf_alpha": HERE / "scenes" / "alpha.glb",
     # double-sided, texture transform, vertex colours, texture x vertex colours, emissive

@@ -48,6 +48,9 @@ def map_assets(tmp_path_factory: pytest.TempPathFactory) -> dict[str, Path]:
             for name, maps in MAP_ASSETS.items()}
     made["maps-all-flipped"] = scenes.maps_plane(folder, MAP_ASSETS["maps-all"], scale=-1.0,
                                                  name="maps-all-flipped.glb")
+    made["maps-all-uv1"] = scenes.maps_plane(folder, MAP_ASSETS["maps-all"],
+                                             second=("normal", "metallic_roughness"),
+                                             name="maps-uv1.glb")
     for w, label in ((1.0, "tangents"), (-1.0, "tangents-mirrored")):
         made[f"maps-all-{label}"] = scenes.maps_plane(folder, MAP_ASSETS["maps-all"],
                                                       tangent_w=w, name=f"maps-{label}.glb")
@@ -105,6 +108,32 @@ def test_the_mesh_tangents_against_three(page, map_assets, label):
     assert result.passes, str(result)
     derivatives = compare(render(map_assets["maps-all"]), ours, mask)
     assert derivatives.passes == (label == "tangents"), str(derivatives)
+
+
+def test_maps_on_the_second_texcoord_set_against_three(page, map_assets, monkeypatch):
+    """The maps plane with its normal and metallic-roughness maps on TEXCOORD_1 (u and v
+    swapped: a mirrored mapping) under a KHR_texture_transform of their own, the base
+    colour and emissive maps on TEXCOORD_0: shadergen's second texcoord stream
+    (aTexcoord1), three.js's texture channel 1. Its sabotage: every map read through the
+    first stream (the base colour texture's), as before the second existed."""
+    path = map_assets["maps-all-uv1"]
+    mask = eroded(ids_of(page, path)[0], ERODE)
+    ours = render(path)
+    three = three_render(page, path, SIZE, neutral=DEPARTURES)
+    result = compare(three, ours, mask)
+    print(f"maps plane, normal and metallic-roughness maps on TEXCOORD_1, three.js without "
+          f"its departures: {measured(three, ours, mask)}; {result}")
+    assert result.passes, str(result)
+    import shadergen.gltf_scene as gltf_scene
+    from shadergen.material import material
+
+    def one_stream(*args, **kwargs):
+        return material(*args, **{**kwargs, "map_texcoords": None})
+
+    monkeypatch.setattr(gltf_scene, "material", one_stream)
+    first = compare(three, _uncached_render(path), mask)
+    print(f"maps plane, TEXCOORD_1's maps read through TEXCOORD_0: {first}")
+    assert not first.passes and first.max_levels > 32, str(first)
 
 
 def test_a_flipped_normal_map_fails(page, map_assets):
