@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 
 from .gltf import GltfCamera, GltfLight, GltfMaterial, GltfScene, Primitive, TextureRef
+from .errors import UserError
 from .gltf import load as load_gltf
 from .lightset import Light, LightSet, light
 from .maps import Sampling
@@ -272,8 +273,14 @@ def _arrays(prim: Primitive, streams: Sequence[TextureRef], gm: GltfMaterial,
 
 def _texcoords(prim: Primitive, texture: TextureRef) -> np.ndarray:
     uv = prim.texcoords[texture.texcoord].astype(np.float64)
-    moved = uv @ texture.transform[:2, :2].T + texture.transform[:2, 2]
-    return np.column_stack([moved[:, 0], 1.0 - moved[:, 1]]).astype(np.float32)
+    with np.errstate(over="ignore", invalid="ignore"):
+        moved = uv @ texture.transform[:2, :2].T + texture.transform[:2, 2]
+        out = np.column_stack([moved[:, 0], 1.0 - moved[:, 1]]).astype(np.float32)
+    if not np.isfinite(out).all():  # each finite alone, their product need not be
+        raise UserError(f"{prim.name}: TEXCOORD_{texture.texcoord} moved by its "
+                        "KHR_texture_transform leaves the float32 range (the vertex "
+                        "streams' numbers)")
+    return out
 
 
 def _light(lt: GltfLight) -> Light:

@@ -66,6 +66,17 @@ _FILES: list[tuple[str, str, str | bytes, str]] = [
         textures=[{"source": 0}], images=[{"uri": png_data_uri()}],
         meshes=[{"primitives": [{"attributes": {"POSITION": 0}, "material": 0}]}]),
      "material 0.normalTexture.scale = 1e+300"),
+    # each number finite, their product not: TEXCOORD_0 (1, 1, 0) moved by a scale of 1e300
+    ("a texture transform past float32", "bad.gltf", _gltf(
+        accessors=[{"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC3"},
+                   {"bufferView": 0, "componentType": 5126, "count": 3, "type": "VEC2"}],
+        materials=[{"pbrMetallicRoughness": {"baseColorTexture": {
+            "index": 0, "extensions": {"KHR_texture_transform": {"scale": [1e300, 1e300]}}}}}],
+        extensionsUsed=["KHR_texture_transform"],
+        textures=[{"source": 0}], images=[{"uri": png_data_uri()}],
+        meshes=[{"primitives": [{"attributes": {"POSITION": 0, "TEXCOORD_0": 1},
+                                 "material": 0}]}]),
+     "TEXCOORD_0 moved by its KHR_texture_transform leaves the float32 range"),
 ]
 
 
