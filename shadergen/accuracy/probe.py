@@ -32,7 +32,8 @@ UNDRAWN = -1.0e30
 FED = ("vPosition", "vNormal", "vTangent")
 #: what brings in each varyings it cannot: a material's kd_source or a module's need
 UNFED = {"vTexcoord": "texture coordinates (kd_source = 'texture' or a module that needs "
-         "Need.TEXCOORD)", "vColor": "vertex colours (kd_source = 'vertex' or "
+         "Need.TEXCOORD)", "vTexcoord1": "second texture coordinates (a map on texcoords1)",
+         "vColor": "vertex colours (kd_source = 'vertex' or "
          "'texture_vertex')"}
 
 

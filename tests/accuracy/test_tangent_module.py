@@ -56,7 +56,7 @@ def test_the_probe_feeds_the_tangent():
 def test_a_stream_the_probe_lacks_is_named_with_what_brings_it():
     pair = compose(material("lambert", kd_source="vertex"), [light("directional")])
     with pytest.raises(UserError, match=r"cannot feed vColor \(vColor: vertex colours "
-                       r"\(kd_source = 'vertex'\)\)"):
+                       r"\(kd_source = 'vertex' or 'texture_vertex'\)\)"):
         probe_vertex_source(pair)
 
 
