@@ -54,6 +54,7 @@ class Mesh:
         self.colors = None if colors is None else _vertex_array(colors, 3, "colors", name, n)
         self._tangents = None if tangents is None else _vertex_array(tangents, 3, "tangents",
                                                                      name, n)
+        self._tangents_given = tangents is not None
         self._bitangents = None if bitangents is None else _vertex_array(
             bitangents, 3, "bitangents", name, n)
         if len(self.indices) and not has_area(self.positions, self.indices):
@@ -71,6 +72,11 @@ class Mesh:
     @property
     def triangle_count(self) -> int:
         return len(self.indices)
+
+    @property
+    def given_tangents(self) -> bool:
+        """Tangents were given (glTF's TANGENT), not computed from the texcoords."""
+        return self._tangents_given
 
     @property
     def tangents(self) -> np.ndarray:

@@ -15,7 +15,7 @@ import numpy as np
 
 from ..compose.forms import parse_form
 from ..lightset import LightSet
-from ..material import Material
+from ..material import Material, check_material_argument
 from ..errors import UserError, show
 from ..scene_file import BACKGROUND, Camera
 from ..output import Output, check_output
@@ -135,6 +135,13 @@ class Scene:
             raise UserError(f"Scene.add(mesh) = {show(mesh)} must be a Mesh, not a "
                             f"{type(mesh).__name__}")
         model = np.eye(4) if matM is None else _model_matrix(matM)
+        check_material_argument(material, "material")
+        if material.tangent_frame and "normal" in material.second_texcoords \
+                and not mesh.given_tangents:
+            # the tangents a mesh computes follow its first texcoord set
+            raise UserError(f"mesh {mesh.name}: its normal map reads texcoords1 in the mesh's "
+                            "tangent frame, and the mesh has no tangents: give "
+                            "Mesh(..., tangents=...), or tangent_frame=False")
         binding = MaterialBinding(self.resources, material, self.lights, target=self.target,
                                   folder=self.folder, light_form=self.light_form,
                                   output=self._output)

@@ -292,3 +292,26 @@ def test_a_map_on_the_second_stream_reads_texcoords1(ctx, tmp_path):
     scene = make_scene(ctx, [s.light("ambient")], CAMERA, [(lacking, mat, FACING)])
     with pytest.raises(UserError, match="has no second texture coordinates"):
         draw8(scene, SIZE)
+
+
+def test_a_tangent_frame_on_texcoords1_needs_given_tangents(ctx, tmp_path):
+    """The tangents a mesh computes follow its first texcoord set: a normal map on
+    texcoords1 in the mesh's frame takes given tangents (glTF's TANGENT), else one line."""
+    from shadergen.runtime.mesh import Mesh
+    from shadergen.runtime.scene import Scene
+
+    base = primitives.plane(size=2.0)
+    n = base.vertex_count
+    uv = np.asarray(base.texcoords)
+    mat = s.material("lambert", maps={"normal": _image(tmp_path / "n.png", (128, 128, 255))},
+                     tangent_frame=True, map_texcoords={"normal": 1})
+    scene = Scene(ctx, [s.light("directional")])
+    bare = Mesh(base.positions, base.indices, normals=base.normals, texcoords=uv,
+                texcoords1=uv[:, ::-1].copy())
+    with pytest.raises(UserError, match="has no tangents: give Mesh"):
+        scene.add(bare, mat)
+    given = Mesh(base.positions, base.indices, normals=base.normals, texcoords=uv,
+                 texcoords1=uv[:, ::-1].copy(), tangents=np.tile([0.0, 1.0, 0.0], (n, 1)))
+    scene.add(given, mat)  # accepted
+    _ = bare.tangents  # computed (from the first set): still not given
+    assert not bare.given_tangents and given.given_tangents
