@@ -35,6 +35,13 @@ class MetallicRoughness(BrdfModule):
     models it carries the Lambert diffuse's 1/pi, as glTF and engines do: a glTF light's
     intensity (candela, lux) is then the radiance it brings. Use it as the specular term with
     no diffuse term: its diffuse is inside. The defaults are glTF's (metallic 1, roughness 1).
+
+    Under an ambient light of colour E (an irradiance, as three.js's AmbientLight) it
+    reflects E (1 - metallic) base / pi, the Lambert part of the definition without its
+    Fresnel (glTF defines no ambient light; three.js's RE_IndirectDiffuse_Physical takes
+    this times 1 - its DFG table's specular albedo, docs/gltf.md), times an occlusion
+    map's 1 + strength (R - 1); its Ka is its emission (glTF's emissiveFactor), added once,
+    not occluded.
     """
 
     name = "metallic_roughness"
@@ -50,6 +57,10 @@ class MetallicRoughness(BrdfModule):
         "at V = -L (no half vector) V.H = 0: the dielectric's Fresnel is 1 and its diffuse 0",)
     needs = frozenset({Need.N, Need.L, Need.V, Need.H})
     options = {"combine": ("mix", "lerp_f0", "filament")}
+    # an ambient light's irradiance E, reflected by the diffuse part: E (1 - metallic) base
+    # / pi (metallic_roughness_ambient.glsl); its Ka is its emission, added beside it
+    ambient_function = "metallicRoughnessAmbient"
+    ambient_params = ("metallic",)
     params = (
         Param("roughness", "float", 1.0, 0.0, 1.0, "perceptual roughness (alpha = roughness^2)"),
         Param("metallic", "float", 1.0, 0.0, 1.0, "metalness: 0 a dielectric, 1 a metal"),
@@ -96,6 +107,14 @@ class MetallicRoughness(BrdfModule):
         c_diff = (1.0 - m) * base
         return (c_diff * diffuse if combine == "filament" else (1.0 - F) * c_diff * diffuse) \
             + F * specular
+
+    @classmethod
+    def ambient_reference(cls, base: np.ndarray, metallic: np.ndarray | float = 1.0
+                          ) -> np.ndarray:
+        """float64 reference of metallicRoughnessAmbient: what it reflects of an ambient
+        light per unit of irradiance, (1 - metallic) base / pi."""
+        m = np.atleast_1d(np.asarray(metallic, np.float64))[:, None]
+        return (1.0 - m) * np.asarray(base, np.float64) / np.pi
 
     @classmethod
     def error_budget(cls, options: Mapping[str, str], N: np.ndarray, L: np.ndarray,

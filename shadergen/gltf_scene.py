@@ -53,7 +53,7 @@ def is_gltf(path: str | os.PathLike[str]) -> bool:
 class Objects:
     """A glTF file's objects (one per primitive, by its world matrix) with the meshes and
     images they name, and the notes of what they leave out; ``emissive``: a material
-    emits (its Ka, drawn under a white ambient light)."""
+    emits (its Ka, added once where an ambient light is in the set)."""
 
     objects: tuple[SceneObject, ...]
     meshes: dict[str, MeshArrays]
@@ -63,10 +63,11 @@ class Objects:
 
 
 def objects_of(path: str | os.PathLike[str], scene: GltfScene | None = None, *,
-               combine: str = "mix") -> Objects:
+               combine: str = "mix", ambient: bool = True) -> Objects:
     """The objects of the glTF file at ``path`` (``scene``: the file, read already), without
     its lights and camera: what a TOML scene places (scene_gltf.py) and :func:`describe`
-    lights and frames."""
+    lights and frames. ``ambient``: the scene may bring indirect light (an ambient light),
+    which an occlusionTexture darkens; without it the texture is left out, said."""
     p = Path(path)
     scene = scene if scene is not None else load_gltf(p)
     notes = list(scene.notes)
@@ -76,7 +77,7 @@ def objects_of(path: str | os.PathLike[str], scene: GltfScene | None = None, *,
     objects = []
     for k, prim in enumerate(scene.primitives):
         gm = scene.materials[prim.material] if prim.material is not None else DEFAULT_MATERIAL
-        mat, streams, notes_k = _material(gm, prim, p.name, combine, emissive, images)
+        mat, streams, notes_k = _material(gm, prim, p.name, combine, ambient, images)
         notes += notes_k
         key = f"{p.name}#{prim.name}"
         if key in meshes and meshes[key].positions is not prim.positions:
@@ -88,13 +89,17 @@ def objects_of(path: str | os.PathLike[str], scene: GltfScene | None = None, *,
     return Objects(tuple(objects), meshes, images, tuple(notes), emissive)
 
 
-def describe(path: str | os.PathLike[str], *, combine: str = "mix") -> SceneDescription:
+def describe(path: str | os.PathLike[str], *, combine: str = "mix",
+             ambient: tuple[float, float, float] | None = None) -> SceneDescription:
     """The scene of the glTF file at ``path``. ``combine``: the metallic-roughness form
-    (``mix``, glTF's definition and three.js's; ``lerp_f0``; ``filament``)."""
+    (``mix``, glTF's definition and three.js's; ``lerp_f0``; ``filament``). ``ambient``:
+    the irradiance of an ambient light added to the file's (as a three.js page adds an
+    AmbientLight; glTF has none): the indirect light its occlusionTexture darkens. Without
+    it there is no indirect light and the occlusionTexture is left out, said."""
     p = Path(path)
     scene = load_gltf(p)
     folder = p.parent.resolve()
-    parts = objects_of(p, scene, combine=combine)
+    parts = objects_of(p, scene, combine=combine, ambient=ambient is not None)
     objects, meshes, images, emissive = (list(parts.objects), parts.meshes, parts.images,
                                          parts.emissive)
     notes = list(parts.notes)
@@ -106,9 +111,12 @@ def describe(path: str | os.PathLike[str], *, combine: str = "mix") -> SceneDesc
             toward_eye)), color=(HEADLIGHT_LUX,) * 3))
         notes.append("no KHR_lights_punctual light: lit by a directional light from the "
                      f"camera ({HEADLIGHT_LUX:.4g} lux)")
-    if emissive:
-        # emission is Ka x a white ambient light: added once, after the lights
-        lights.insert(0, light("ambient", color=(1.0, 1.0, 1.0)))
+    if ambient is not None:
+        lights.insert(0, light("ambient", color=tuple(ambient)))
+    elif emissive:
+        # emission is Ka, added once where an ambient light is in the set: a black one,
+        # as KHR_lights_punctual brings no indirect light
+        lights.insert(0, light("ambient", color=(0.0, 0.0, 0.0)))
     light_set = LightSet(tuple(lights))
     where = str(path)
     check_camera_space(camera, light_set, objects, where)
@@ -120,10 +128,11 @@ def describe(path: str | os.PathLike[str], *, combine: str = "mix") -> SceneDesc
 #: the maps glTF's material has, by its field and JSON name (shadergen/maps.py)
 MAP_FIELDS = (("metallic_roughness", "metallic_roughness_texture", "metallicRoughnessTexture"),
               ("normal", "normal_texture", "normalTexture"),
-              ("emissive", "emissive_texture", "emissiveTexture"))
+              ("emissive", "emissive_texture", "emissiveTexture"),
+              ("occlusion", "occlusion_texture", "occlusionTexture"))
 
 
-def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissive: bool,
+def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, ambient: bool,
               images: dict[str, np.ndarray]
               ) -> tuple[Material, list[TextureRef], list[str]]:
     """The material of one primitive: base colour from the factor, times the texture
@@ -153,6 +162,10 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
         found = usable(getattr(gm, field), label)
         if found is None or (name == "emissive" and not any(gm.emissive)):
             continue  # emission = factor x texture: a zero factor emits nothing
+        if name == "occlusion" and not ambient:
+            notes.append(f"material {gm.name!r}: its occlusionTexture darkens indirect light "
+                         "only, which punctual lights do not bring: not drawn")
+            continue
         index = _stream(found, streams)
         if index is None:
             notes.append(f"material {gm.name!r}: its {label} reads a third texcoord set or "
@@ -175,15 +188,12 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
             kd_source = "texture_vertex"  # glTF multiplies the two (and the factor)
     elif prim.colors is not None:
         kd_source = "vertex"
-    if gm.occlusion_texture is not None:
-        notes.append(f"material {gm.name!r}: its occlusionTexture scales indirect light "
-                     "only, which punctual lights do not bring: not drawn")
     if gm.alpha_mode != "OPAQUE" and kd_source in KD_COLOURED and prim.colors is not None \
             and prim.colors.shape[1] == 4 and np.any(prim.colors[:, 3] != 1):
         notes.append(f"{prim.name}: COLOR_0's alpha is not drawn (the base colour factor's "
                      "is)")
     mat = material(None, "metallic_roughness", kd=tuple(base), kd_source=kd_source,
-                   texture=name, ka=tuple(gm.emissive) if emissive else (0.0, 0.0, 0.0),
+                   texture=name, ka=tuple(gm.emissive),
                    double_sided=gm.double_sided, maps=maps, normal_scale=gm.normal_scale,
                    alpha_mode=gm.alpha_mode.lower(), alpha=gm.base_color[3],
                    alpha_cutoff=gm.alpha_cutoff, sampling=sampling,
@@ -192,7 +202,7 @@ def _material(gm: GltfMaterial, prim: Primitive, file: str, combine: str, emissi
                    tangent_frame="normal" in maps and prim.tangents is not None
                    and prim.normals is not None, map_texcoords=second,
                    specular_options={"combine": combine}, metallic=gm.metallic,
-                   roughness=gm.roughness)
+                   roughness=gm.roughness, occlusion_strength=gm.occlusion_strength)
     return mat, streams, notes
 
 

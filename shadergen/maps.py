@@ -1,11 +1,13 @@
 """A material's maps: textures beside Kd's that change a value per fragment (glTF's
-normalTexture, metallicRoughnessTexture and emissiveTexture).
+normalTexture, metallicRoughnessTexture, emissiveTexture and occlusionTexture).
 
 Each map is one row: the sampler it declares, its texture unit and colour space, and
 what it changes (its texture unit is its place among the pair's textures, Kd's first). A map is part of a material's structure (it changes main's lines and the
 interface); its image is a value, as Kd's texture is. It reaches a pair only where what it
 changes does: a normal map where a lit term reads N, a metallic-roughness map where the
-``metallic_roughness`` term is lit, an emissive map where an ambient light brings Ka.
+``metallic_roughness`` term is lit (or reflects an ambient light), an emissive map and
+an occlusion map where an ambient light is in the set: the occlusion map scales the ambient
+light's term alone (what the material reflects of it, never its emission).
 """
 
 from __future__ import annotations
@@ -33,6 +35,8 @@ MAPS: dict[str, MapKind] = {m.name: m for m in (
             "metallic-roughness map: roughness in G, metalness in B, times the factors"),
     MapKind("emissive", "uEmissiveMap", "srgb",
             "emissive map: Ka per fragment, times the emissive factor Ka"),
+    MapKind("occlusion", "uOcclusionMap", "linear",
+            "occlusion map: R scales the ambient light's term, 1 + strength (R - 1)"),
 )}
 
 #: the term a metallic-roughness map feeds
@@ -42,7 +46,13 @@ NORMAL_SCALE = "uNormalScale"
 #: the maps' own values, declared as a module's are (a material's, as Ka, Kd, Ks)
 MAP_PARAMS = {"normal_scale": Param("normal_scale", "float", 1.0, -1e6, 1e6,
                                     "normal map scale on the texel's x and y (glTF's "
-                                    "normalTexture.scale; negative flips them)")}
+                                    "normalTexture.scale; negative flips them)"),
+              "occlusion_strength": Param("occlusion_strength", "float", 1.0, 0.0, 1.0,
+                                          "how much of the occlusion map's darkening the "
+                                          "ambient term takes (glTF's "
+                                          "occlusionTexture.strength)")}
+#: the occlusion map's strength uniform
+OCCLUSION_STRENGTH = "uOcclusionStrength"
 
 
 def check_maps(maps: object, argument: str) -> dict[str, str]:

@@ -9,8 +9,8 @@ from typing import Any
 
 from . import api_checks
 from .errors import UserError, show, type_name, unknown_name
-from .maps import (MAP_PARAMS, METALLIC_ROUGHNESS, NORMAL_SCALE, Sampling, check_map_texcoords,
-                   check_maps, check_sampling, structure_maps)
+from .maps import (MAP_PARAMS, METALLIC_ROUGHNESS, NORMAL_SCALE, OCCLUSION_STRENGTH, Sampling,
+                   check_map_texcoords, check_maps, check_sampling, structure_maps)
 from .modules import BrdfModule, Module, QuantizerModule, camel
 from .params import INF_PARAM_RANGE, Param, Value
 from .registry import DEFAULT_REGISTRY, Registry
@@ -108,6 +108,9 @@ class Material:
     tangent_frame: bool = False
     #: the maps that read the mesh's second texcoord stream (texcoords1)
     second_texcoords: tuple[str, ...] = ()
+    #: how much of the occlusion map's darkening the ambient term takes (glTF's
+    #: occlusionTexture.strength)
+    occlusion_strength: float = 1.0
 
     @property
     def structure(self) -> MaterialStructure:
@@ -135,6 +138,8 @@ class Material:
                 values[f"u{self.quantizer.prefix()}{suffix}"] = v
         if "normal" in self.maps:
             values[NORMAL_SCALE] = self.normal_scale
+        if "occlusion" in self.maps:
+            values[OCCLUSION_STRENGTH] = self.occlusion_strength
         if self.alpha_mode != "opaque":
             values["uAlpha"] = self.alpha
             values["uAlphaCutoff"] = self.alpha_cutoff
@@ -163,7 +168,8 @@ class Material:
         return Material(diffuse, specular, self.quantizer, qparams, colours, self.kd_source,
                         self.texture, self.double_sided, self.registry, self.maps,
                         self.normal_scale, self.alpha_mode, self.alpha, self.alpha_cutoff,
-                        self.sampling, self.tangent_frame, self.second_texcoords)
+                        self.sampling, self.tangent_frame, self.second_texcoords,
+                        self.occlusion_strength)
 
     def chosen(self) -> list[tuple[str, type[Module]]]:
         """The chosen terms by role ("diffuse", "specular", "toon"), as :func:`route_flat`
@@ -263,6 +269,7 @@ def material(
     sampling: Mapping[str, Sampling] | None = None,
     tangent_frame: bool = False,
     map_texcoords: Mapping[str, int] | None = None,
+    occlusion_strength: float = 1.0,
     diffuse_params: Mapping[str, object] | None = None,
     specular_params: Mapping[str, object] | None = None,
     toon_params: Mapping[str, object] | None = None,
@@ -291,7 +298,9 @@ def material(
     a normal map's frame from the mesh's tangents (glTF's TANGENT) rather than from
     screen-space derivatives. ``map_texcoords``: map name -> the texcoord stream it reads,
     0 (the mesh's ``texcoords``, Kd's texture's, the default) or 1 (its ``texcoords1``:
-    glTF's second set, or a transform of its own).
+    glTF's second set, or a transform of its own). ``occlusion_strength``: how much of an
+    ``occlusion`` map's darkening (its R) the ambient term takes (glTF's strength); a
+    ``metallic_roughness`` material's Ka is its emission (black by default), never occluded.
     """
     # argument checks: a wrong type is a UserError naming the argument
     diffuse = api_checks.check_name_argument(diffuse, "material(diffuse)")
@@ -305,6 +314,8 @@ def material(
     map_images = check_maps(dict(maps) if isinstance(maps, Mapping) else maps,
                             "material(maps)")
     normal_scale = float(MAP_PARAMS["normal_scale"].check("material", normal_scale))  # type: ignore[arg-type]
+    occlusion_strength = float(MAP_PARAMS["occlusion_strength"].check(  # type: ignore[arg-type]
+        "material", occlusion_strength))
     alpha_mode = api_checks.check_name_argument(alpha_mode, "material(alpha_mode)",
                                                 allow_none=False) or "opaque"
     if alpha_mode not in ALPHA_MODES:
@@ -359,7 +370,10 @@ def material(
     colours = {}
     for name, given_value in (("ka", ka), ("kd", kd), ("ks", ks)):
         param = COLOUR_PARAMS[name]
-        colours[name] = param.check("material", param.default if given_value is None
+        default = param.default
+        if name == "ka" and s is not None and s.module.ambient_function:
+            default = (0.0, 0.0, 0.0)  # its Ka is its emission (glTF's default: none)
+        colours[name] = param.check("material", default if given_value is None
                                     else given_value)
     if d is None and kd_source != "uniform" and not (s is not None and s.module.coloured()):
         raise UserError(f"kd_source = '{kd_source}' needs a diffuse term (or a coloured "
@@ -370,7 +384,7 @@ def material(
                         f"material's specular term is {show(s.module.name if s else None)}")
     return Material(d, s, q, qparams, colours, kd_source, texture, double_sided, registry,
                     map_images, normal_scale, alpha_mode, alpha, alpha_cutoff, samplings,
-                    tangent_frame, second_texcoords)
+                    tangent_frame, second_texcoords, occlusion_strength)
 
 
 

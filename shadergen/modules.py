@@ -331,6 +331,12 @@ class BrdfModule(Module):
     #: which ``function`` takes after its vectors and view (and ``reference`` as ``base=``,
     #: (n, 3)): glTF's metallic-roughness BRDF, whose Fresnel is the base colour's
     returns: ClassVar[str] = "float"
+    #: a coloured term's reflection of an ambient light: the GLSL function of its base
+    #: colour (Kd) and ``ambient_params`` that the ambient light's irradiance multiplies,
+    #: in ``<stem>_ambient.glsl`` ("": none, the course's Ka x the ambient colour). Such a
+    #: term's Ka is its emission, added once beside it
+    ambient_function: ClassVar[str] = ""
+    ambient_params: ClassVar[tuple[str, ...]] = ()
 
     @classmethod
     def coloured(cls) -> bool:

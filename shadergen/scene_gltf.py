@@ -3,8 +3,10 @@ its primitives, each by its node's world matrix under the object's own translate
 rotate and scale, shaded with their glTF materials (gltf_scene.objects_of). The file's
 lights and camera are not used: the scene's light it. glTF's BRDF carries the Lambert
 1/pi, so a course light of colour C brings C / pi to it, a third of what it brings to a
-course Lambert surface of the same colour; its emission is drawn as Ka under the
-scene's ambient lights (white 1 in a glTF file's own scene)."""
+course Lambert surface of the same colour. An ambient light of colour E is the indirect
+light: it brings E (1 - metallic) base / pi, darkened by the material's occlusionTexture;
+its emission (Ka) is added once where the scene has an ambient light (a black one in a
+glTF file's own scene, which has no indirect light)."""
 
 from __future__ import annotations
 
@@ -49,8 +51,8 @@ def place(path: Path, name: str, translate: tuple[float, float, float],
                     for o in parts.objects)
     notes = list(parts.notes)
     if parts.emissive:
-        notes.append(f"{where}: {path.name}'s emission is drawn as Ka under the scene's "
-                     "ambient lights (a glTF file's own scene adds a white one)")
+        notes.append(f"{where}: {path.name}'s emission is added where the scene has an "
+                     "ambient light (a glTF file's own scene adds a black one)")
     return Placed(objects, parts.meshes, parts.images, tuple(notes))
 
 

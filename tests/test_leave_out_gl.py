@@ -125,8 +125,9 @@ def test_map_structures_declare_only_what_is_active(gl, target):
     """Every structure validate --all checks the maps on (matrix_materials.map_structures), under
     light sets that light it with and without an ambient light, and under an ambient light
     alone: what the pair declares is active, and each map's sampler is there exactly where
-    its value is read (plan.reaching_maps' rule: a lit term for the normal map, the lit
-    metallic-roughness term for its map, an ambient light for the emissive map)."""
+    its value is read (plan.reaching_maps' rule: a lit term for the normal map, the
+    metallic-roughness term lit or under an ambient light (which its metallic scales) for
+    its map, an ambient light for the emissive and occlusion maps)."""
     from shadergen.maps import MAPS
     from shadergen.matrix_materials import map_structures
 
@@ -140,8 +141,10 @@ def test_map_structures_declare_only_what_is_active(gl, target):
             declared = {v.name for v in pair.uniforms} | {v.name for v in pair.attributes}
             assert declared == active, pair.name
             lit = lights != {"ambient": 1}
-            reach = {"normal": lit, "metallic_roughness": lit,
-                     "emissive": "ambient" in lights}
+            ambient = "ambient" in lights
+            mr = structure.specular is not None and structure.specular[0] == "metallic_roughness"
+            reach = {"normal": lit, "metallic_roughness": lit or (ambient and mr),
+                     "emissive": ambient, "occlusion": ambient}
             for name in structure.maps:
                 assert (MAPS[name].uniform in declared) == reach[name], (pair.name, name)
             checked += 1

@@ -112,11 +112,14 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
     kd = np.asarray(m.colours["kd"], dtype=np.float64)
     ambient = np.zeros((n, 3))
     lights: list[LightTerms] = []
+    reflects = reflects_ambient(m)
     for light in group.lights:
         ref = reference_of(light.module)
         if light.module.ambient:
-            ambient += ka * contract.values(light.module, "reference", contract.call(
+            E = contract.values(light.module, "reference", contract.call(
                 light.module, "reference", ref, P, light.params), n, 3)
+            ambient += ka * E if reflects is None else E * reflects.module.ambient_reference(
+                kd, **{k: reflects.params[k] for k in reflects.module.ambient_params})
             continue
         if extended(light.module):
             nodes = contract.call(light.module, "reference", ref, P, light.params, N=N,
@@ -135,7 +138,16 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
             D = None if D is None else np.minimum(D, MEDIUMP.max)
             S = None if S is None else np.minimum(S, MEDIUMP.max)
         lights.append(LightTerms(radiance, L, D, S))
+    if reflects is not None and any(light.module.ambient for light in group.lights):
+        ambient += ka  # its Ka is its emission, added once
     return Terms(P, N, V, T, ambient, lights)
+
+
+def reflects_ambient(m: Material) -> Term | None:
+    """The coloured term that reflects an ambient light by its own function (its Ka then
+    its emission), or None (Ka x the ambient colour)."""
+    s = m.specular
+    return s if s is not None and getattr(s.module, "ambient_function", "") else None
 
 
 def extended(module: type) -> bool:

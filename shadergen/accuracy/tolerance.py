@@ -24,7 +24,7 @@ from shadergen.modules import Need
 from . import budget, hooks
 from .budget import Precision
 from .inputs import Group
-from .reference import Terms, colour, quantize, terms
+from .reference import Terms, colour, quantize, reflects_ambient, terms
 
 if TYPE_CHECKING:
     from shadergen.lightset import Light
@@ -128,6 +128,10 @@ def tolerance(group: Group, p: Precision) -> tuple[np.ndarray, np.ndarray]:
     # Kd D + Ks S, times the radiance, summed over lights, plus Ka x ambient; the
     # float32 rounding of every colour uniform: 6u per light on the colour
     tol += 6.0 * p.u * max(1, nl) * np.abs(ref) + p.tiny
+    if reflects_ambient(m) is not None:
+        # (1 - metallic), times INV_PI, times the base colour, times the irradiance, plus
+        # the emission: 5 roundings of the ambient part, each within u relatively
+        tol += 5.0 * p.u * np.abs(base.ambient)
     return ref, tol
 
 

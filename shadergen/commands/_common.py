@@ -10,6 +10,7 @@ context exists (:func:`shadergen.runtime.context.check_gl_limits`).
 from __future__ import annotations
 
 import argparse
+import math
 import os
 import sys
 import tempfile
@@ -280,15 +281,34 @@ def add_gltf_flags(p: argparse.ArgumentParser) -> None:
                    "Appendix B, as three.js computes it; default), lerp_f0 (its "
                    "implementation notes, Khronos's Sample Viewer) or filament (no 1 - F on "
                    "the diffuse, Filament's direct light)")
+    p.add_argument("--gltf-ambient", metavar="E",
+                   help="add to a glTF file's lights an ambient light of irradiance E (one "
+                   "number, or R,G,B; linear), as a three.js page adds an AmbientLight: the "
+                   "indirect light its occlusionTexture darkens (glTF has none)")
 
 
-def load_scene(path: str, gltf_brdf: str = "mix") -> Any:
+def gltf_ambient_of(text: str | None) -> tuple[float, float, float] | None:
+    """--gltf-ambient's irradiance: one number (grey) or three, finite, at least 0."""
+    if text is None:
+        return None
+    try:
+        parts = [float(x) for x in text.split(",")]
+    except ValueError:
+        parts = []
+    if len(parts) not in (1, 3) or not all(math.isfinite(x) and x >= 0 for x in parts):
+        raise UserError(f"--gltf-ambient {show(text)}: give one number or R,G,B, each "
+                        "finite and at least 0 (an irradiance, linear)")
+    r, g, b = parts * 3 if len(parts) == 1 else parts
+    return (r, g, b)
+
+
+def load_scene(path: str, gltf_brdf: str = "mix", gltf_ambient: str | None = None) -> Any:
     """The scene of a TOML or glTF file (shadergen.scenes); a glTF file's notes, what it
-    draws without, go to stderr, one line each."""
+    draws without, go to stderr, one line each. ``gltf_ambient``: --gltf-ambient's text."""
     # here, not at the top: reading glTF imports pygltflib (0.13 s), for glTF files only
     from ..scenes import load
 
-    description = load(path, gltf_brdf=gltf_brdf)
+    description = load(path, gltf_brdf=gltf_brdf, gltf_ambient=gltf_ambient_of(gltf_ambient))
     for note in description.notes:
         print(f"shadergen: note: {note}", file=sys.stderr)
     return description

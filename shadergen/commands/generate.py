@@ -149,7 +149,7 @@ def _from_scene(args: argparse.Namespace) -> Chosen:
         if getattr(args, flag):
             raise UserError(f"--{flag.replace('_', '-')} cannot be combined with a scene "
                             "file: set it in the scene")
-    scene = load_scene(args.scene, args.gltf_brdf)
+    scene = load_scene(args.scene, args.gltf_brdf, args.gltf_ambient)
     if not scene.objects:
         raise UserError(f"{args.scene}: no [[objects]]: nothing to generate")
     return Chosen(tuple(obj.material for obj in scene.objects), scene.lights, {},

@@ -6,7 +6,7 @@ import argparse
 from pathlib import Path
 
 from .. import scene_file
-from ..errors import UserError, show_path
+from ..errors import UserError, show, show_path
 from ..files import write_all
 from ._output import add_output_flags, output_of
 from ._common import (add_gltf_flags, load_scene, print_path, add_light_form_flags, check_framebuffer, check_output_file, gbuffer_of,
@@ -93,15 +93,18 @@ def check_view_args(args: argparse.Namespace, default_size: tuple[int, int]
     return size
 
 
-def load(scene: str | None, gltf_brdf: str = "mix"
+def load(scene: str | None, gltf_brdf: str = "mix", gltf_ambient: str | None = None
          ) -> tuple[scene_file.SceneDescription, tuple[int, int], bool]:
     """The scene to draw, its default size, and whether it is the showcase; a glTF file's
     notes (what it leaves out) go to stderr."""
     if scene is None:
+        if gltf_ambient is not None:
+            raise UserError(f"--gltf-ambient {show(gltf_ambient)} goes with a glTF file, and "
+                            "none is given (the showcase is drawn)")
         from ..runtime import showcase
 
         return showcase.description(), showcase.DEFAULT_SIZE, True
-    return load_scene(scene, gltf_brdf), DEFAULT_SCENE_SIZE, False
+    return load_scene(scene, gltf_brdf, gltf_ambient), DEFAULT_SCENE_SIZE, False
 
 
 def run(args: argparse.Namespace) -> int:
@@ -113,7 +116,7 @@ def run(args: argparse.Namespace) -> int:
     if args.size is not None:
         check_size(args.size)
     output_of(args)  # contradicting output flags before the scene is read
-    description, default_size, is_showcase = load(args.scene, args.gltf_brdf)
+    description, default_size, is_showcase = load(args.scene, args.gltf_brdf, args.gltf_ambient)
     form = light_form_of(args, description.light_form)
     output = output_of(args, getattr(description, "output", None))
     if not description.objects:

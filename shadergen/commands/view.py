@@ -44,7 +44,7 @@ def run(args: argparse.Namespace) -> int:
     if args.size is not None:
         check_size(args.size)
     output_of(args)  # contradicting output flags before the scene is read
-    description, default_size, _ = load(args.scene, args.gltf_brdf)
+    description, default_size, _ = load(args.scene, args.gltf_brdf, args.gltf_ambient)
     light_form_of(args)  # the flag's form checked before any window opens
     description = _with_form(description, args)
     if not description.objects:
@@ -56,8 +56,8 @@ def run(args: argparse.Namespace) -> int:
     from ..runtime.view import HELP, Viewer
 
     check_scene_files(description)
-    loader = (lambda: _with_form(load(args.scene, args.gltf_brdf)[0], args)) if args.scene \
-        else None
+    loader = (lambda: _with_form(load(args.scene, args.gltf_brdf, args.gltf_ambient)[0],
+                                 args)) if args.scene else None
     # the viewer switches pipelines live (a key): --gbuffer goes with either
     viewer = Viewer(description, size, args.samples, loader=loader,
                     pipeline=args.pipeline, gbuffer=args.gbuffer or "precise",

@@ -65,7 +65,7 @@ def run(args: argparse.Namespace) -> int:
 
         description = showcase.description()
     else:
-        description = load_scene(args.scene, args.gltf_brdf)
+        description = load_scene(args.scene, args.gltf_brdf, args.gltf_ambient)
     if not description.objects:
         raise UserError(f"{show_path(args.scene)}: no [[objects]]: nothing to draw")
     shown = Path(args.output) if args.output else Path(f"{description.name}-web")

@@ -97,6 +97,13 @@ class Block:
     lights: tuple[Light, ...] = ()
     into: str = "add"  # how the ambient sum reaches the colour (as Light.into)
     declares_color: bool = False  # a loop: ``vec3 color = vec3(0.0);`` before it
+    #: what a coloured term reflects of the ambient sum per unit (BrdfModule.
+    #: ambient_function): ``Ka + sum * response``, Ka its emission (added in the first
+    #: ambient block alone); None: the course's ``Ka * sum``
+    response: Expr | None = None
+    emits: bool = False
+    #: an occlusion map's ``occlusion`` (main's local) scales the ambient sum's term
+    occluded: bool = False
 
 
 @dataclass(frozen=True)

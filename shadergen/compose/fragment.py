@@ -52,6 +52,9 @@ def _snippets(p: Plan) -> list[Snippet]:
         if p.lit and takes_specular(p.specular) and mod.specular_to_light is not None:
             # an extended light's specular incidence, where a term takes it
             add(f"{mod.title} light", mod.specular_paths())
+    if (term := p.reflects_ambient) is not None:
+        add(f"{term.title} under an ambient light",
+            [term.folder() / f"{term.stem or term.name}_ambient.glsl"])
     if p.lit:
         for mod, options in ((p.diffuse, p.diffuse_options), (p.specular, p.specular_options)):
             if mod is not None:
@@ -175,12 +178,15 @@ def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragm
             read = set().union(*(t.value.names() for t in terms))
             params += tuple(("float", local) for _, local in map_locals if local in read)
         brdf = Brdf(terms, half, params, title)
+    response = _ambient_response(p, kd, map_locals)
     blocks = []
     for mod, count in p.lights:
         title = f"{mod.title} light" + ("s" if count > 1 else "")
         if mod.ambient:
+            emits = response is not None and not any(b.ambient for b in blocks)
             blocks.append(Block(title, ambient=tuple(
-                _light_expr(mod, mod.radiance, i if count > 1 else None) for i in range(count))))
+                _light_expr(mod, mod.radiance, i if count > 1 else None) for i in range(count)),
+                response=response, emits=emits, occluded="occlusion" in p.maps))
             continue
         loop = p.loop(count)
         step = p.spec.light_step if loop else 1
@@ -227,10 +233,25 @@ def fragment(p: Plan, output_sources: tuple[str, ...] | list[str] = ()) -> Fragm
 
 def _map_locals(p: Plan) -> tuple[tuple[str, str], ...]:
     """The uniforms a metallic-roughness map turns into main's locals (the factors times
-    the texels), as (uniform, local)."""
+    the texels), as (uniform, local): those its term reads where it is lit, else those
+    its reflection of the ambient lights reads."""
     if METALLIC_ROUGHNESS not in p.maps or p.specular is None:
         return ()
-    return tuple((p.specular.uniform_name(name), name) for name in ("roughness", "metallic"))
+    names = ("roughness", "metallic") if p.lit else p.specular.ambient_params
+    return tuple((p.specular.uniform_name(name), name) for name in names)
+
+
+def _ambient_response(p: Plan, kd: Expr, map_locals: tuple[tuple[str, str], ...]
+                      ) -> Expr | None:
+    """The call of what a coloured term reflects of an ambient light per unit of its
+    irradiance (metallicRoughnessAmbient(Kd, metallic)), or None (the course's Ka)."""
+    term = p.reflects_ambient
+    if term is None:
+        return None
+    locals_ = dict(map_locals)
+    return call(term.ambient_function, kd, *(
+        ref(locals_.get(term.uniform_name(n), term.uniform_name(n)))
+        for n in term.ambient_params))
 
 
 def _sequence(blocks: tuple[Block, ...]) -> tuple[tuple[Block, ...], bool]:

@@ -11,7 +11,7 @@ from collections.abc import Mapping
 from dataclasses import dataclass, field
 from typing import Any
 
-from ..maps import MAPS, NORMAL_SCALE
+from ..maps import MAPS, NORMAL_SCALE, OCCLUSION_STRENGTH
 from ..material import ALPHA_PARAMS
 from ..modules import Derived, Module, Need, camel
 from ..params import PARAM_KINDS
@@ -158,6 +158,12 @@ def _fragment_uniforms(p: Plan) -> list[Variable]:
         for mod in p.terms:
             out += _module_uniforms(mod, {"source": "material", "term": mod.role,
                                           "model": mod.name}, mod.role)
+    elif (mod := p.reflects_ambient) is not None:
+        # unlit, it reflects the ambient lights: only what that reads (its metallic)
+        out += [v for v in _module_uniforms(mod, {"source": "material", "term": mod.role,
+                                                  "model": mod.name}, mod.role)
+                if v.param is not None and v.param[1] in mod.ambient_params]
+    if p.lit:
         q = p.quantizer
         if q is not None:
             names = (list(q.diffuse_params) if p.diffuse else []) + \
@@ -197,6 +203,13 @@ def _map_uniforms(p: Plan) -> list[Variable]:
                                 "and y (glTF's normalTexture.scale)", stage="fragment",
                                 param=("material", "normal_scale"),
                                 feed={"source": "material", "field": "normal_scale",
+                                      "how": "value"}))
+        if name == "occlusion":
+            out.append(Variable(OCCLUSION_STRENGTH, "float", "how much of the occlusion "
+                                "map's darkening the ambient term takes (glTF's "
+                                "occlusionTexture.strength)", stage="fragment",
+                                param=("material", "occlusion_strength"),
+                                feed={"source": "material", "field": "occlusion_strength",
                                       "how": "value"}))
     return out
 

@@ -11,7 +11,7 @@ from ..version import __version__
 from ..glsl import Constant
 from ..output import manifest_section
 from ..lightset import LightSet
-from ..maps import MAPS, NORMAL_SCALE
+from ..maps import MAPS, NORMAL_SCALE, OCCLUSION_STRENGTH
 from ..material import Material
 from ..modules import Module, camel
 from ..targets import Target, get_target
@@ -241,6 +241,8 @@ def _given(material: Material | None, lights: LightSet | None) -> dict[str, Any]
                 out[material.quantizer.uniform_name(name)] = _json_value(value)
         if "normal" in material.maps:
             out[NORMAL_SCALE] = material.normal_scale
+        if "occlusion" in material.maps:
+            out[OCCLUSION_STRENGTH] = material.occlusion_strength
         if material.alpha_mode != "opaque":
             out["uAlpha"], out["uAlphaCutoff"] = material.alpha, material.alpha_cutoff
     if lights is not None:

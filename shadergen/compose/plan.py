@@ -54,10 +54,20 @@ class Plan:
                                 for m, _ in self.incident)
 
     @property
+    def reflects_ambient(self) -> type[BrdfModule] | None:
+        """The coloured term that reflects the ambient lights by its own function
+        (BrdfModule.ambient_function: metallic_roughness), where there are some; None
+        where the ambient term is the course's Ka x the ambient colour."""
+        s = self.specular
+        return s if self.ambient and s is not None and s.ambient_function else None
+
+    @property
     def uses_kd(self) -> bool:
-        """A lit diffuse term, or a coloured term (its base colour is Kd)."""
-        return self.lit and (self.diffuse is not None
-                             or (self.specular is not None and self.specular.coloured()))
+        """A lit diffuse term, or a coloured term (its base colour is Kd) that is lit or
+        reflects an ambient light."""
+        coloured = self.specular is not None and self.specular.coloured()
+        return (self.lit and (self.diffuse is not None or coloured)) \
+            or self.reflects_ambient is not None
 
     @property
     def tangent_frame(self) -> bool:
@@ -145,7 +155,11 @@ def plan(spec: PairSpec, registry: Registry) -> Plan:
         reads_kd = diffuse is not None or (specular is not None and specular.coloured())
         if reads_kd and m.kd_source in KD_TEXTURED:
             needs.add(Need.TEXCOORD)
-    maps = reaching_maps(m.maps, lit, specular, any(mod.ambient for mod, _ in lights))
+    ambient = any(mod.ambient for mod, _ in lights)
+    if ambient and specular is not None and specular.ambient_function \
+            and m.kd_source in KD_TEXTURED:
+        needs.add(Need.TEXCOORD)  # its reflection of the ambient light reads Kd
+    maps = reaching_maps(m.maps, lit, specular, ambient)
     # the first texcoord stream where Kd's texture or a map on it is read (a map on the
     # second one brings that stream in: Plan.second_texcoords)
     if any(name not in m.second_texcoords for name in maps) or (
@@ -168,10 +182,12 @@ def plan(spec: PairSpec, registry: Registry) -> Plan:
 def reaching_maps(maps: tuple[str, ...], lit: bool, specular: type[BrdfModule] | None,
                   ambient: bool) -> tuple[str, ...]:
     """The maps whose value some code reads: a normal map where a term is lit (it reads
-    N), a metallic-roughness map where its term is, an emissive map where an ambient
-    light brings Ka (shadergen/maps.py)."""
+    N), a metallic-roughness map where its term is lit or reflects an ambient light (its
+    metallic), an emissive map where an ambient light brings Ka, an occlusion map where
+    an ambient light's term is (shadergen/maps.py)."""
+    reflects = ambient and specular is not None and bool(specular.ambient_function)
     reaches = {"normal": lit,
-               METALLIC_ROUGHNESS: lit and specular is not None
+               METALLIC_ROUGHNESS: (lit or reflects) and specular is not None
                and specular.name == METALLIC_ROUGHNESS,
-               "emissive": ambient}
+               "emissive": ambient, "occlusion": ambient}
     return tuple(name for name in maps if reaches[name])

@@ -17,8 +17,9 @@ from ..material import Material, MaterialStructure
 from ..registry import Registry
 
 Term = tuple[str, tuple[tuple[str, str], ...]]
-#: each map's word in a pair's name (``normalmap``, ``mrmap``, ``emissivemap``)
-MAP_NAMES = {"normal": "normal", "metallic_roughness": "mr", "emissive": "emissive"}
+#: each map's word in a pair's name (``normalmap``, ``mrmap``, ``emissivemap``, ``aomap``)
+MAP_NAMES = {"normal": "normal", "metallic_roughness": "mr", "emissive": "emissive",
+             "occlusion": "ao"}
 
 
 @dataclass(frozen=True)

@@ -201,6 +201,8 @@ def material_values(material: Material, images: Mapping[str, int]) -> dict[str, 
         out[f"{name}_map"] = images.get(f"{name}_map")
     if "normal" in material.maps:
         out["normal_scale"] = material.normal_scale
+    if "occlusion" in material.maps:
+        out["occlusion_strength"] = material.occlusion_strength
     if material.alpha_mode != "opaque":
         out["alpha"], out["alpha_cutoff"] = material.alpha, material.alpha_cutoff
     if material.sampling:  # a texture sampled otherwise than the manifest's default

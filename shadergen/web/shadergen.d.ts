@@ -191,13 +191,16 @@ export interface MaterialValues {
   diffuse_params?: Record<string, number>;
   specular_params?: Record<string, number>;
   toon_params?: Record<string, number>;
-  /** Kd's texture and the maps' (a Texture each), the normal map's scale, a masked or
-   *  blended material's alpha and cutoff (the manifest's feeds name them) */
+  /** Kd's texture and the maps' (a Texture each), the normal map's scale, the
+   *  occlusion map's strength, a masked or blended material's alpha and cutoff (the
+   *  manifest's feeds name them) */
   texture?: Texture;
   normal_map?: Texture;
   metallic_roughness_map?: Texture;
   emissive_map?: Texture;
+  occlusion_map?: Texture;
   normal_scale?: number;
+  occlusion_strength?: number;
   alpha?: number;
   alpha_cutoff?: number;
   [parameter: string]: unknown;

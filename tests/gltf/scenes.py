@@ -182,6 +182,8 @@ MAPS_EMISSIVE = (0.6, 0.5, 0.3)
 #: normal map of waves, whose highlights turn a small change of the filtered normal into
 #: many levels (test_gltf_three_maps.py's sabotage: 8-bit filter weights)
 MAPS_ROUGHEST = 0.1
+#: the occlusion map's R at its left edge (1 at its right), and its strength
+MAPS_DARKEST, MAPS_OCCLUSION_STRENGTH = 0.2, 0.8
 #: the maps plane's normal map: the tangent-space normal's x and y at image (s right,
 #: t up), amplitude and waves across the image
 NORMAL_WAVES = ((0.45, 3.0), (0.35, 2.0))
@@ -202,7 +204,9 @@ def maps_images(size: int = MAPS_SIZE) -> dict[str, np.ndarray]:
     """The plane's images (RGBA8, row 0 at the top) by map: a normal map of waves
     (NORMAL_WAVES; glTF's +Y up the image), a metallic-roughness map (roughness in G
     from MAPS_ROUGHEST at the left to 1 at the right, metalness in B from 0 at the bottom to 1 at
-    the top), an emissive ring, and a base colour of two tints."""
+    the top), an emissive ring, a base colour of two tints, and an occlusion map packed as
+    glTF's ORM textures are: occlusion in R, from MAPS_DARKEST at the left to 1 at the
+    right, and other ramps in G and B (which it must not read)."""
     s, t = _texel_grid(size)
     (ax, kx), (ay, ky) = NORMAL_WAVES
     nx, ny = ax * np.sin(2 * np.pi * kx * s), ay * np.sin(2 * np.pi * ky * t)
@@ -221,13 +225,16 @@ def maps_images(size: int = MAPS_SIZE) -> dict[str, np.ndarray]:
                                                  axis=-1)),
             "emissive": rgba(np.stack([ring] * 3, axis=-1)),
             "base_color": rgba(np.stack([0.6 + 0.4 * (s > 0.5), 0.7 + 0.0 * s,
-                                         0.6 + 0.4 * (t > 0.5)], axis=-1))}
+                                         0.6 + 0.4 * (t > 0.5)], axis=-1)),
+            "occlusion": rgba(np.stack([MAPS_DARKEST + (1 - MAPS_DARKEST) * s, 1.0 - s, t],
+                                       axis=-1))}
 
 
 def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughness",
                                                     "emissive", "base_color"),
                name: str | None = None, scale: float = 1.0,
-               tangent_w: float | None = None, second: Sequence[str] = ()) -> Path:
+               tangent_w: float | None = None, second: Sequence[str] = (),
+               factors: tuple[float, float] = (MAPS_METALLIC, MAPS_ROUGHNESS)) -> Path:
     """The plane with the images of ``maps`` (maps_images), every one read through
     TEXCOORD_0 (u right, v down the image, as glTF's uv), MAPS_BASE_COLOR, MAPS_METALLIC
     and MAPS_ROUGHNESS as factors, MAPS_EMISSIVE where it emits, normalTexture.scale
@@ -235,7 +242,8 @@ def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughnes
     ``tangent_w`` a TANGENT of (1, 0, 0, tangent_w) at every vertex (-1: a mirrored
     frame, its bitangent down the image). The maps in ``second`` read TEXCOORD_1 instead
     (TEXCOORD_0 with u and v swapped: a mirrored mapping) under SECOND_TRANSFORM (their
-    images repeat, a sampler-less texture's wrap)."""
+    images repeat, a sampler-less texture's wrap). ``factors``: metallicFactor and
+    roughnessFactor; an occlusion map's strength is MAPS_OCCLUSION_STRENGTH."""
     from .make import png_bytes
 
     b = Builder()
@@ -259,7 +267,7 @@ def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughnes
         b.gltf.textures.append(g.Texture(source=i))
         infos[which] = i
     pbr = g.PbrMetallicRoughness(baseColorFactor=[*MAPS_BASE_COLOR, 1.0],
-                                 metallicFactor=MAPS_METALLIC, roughnessFactor=MAPS_ROUGHNESS)
+                                 metallicFactor=factors[0], roughnessFactor=factors[1])
 
     def read(which: str) -> dict[str, Any]:
         if which not in second:
@@ -277,6 +285,9 @@ def maps_plane(folder: Path, maps: Sequence[str] = ("normal", "metallic_roughnes
     if "emissive" in infos:
         mat.emissiveTexture = g.TextureInfo(**read("emissive"))
         mat.emissiveFactor = list(MAPS_EMISSIVE)
+    if "occlusion" in infos:
+        mat.occlusionTexture = g.OcclusionTextureInfo(**read("occlusion"),
+                                                      strength=MAPS_OCCLUSION_STRENGTH)
     b.gltf.materials.append(mat)
     b.node(mesh=b.mesh([prim], "plane"), name="plane")
     _camera(b, MAPS_CAMERA)

@@ -16,6 +16,11 @@ from . import make, scenes
 ROOT = Path(__file__).resolve().parents[2]
 COMMITTED = ROOT / "tests" / "web" / "scenes" / "maps.glb"
 EVERY = ("normal", "metallic_roughness", "emissive", "base_color")
+#: the maps the plane's file draws in its own scene: all but the occlusion map, which
+#: darkens indirect light alone (none there: KHR_lights_punctual brings none)
+DRAWN = tuple(name for name in MAPS if name != "occlusion")
+#: the occlusion plane's maps (tests/web/scenes/occlusion.glb)
+OCCLUSION_PLANE = ("base_color", "metallic_roughness", "emissive", "occlusion")
 
 
 def _material(path: Path):
@@ -65,12 +70,38 @@ def test_alpha_modes_become_the_materials(tmp_path):
     assert not [n for n in d.notes if "alphaMode" in n]
 
 
+def test_the_committed_occlusion_plane_is_what_the_builder_writes(tmp_path):
+    made = scenes.maps_plane(tmp_path, OCCLUSION_PLANE, name="occlusion.glb")
+    assert made.read_bytes() == (COMMITTED.parent / "occlusion.glb").read_bytes(), \
+        "tests/web/scenes/occlusion.glb is stale: rewrite it with scenes.maps_plane"
+
+
+def test_an_occlusion_texture_is_a_map_only_under_indirect_light(tmp_path):
+    """glTF's occlusionTexture darkens indirect light alone: in the file's own scene
+    (punctual lights) it is left out with a note; with an ambient light added
+    (describe's ``ambient``, the commands' --gltf-ambient) or placed in a TOML scene it
+    is the ``occlusion`` map, its strength the material's."""
+    path = scenes.maps_plane(tmp_path, OCCLUSION_PLANE, name="ao.glb")
+    own = gltf_scene.describe(path)
+    assert "occlusion" not in own.objects[0].material.maps
+    assert any("occlusionTexture darkens indirect light only" in n for n in own.notes)
+    lit = gltf_scene.describe(path, ambient=(0.5, 0.5, 0.5))
+    mat = lit.objects[0].material
+    assert "occlusion" in mat.structure.maps
+    assert mat.occlusion_strength == scenes.MAPS_OCCLUSION_STRENGTH
+    assert not [n for n in lit.notes if "occlusionTexture" in n]
+    ambient = [x for x in lit.lights if x.module.ambient]
+    assert [tuple(x.params["color"]) for x in ambient] == [(0.5, 0.5, 0.5)]  # the one added
+    placed = gltf_scene.objects_of(path).objects[0].material
+    assert "occlusion" in placed.maps
+
+
 def test_each_texture_becomes_its_map(tmp_path):
     mat = _material(scenes.maps_plane(tmp_path, EVERY))
-    assert mat.structure.maps == tuple(MAPS)  # every map, in the table's order
+    assert mat.structure.maps == DRAWN  # every map it has, in the table's order
     assert mat.kd_source == "texture"
     assert mat.normal_scale == 1.0
-    assert len(set(mat.maps.values()) | {mat.texture}) == len(MAPS) + 1  # an image each
+    assert len(set(mat.maps.values()) | {mat.texture}) == len(DRAWN) + 1  # an image each
     d = gltf_scene.describe(scenes.maps_plane(tmp_path, EVERY, scale=-0.5, name="s.glb"))
     assert d.objects[0].material.normal_scale == -0.5
     assert not [n for n in d.notes if "Texture" in n]  # nothing left out
@@ -84,7 +115,7 @@ def test_maps_on_another_set_or_transform_read_the_second_stream(tmp_path):
     d = gltf_scene.describe(scenes.maps_plane(tmp_path, EVERY, second=("normal", "emissive"),
                                               name="uv1.glb"))
     (obj,) = d.objects
-    assert obj.material.structure.maps == tuple(MAPS)  # nothing left out
+    assert obj.material.structure.maps == DRAWN  # nothing left out
     assert obj.material.structure.second_texcoords == ("normal", "emissive")
     arrays = d.meshes[obj.mesh]
     uv = np.array([[0, 1], [1, 1], [1, 0], [0, 0]], np.float64)  # maps_plane's TEXCOORD_0
@@ -125,7 +156,7 @@ def test_a_map_on_a_third_stream_is_left_out_and_said(tmp_path):
     make.edit_json(path, same_set_moved, tmp_path / "same.gltf")
     d = gltf_scene.describe(tmp_path / "same.gltf")
     mat = d.objects[0].material
-    assert mat.second_texcoords == ("normal",) and set(mat.maps) == set(MAPS)
+    assert mat.second_texcoords == ("normal",) and set(mat.maps) == set(DRAWN)
     arrays = d.meshes[d.objects[0].mesh]
     np.testing.assert_allclose(arrays.texcoords1[:, 0], arrays.texcoords[:, 0] + 0.5)
 
@@ -147,7 +178,7 @@ def test_a_zero_emissive_factor_emits_nothing_and_occlusion_is_said(tmp_path):
     make.edit_json(path, dark, tmp_path / "dark.gltf")
     d = gltf_scene.describe(tmp_path / "dark.gltf")
     assert "emissive" not in d.objects[0].material.maps
-    assert any("occlusionTexture scales indirect light only" in n for n in d.notes)
+    assert any("occlusionTexture darkens indirect light only" in n for n in d.notes)
 
 
 def test_tangents_give_the_normal_maps_frame(tmp_path):

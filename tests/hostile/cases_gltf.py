@@ -14,7 +14,7 @@ from typing import Any
 
 from gltf.make import png_data_uri  # tests/gltf (pytest puts tests/ on sys.path)
 
-from .cases import Case
+from .cases import Case, toml
 
 #: a triangle's three positions, float32
 _TRIANGLE = struct.pack("<9f", 0, 0, 0, 1, 0, 0, 0, 1, 0)
@@ -92,11 +92,39 @@ def _commands() -> list[Case]:
 
 def _maps() -> list[Case]:
     """A glTF file with maps through the deferred pipeline, which cannot carry them."""
-    glb = (Path(__file__).resolve().parents[1] / "web" / "scenes" / "maps.glb").read_bytes()
+    scenes = Path(__file__).resolve().parents[1] / "web" / "scenes"
+    glb, occlusion = ((scenes / name).read_bytes() for name in ("maps.glb", "occlusion.glb"))
     return [Case("glTF render --pipeline deferred of a file with maps",
                  ("render", "maps.glb", "--pipeline", "deferred", "-o", "out.png"),
                  "deferred shading does not carry a material's maps (normal, "
-                 "metallic_roughness, emissive)", (("maps.glb", glb),), gl=True)]
+                 "metallic_roughness, emissive)", (("maps.glb", glb),), gl=True),
+            Case("glTF render --pipeline deferred --gltf-ambient of a file with an "
+                 "occlusion texture", ("render", "ao.glb", "--pipeline", "deferred",
+                                       "--gltf-ambient", "0.5", "-o", "out.png"),
+                 "deferred shading does not carry a material's maps (metallic_roughness, "
+                 "emissive, occlusion)", (("ao.glb", occlusion),), gl=True)]
 
 
-CLI_CASES: list[Case] = _commands() + _maps()
+def _ambient() -> list[Case]:
+    """--gltf-ambient: an irradiance (one number or three, finite, at least 0), for a glTF
+    file only."""
+    glb = (Path(__file__).resolve().parents[1] / "web" / "scenes" / "occlusion.glb"
+           ).read_bytes()
+    files = (("ao.glb", glb),)
+    out = [Case(f"glTF {command} --gltf-ambient {text}",
+                (command, "ao.glb", "--gltf-ambient", text, "-o",
+                 "out.png" if command == "render" else "out"),
+                f"--gltf-ambient '{text}': give one number or R,G,B", files)
+           for command in ("render", "generate", "web")
+           for text in ("nan", "-1", "1,2", "0.5,0.5,inf", "bright", "1e999")]
+    out.append(Case("--gltf-ambient with a TOML scene", ("generate", "bad.toml",
+                                                          "--gltf-ambient", "0.5"),
+                    "--gltf-ambient goes with a glTF file, and 'bad.toml' is a scene file",
+                    toml('[[lights]]\nkind = "ambient"\n[[objects]]\nmesh = "sphere"\n')))
+    out.append(Case("--gltf-ambient with the showcase", ("render", "--gltf-ambient", "0.5",
+                                                          "-o", "out.png"),
+                    "--gltf-ambient '0.5' goes with a glTF file, and none is given"))
+    return out
+
+
+CLI_CASES: list[Case] = _commands() + _maps() + _ambient()

@@ -222,8 +222,15 @@ def _api() -> list[ApiCase]:
                 "material(sampling) = {'bump': "),
         ApiCase("material(sampling={'texture': 'nearest'})",
                 lambda: s.material(sampling={"texture": "nearest"}),
-                "must map texture, normal_map, metallic_roughness_map, emissive_map to "
-                "Sampling(...) values"),
+                "must map texture, normal_map, metallic_roughness_map, emissive_map, "
+                "occlusion_map to Sampling(...) values"),
+        ApiCase("material(occlusion_strength=nan)",
+                lambda: s.material(maps={"occlusion": "ao.png"},
+                                   occlusion_strength=float("nan")),
+                "material.occlusion_strength = nan"),
+        ApiCase("material(occlusion_strength=2)",
+                lambda: s.material(maps={"occlusion": "ao.png"}, occlusion_strength=2),
+                "material.occlusion_strength = 2 is outside"),
         ApiCase("Sampling('trilinear')", lambda: Sampling("trilinear"),
                 "unknown texture min_filter 'trilinear'"),
         ApiCase("Sampling(wrap_s='mirror')", lambda: Sampling(wrap_s="mirror"),

@@ -101,6 +101,30 @@ def test_emissive_map_is_ka_per_fragment_in_srgb(ctx, tmp_path):
     assert np.max(np.abs(img[CENTRE[1], CENTRE[0]] - np.multiply(ka, srgb))) > 2 * TOL
 
 
+@pytest.mark.parametrize("lit", [True, False])
+def test_occlusion_map_darkens_the_ambient_reflection_not_the_emission(ctx, tmp_path, lit):
+    """metallic_roughness under an ambient light of irradiance E: its emission Ka plus
+    E (1 - metallic) base / pi times 1 + strength (R - 1) (glTF's occlusion, read from R
+    alone); unlit (ambient alone) or beside a black directional light."""
+    rgb, strength = (60, 200, 10), 0.8  # occlusion in R: G and B must not count
+    E, base, ka, metallic = (0.9, 0.8, 0.7), (0.9, 0.6, 0.3), (0.05, 0.1, 0.02), 0.25
+    mat = s.material(None, "metallic_roughness", kd=base, ka=ka, metallic=metallic,
+                     occlusion_strength=strength,
+                     maps={"occlusion": _image(tmp_path / "ao.png", rgb)})
+    lights = [s.light("ambient", color=E)]
+    if lit:
+        lights.append(s.light("directional", direction=(0.0, 0.0, 1.0), color=(0.0,) * 3))
+    pixel = _draw(ctx, lights, mat)[CENTRE[1], CENTRE[0]]
+    occlusion = 1.0 + strength * (rgb[0] / 255.0 - 1.0)
+    reflected = np.multiply(E, base) * (1.0 - metallic) / np.pi
+    assert pixel == pytest.approx(np.add(ka, occlusion * reflected), abs=TOL)
+    # the sabotages it must see: the map left out, the emission occluded too, the
+    # course's Ka x E (the ambient term before the metallic-roughness one had its own)
+    for wrong in (np.add(ka, reflected), occlusion * np.add(ka, reflected),
+                  occlusion * np.multiply(ka, E)):
+        assert np.max(np.abs(pixel - wrong)) > 2 * TOL
+
+
 @pytest.mark.parametrize("rgb", [(128, 128, 0), (255, 128, 128), (128, 128, 128)])
 def test_normal_map_below_the_horizon_or_zero_stays_finite(ctx, tmp_path, rgb):
     """A texel pointing into the surface (z = -1), along it (z = 0, x = 1), or the zero
@@ -153,11 +177,15 @@ def test_each_map_reaches_a_program_only_where_its_value_is_read(ctx):
     dark = _members(ctx, compose(mat, [s.light("directional")]))
     assert MAPS["emissive"].uniform not in dark
     assert {MAPS["normal"].uniform, MAPS["metallic_roughness"].uniform} <= dark
-    # ambient alone: nothing is lit, so neither the normal nor the metallic-roughness map
+    # ambient alone: nothing is lit, so no normal map; the metallic-roughness map's
+    # metallic still scales what the term reflects of the ambient light, its roughness not
     unlit = _members(ctx, compose(mat, [s.light("ambient")]))
-    assert MAPS["emissive"].uniform in unlit
-    assert not {MAPS["normal"].uniform, MAPS["metallic_roughness"].uniform, "uNormalScale",
-                "aNormal"} & unlit
+    assert {MAPS["emissive"].uniform, MAPS["occlusion"].uniform,
+            MAPS["metallic_roughness"].uniform, "uMetallicRoughnessMetallic"} <= unlit
+    assert not {MAPS["normal"].uniform, "uNormalScale", "aNormal",
+                "uMetallicRoughnessRoughness"} & unlit
+    # no ambient light: nothing for the occlusion map to darken
+    assert MAPS["occlusion"].uniform not in dark and "uOcclusionStrength" not in dark
     # and two materials whose maps differ only in their images share one program
     other = s.material(None, "metallic_roughness", maps={k: "b.png" for k in MAPS})
     assert compose(other, [s.light("directional")]).key == \

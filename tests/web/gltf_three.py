@@ -96,14 +96,18 @@ def framing(gltf: Path) -> dict[str, str]:
 
 
 def three_render(page: Any, gltf: Path, size: tuple[int, int], encoding: str = "srgb",
-                 neutral: Sequence[str] = ()) -> np.ndarray:
+                 neutral: Sequence[str] = (),
+                 ambient: tuple[float, float, float] | None = None) -> np.ndarray:
     """three.js's drawing of ``gltf`` at ``size`` (w, h) as uint8 RGB (h, w, 3), top row
     first, encoded ``srgb`` or ``linear``; ``neutral`` names the departures from glTF the
-    page turns off (gltf_three.html's NEUTRAL), none by default. A file without a camera
-    or lights is seen and lit as shadergen frames it (:func:`framing`)."""
+    page turns off (gltf_three.html's NEUTRAL), none by default; ``ambient``: an
+    AmbientLight of that irradiance added (shadergen's --gltf-ambient). A file without a
+    camera or lights is seen and lit as shadergen frames it (:func:`framing`)."""
     query = {"encoding": encoding, **framing(gltf)}
     if neutral:
         query["neutral"] = ",".join(neutral)
+    if ambient is not None:
+        query["ambient"] = ",".join(repr(float(x)) for x in ambient)
     with _drawn(page, gltf, size, **query):
         return read_canvas(page)
 

@@ -51,6 +51,9 @@ SCENES: dict[str, Path | None] = {
     # double-sided, texture transform, vertex colours, texture x vertex colours, emissive
     # strength (scenes.py cases_row, kept current likewise)
     "gltf_cases": HERE / "scenes" / "cases.glb",
+    # the maps plane with an occlusion texture, placed in a TOML scene under an ambient
+    # light (occlusion.glb: scenes.py maps_plane, kept current likewise)
+    "gltf_occlusion": HERE / "scenes" / "occlusion.toml",
 }
 SIZE = (320, 240)
 SHOWCASE_SIZE = (256, 320)  # the showcase's own 4:5: its 35 spheres ~ 40 px wide
