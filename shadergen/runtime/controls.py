@@ -11,6 +11,7 @@ import math
 from dataclasses import dataclass
 
 from ..errors import UserError
+from ..maps import METALLIC_ROUGHNESS
 from ..material import Material, material
 from ..params import Param, Value
 from .scene import Scene, SceneObject
@@ -24,6 +25,7 @@ PRESETS: tuple[tuple[str, str | None, str | None, bool], ...] = (
     ("Blinn-Phong", "lambert", "blinn_phong", False),
     ("Cook-Torrance", "lambert", "cook_torrance", False),
     ("Toon", "lambert", "blinn_phong", True),
+    ("glTF metallic-roughness", None, METALLIC_ROUGHNESS, False),
 )
 
 
@@ -68,6 +70,9 @@ class Controls:
         self.scene = scene
         self.selected = 0
         self.param_index = 0
+        #: each object's material as the scene gave it: the preset of its own model
+        #: brings its own values back (a glTF material's factors)
+        self.given = [o.material for o in scene.objects]
 
     @property
     def object(self) -> SceneObject:
@@ -78,19 +83,31 @@ class Controls:
         self.param_index = 0
 
     def cycle_brdf(self, step: int = 1) -> None:
-        """The next preset's diffuse/specular/toon, keeping the object's colours."""
+        """The next preset's diffuse/specular/toon, keeping the object's colours, maps
+        (the metallic-roughness map only with its term), alpha, sides and samplers; the
+        preset of the model the object was given brings that material back whole."""
         current = self.object.material
-        here = (current.diffuse.module.name if current.diffuse else None,
-                current.specular.module.name if current.specular else None,
-                current.quantizer is not None)
-        index = next((i for i, p in enumerate(PRESETS) if p[1:] == here), -1)
+        index = next((i for i, p in enumerate(PRESETS) if p[1:] == _model(current)), -1)
         _, diffuse, specular, toon = PRESETS[(index + step) % len(PRESETS)]
-        colours = current.colours
-        self.object.material = material(diffuse, specular, toon=toon, ka=colours["ka"],
-                                        kd=colours["kd"], ks=colours["ks"],
-                                        kd_source=current.kd_source, texture=current.texture,
-                                        registry=current.registry)
+        given = self.given[self.selected]
         self.param_index = 0
+        if _model(given) == (diffuse, specular, toon):
+            self.object.material = given
+            return
+        maps = {name: image for name, image in current.maps.items()
+                if name != METALLIC_ROUGHNESS or specular == METALLIC_ROUGHNESS}
+        colours = current.colours
+        self.object.material = material(
+            diffuse, specular, toon=toon, ka=colours["ka"], kd=colours["kd"],
+            ks=colours["ks"], kd_source=current.kd_source, texture=current.texture,
+            double_sided=current.double_sided, maps=maps, normal_scale=current.normal_scale,
+            alpha_mode=current.alpha_mode, alpha=current.alpha,
+            alpha_cutoff=current.alpha_cutoff,
+            sampling={k: v for k, v in current.sampling.items()
+                      if k == "texture" or k.removesuffix("_map") in maps},
+            tangent_frame=current.tangent_frame,
+            map_texcoords={name: 1 for name in current.second_texcoords if name in maps},
+            occlusion_strength=current.occlusion_strength, registry=current.registry)
 
     def select_param(self, step: int = 1) -> None:
         count = len(tunables(self.object.material))
@@ -113,3 +130,8 @@ class Controls:
             text += f", {t.param.name} = {t.value:g}"
         return text
 
+
+def _model(m: Material) -> tuple[str | None, str | None, bool]:
+    """(diffuse, specular, toon): a preset's model."""
+    return (m.diffuse.module.name if m.diffuse else None,
+            m.specular.module.name if m.specular else None, m.quantizer is not None)

@@ -124,8 +124,8 @@ def test_factors_reach_the_material_and_share_one_pair(tmp_path):
 
 def test_the_base_colour_texture_and_its_transform(tmp_path):
     """The quad's texcoords (set 1, KHR_texture_transform's texCoord) moved by the
-    transform T R S and turned to GL's bottom origin, per vertex; emission becomes Ka under
-    a white ambient light."""
+    transform T R S and turned to GL's bottom origin, per vertex; emission becomes Ka,
+    carried by a black ambient light (KHR_lights_punctual brings no indirect light)."""
     d = gltf_scene.describe(make.textured_quad(tmp_path))
     (obj,) = d.objects
     # COLOR_0 beside the texture: their product
@@ -143,6 +143,7 @@ def test_the_base_colour_texture_and_its_transform(tmp_path):
     np.testing.assert_allclose(arrays.texcoords[:, 0], moved[:, 0], atol=1e-6)
     np.testing.assert_allclose(arrays.texcoords[:, 1], 1.0 - moved[:, 1], atol=1e-6)
     assert d.lights.lights[0].kind == "ambient"
+    assert tuple(d.lights.lights[0].params["color"]) == (0.0, 0.0, 0.0)
     assert obj.material.colours["ka"] == pytest.approx((0.5 * 4, 0.25 * 4, 0.0))
     # alphaMode MASK with alphaCutoff 0.3 is the material's mask; the sampler (clamped s,
     # mirrored t, nearest) its sampling, the mirror drawn as a repeat and said

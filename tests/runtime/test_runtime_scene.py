@@ -11,6 +11,7 @@ import pytest
 import shadergen as s
 from shadergen.runtime import primitives
 from shadergen.runtime.controls import PRESETS, Controls, tunables
+from shadergen.runtime.mesh import Mesh
 from shadergen.runtime.render import render_linear
 from shadergen.runtime.scene import Scene
 from shadergen.runtime.transforms import model_matrix
@@ -96,3 +97,36 @@ def test_tunable_steps_stay_in_range():
     assert sigma2.stepped(100) == 1.0 and sigma2.stepped(-100) == 0.0
     assert roughness.stepped(1) == pytest.approx(0.45)  # (1 - 0) / 20 per step
     assert f0.param.name == "f0"
+
+
+def test_cycling_a_glTF_material_keeps_its_maps_and_comes_back_whole(ctx, tmp_path):
+    """A glTF object's material (metallic-roughness with maps, alpha, two sides) cycled
+    through the presets: each course preset keeps the maps it can read (not the
+    metallic-roughness map, whose term it lacks), the alpha mode and the sides; the
+    metallic-roughness preset brings back the material the scene gave, factors and all."""
+    from PIL import Image
+
+    images = {}
+    for name in ("normal", "metallic_roughness", "occlusion"):
+        images[name] = str(tmp_path / f"{name}.png")
+        Image.new("RGB", (4, 4), (128, 128, 255)).save(images[name])
+    given = s.material(None, "metallic_roughness", kd=(0.7, 0.5, 0.3), metallic=0.2,
+                       roughness=0.6, maps=images, map_texcoords={"normal": 1},
+                       alpha_mode="blend", alpha=0.5, double_sided=True,
+                       occlusion_strength=0.4)
+    scene = Scene(ctx, s.LightSet((s.light("ambient"), s.light("directional"))),
+                  Camera(position=(0.0, 0.0, 3.0)))
+    p = primitives.plane(size=2.0)
+    scene.add(Mesh(p.positions, p.indices, normals=p.normals, texcoords=p.texcoords,
+                   texcoords1=p.texcoords), given)
+    controls = Controls(scene)
+    for _ in range(len(PRESETS) - 1):  # every course preset
+        controls.cycle_brdf()
+        mat = controls.object.material
+        assert mat.specular is None or mat.specular.module.name != "metallic_roughness"
+        assert set(mat.maps) == {"normal", "occlusion"}, mat.maps
+        assert mat.second_texcoords == ("normal",) and mat.occlusion_strength == 0.4
+        assert (mat.alpha_mode, mat.alpha, mat.double_sided) == ("blend", 0.5, True)
+        assert np.isfinite(render_linear(scene, (16, 16), samples=0)).all()
+    controls.cycle_brdf()  # the lap's end: glTF's own model, its own material
+    assert controls.object.material is given
