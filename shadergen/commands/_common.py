@@ -10,7 +10,6 @@ context exists (:func:`shadergen.runtime.context.check_gl_limits`).
 from __future__ import annotations
 
 import argparse
-import math
 import os
 import sys
 import tempfile
@@ -22,6 +21,7 @@ from typing import Any
 from ..errors import UserError, escape_controls, show, show_path
 from ..materials.metallic_roughness import MetallicRoughness
 from ..files import check_file_name, check_path_text
+from ..params import FLOAT32_MAX
 from ..targets import DEFAULT_TARGET, PRECISIONS, TARGETS
 
 #: the largest side of a frame: the GL_MAX_RENDERBUFFER_SIZE / GL_MAX_TEXTURE_SIZE that
@@ -288,16 +288,17 @@ def add_gltf_flags(p: argparse.ArgumentParser) -> None:
 
 
 def gltf_ambient_of(text: str | None) -> tuple[float, float, float] | None:
-    """--gltf-ambient's irradiance: one number (grey) or three, finite, at least 0."""
+    """--gltf-ambient's irradiance: one number (grey) or three, each from 0 to the
+    largest float32 (a uniform's)."""
     if text is None:
         return None
     try:
         parts = [float(x) for x in text.split(",")]
     except ValueError:
         parts = []
-    if len(parts) not in (1, 3) or not all(math.isfinite(x) and x >= 0 for x in parts):
+    if len(parts) not in (1, 3) or not all(0 <= x <= FLOAT32_MAX for x in parts):
         raise UserError(f"--gltf-ambient {show(text)}: give one number or R,G,B, each "
-                        "finite and at least 0 (an irradiance, linear)")
+                        f"from 0 to {FLOAT32_MAX:.3g} (an irradiance, linear)")
     r, g, b = parts * 3 if len(parts) == 1 else parts
     return (r, g, b)
 

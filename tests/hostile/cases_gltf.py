@@ -116,7 +116,7 @@ def _ambient() -> list[Case]:
                  "out.png" if command == "render" else "out"),
                 f"--gltf-ambient '{text}': give one number or R,G,B", files)
            for command in ("render", "generate", "web")
-           for text in ("nan", "-1", "1,2", "0.5,0.5,inf", "bright", "1e999")]
+           for text in ("nan", "-1", "1,2", "0.5,0.5,inf", "bright", "1e999", "3.5e38")]
     out.append(Case("--gltf-ambient with a TOML scene", ("generate", "bad.toml",
                                                           "--gltf-ambient", "0.5"),
                     "--gltf-ambient goes with a glTF file, and 'bad.toml' is a scene file",
