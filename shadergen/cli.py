@@ -171,17 +171,39 @@ def main(argv: Sequence[str] | None = None) -> int:
             _say(f"{command}: error: cannot write to standard output: {exc}")
             _silence_stdout()
             return 2
-        except Terminated:
-            signal.signal(signal.SIGTERM, signal.SIG_IGN)  # the line below, then out
-            _say(f"{command}: terminated")
-            return TERMINATED
-        except KeyboardInterrupt:
-            signal.signal(signal.SIGINT, signal.SIG_IGN)  # the line below, then out
-            _say(f"{command}: interrupted")
-            return INTERRUPTED
+        except KeyboardInterrupt as exc:  # Ctrl-C, or SIGTERM (Terminated)
+            return _stopped(command, exc)
         except BrokenPipeError:  # `shadergen list | head -1`: the reader left, say nothing
             _silence_stdout()
             return 1
+        except Exception as exc:  # one the signal's KeyboardInterrupt turned into
+            stop = _signal_under(exc) if _state["interrupted"] else None
+            if stop is None:
+                raise
+            return _stopped(command, stop)
+
+
+def _stopped(command: str, exc: KeyboardInterrupt) -> int:
+    """The one line of a command stopped by Ctrl-C (or SIGTERM), and its status."""
+    sig, status, said = (signal.SIGTERM, TERMINATED, "terminated") \
+        if isinstance(exc, Terminated) else (signal.SIGINT, INTERRUPTED, "interrupted")
+    signal.signal(sig, signal.SIG_IGN)  # the line below, then out
+    _say(f"{command}: {said}")
+    return status
+
+
+def _signal_under(exc: BaseException) -> KeyboardInterrupt | None:
+    """The KeyboardInterrupt (or Terminated) the signal handler raised that ``exc`` was
+    caused by: Python 3.11 turns one raised while a class is made (a dataclass field's
+    __set_name__, as pygltflib's import runs) into a RuntimeError."""
+    seen: set[int] = set()
+    cause: BaseException | None = exc
+    while cause is not None and id(cause) not in seen:
+        if isinstance(cause, KeyboardInterrupt):
+            return cause
+        seen.add(id(cause))
+        cause = cause.__cause__ or cause.__context__
+    return None
 
 
 def _run(args: Any, command: str) -> int:

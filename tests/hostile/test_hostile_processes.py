@@ -98,6 +98,34 @@ def test_ctrl_c_at_any_moment(tmp_path, command, delay, group, sig):
 
 # -- C libraries' stderr -------------------------------------------------------------------
 
+#: Ctrl-C while an import makes a class: Python 3.11 wraps the handler's KeyboardInterrupt,
+#: raised in a dataclass field's __set_name__ (pygltflib's import, which every command
+#: runs), in a RuntimeError; that was a traceback (seen once in CI, validate at 0.5 s)
+WRAPPED = """
+import os, signal, shadergen.cli as cli
+
+class Field:
+    def __set_name__(self, owner, name):
+        os.kill(os.getpid(), signal.{sig})  # the handler runs here, inside the class's making
+
+def build_parser():
+    class Made:
+        field = Field()
+
+cli.build_parser = build_parser
+cli.script()
+"""
+
+
+@pytest.mark.parametrize("sig, status, said", [("SIGINT", 130, "interrupted"),
+                                                ("SIGTERM", 143, "terminated")])
+def test_a_signal_while_a_class_is_made_is_one_line(tmp_path, sig, status, said):
+    done = subprocess.run([sys.executable, "-c", WRAPPED.format(sig=sig)], cwd=tmp_path,
+                          capture_output=True, text=True, timeout=60, check=False)
+    assert "Traceback" not in done.stderr, done.stderr
+    assert (done.returncode, done.stderr) == (status, f"shadergen: {said}\n")
+
+
 def test_a_broken_egl_driver_is_one_line(tmp_path):
     env = {**os.environ, "LIBGL_DRIVERS_PATH": "/nonexistent"}
     done = shadergen("render", "--size", "16x16", "-o", "x.png", cwd=tmp_path, env=env)
