@@ -18,6 +18,7 @@ from collections.abc import Sequence
 from pathlib import Path
 from typing import Any
 
+from .. import scenes
 from ..errors import UserError, escape_controls, show, show_path
 from ..materials.metallic_roughness import MetallicRoughness
 from ..files import check_file_name, check_path_text
@@ -306,10 +307,8 @@ def gltf_ambient_of(text: str | None) -> tuple[float, float, float] | None:
 def load_scene(path: str, gltf_brdf: str = "mix", gltf_ambient: str | None = None) -> Any:
     """The scene of a TOML or glTF file (shadergen.scenes); a glTF file's notes, what it
     draws without, go to stderr, one line each. ``gltf_ambient``: --gltf-ambient's text."""
-    # here, not at the top: reading glTF imports pygltflib (0.13 s), for glTF files only
-    from ..scenes import load
-
-    description = load(path, gltf_brdf=gltf_brdf, gltf_ambient=gltf_ambient_of(gltf_ambient))
+    description = scenes.load(path, gltf_brdf=gltf_brdf,
+                              gltf_ambient=gltf_ambient_of(gltf_ambient))
     for note in description.notes:
         print(f"shadergen: note: {note}", file=sys.stderr)
     return description

@@ -22,10 +22,8 @@ import struct
 import warnings
 from dataclasses import dataclass, field
 from pathlib import Path
-from typing import Any
+from typing import TYPE_CHECKING, Any
 from urllib.parse import unquote
-
-import pygltflib
 
 from ..errors import UserError, escape_controls, one_line, show, show_path, type_name
 from .checks import GltfError, index, integer, item, text
@@ -41,6 +39,9 @@ LISTS = ("accessors", "animations", "bufferViews", "buffers", "cameras", "images
          "materials", "meshes", "nodes", "samplers", "scenes", "skins", "textures")
 _VERSION = re.compile(r"2\.[0-9]+")
 _SCHEME = re.compile(r"[A-Za-z][A-Za-z0-9+.-]*:")
+
+if TYPE_CHECKING:
+    import pygltflib
 
 
 def shown_name(path: object) -> str:
@@ -251,6 +252,10 @@ def parse_json(json_text: str) -> pygltflib.GLTF2:
         if value is not None and not (isinstance(value, list)
                                       and all(isinstance(v, dict) for v in value)):
             raise GltfError(f"{key} must be a list of JSON objects")
+    # imported here, where a file is read: its import is 60 ms of every command's
+    # start-up (build_parser imports every command, and scene files place glTF files)
+    import pygltflib
+
     try:  # pygltflib raises whatever its decoding meets (AttributeError, TypeError, ...)
         with warnings.catch_warnings():
             warnings.simplefilter("ignore")
