@@ -13,6 +13,7 @@ from typing import Any
 
 import numpy as np
 
+from shadergen.lightset import Light
 from shadergen.material import Material, Term
 from shadergen.materials._reference import unit_or_zero
 from shadergen.modules import Need
@@ -122,9 +123,7 @@ def terms(group: Group, precision: str, *, dP: np.ndarray | None = None,
                 kd, **{k: reflects.params[k] for k in reflects.module.ambient_params})
             continue
         if extended(light.module):
-            nodes = contract.call(light.module, "reference", ref, P, light.params, N=N,
-                                  planes=kinks(m, N, V))
-            D, S, L, radiance = _integrated(group, nodes, N, V, T, precision)
+            D, S, L, radiance = _integrated(group, light, N, V, T, precision)
         else:
             L, radiance = _incident(light.module, contract.call(
                 light.module, "reference", ref, P, light.params), n)
@@ -155,32 +154,73 @@ def extended(module: type) -> bool:
     return bool(getattr(module, "samples", 0) or getattr(module, "specular_to_light", None))
 
 
-def kinks(m: Material, N: np.ndarray, V: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+def kinks(m: Material, N: np.ndarray, V: np.ndarray, rows: slice = slice(None)
+          ) -> list[tuple[np.ndarray, np.ndarray]]:
     """The planes c.L = value across which the material's terms are not smooth in L (a
-    BRDF's optional ``kinks(N, V, **params)``), where an integral over L is cut."""
+    BRDF's optional ``kinks(N, V, **params)``), where an integral over L is cut; with
+    ``rows``, for those of the fragments whose N and V are given."""
     out = []
     for term in (m.diffuse, m.specular):
         hook = getattr(term.module, "kinks", None) if term is not None else None
         if hook is not None:
-            out += hook(N, V, **term.params)
+            out += hook(N, V, **_params_of(term, rows))
     return out
 
 
-def _integrated(group: Group, nodes: tuple[np.ndarray, np.ndarray, np.ndarray], N: np.ndarray,
-                V: np.ndarray, T: np.ndarray, precision: str
+#: quadrature nodes (fragments x nodes per fragment) an extended light's reference holds
+#: at once. At its peak it keeps a few dozen float64 arrays of that many values (the
+#: light's rule, then the BRDF's temporaries), so 2^20 nodes bound it near 1 GiB: a
+#: doubled rule over 64 fragments is 18 million nodes, 13 GiB at once
+#: (tests/test_rect_lights.py: test_reference_converges)
+NODES_AT_ONCE = 1 << 20
+
+
+def _params_of(term: Term, rows: slice) -> dict[str, Any]:
+    """A term's parameters at some of the fragments (a per-fragment array is cut)."""
+    return {name: (np.asarray(v)[rows] if np.ndim(v) else v) for name, v in term.params.items()}
+
+
+def _integrated(group: Group, light: Light, N: np.ndarray, V: np.ndarray, T: np.ndarray,
+                precision: str
                 ) -> tuple[np.ndarray | None, np.ndarray | None, np.ndarray, np.ndarray]:
-    """D and S integrated over an extended light's nodes (directions (n, k, 3), weights
-    (n, k), colour (n, 3)), with the light's colour as the radiance; L: the nodes' mean."""
+    """D and S integrated over an extended light's nodes, with the light's colour as the
+    radiance; L: the nodes' mean direction. The fragments go in runs of about
+    NODES_AT_ONCE nodes, each run's length set by the nodes per fragment of the last."""
+    ref = reference_of(light.module)
+    P = group.camera_positions()
+    parts: list[tuple[np.ndarray | None, np.ndarray | None, np.ndarray, np.ndarray]] = []
+    start, run = 0, 1
+    while start < len(P):
+        rows = slice(start, min(start + run, len(P)))
+        nodes = contract.call(light.module, "reference", ref, P[rows], light.params, N=N[rows],
+                              planes=kinks(group.material, N[rows], V[rows], rows))
+        parts.append(_integrated_rows(group.material, nodes, N[rows], V[rows], T[rows],
+                                      rows, precision))
+        start = rows.stop
+        run = max(1, NODES_AT_ONCE // max(1, np.shape(nodes[1])[1]))
+
+    def joined(i: int) -> np.ndarray | None:
+        return None if parts[0][i] is None else np.concatenate([q[i] for q in parts])
+    L, radiance = joined(2), joined(3)
+    assert L is not None and radiance is not None
+    return joined(0), joined(1), L, radiance
+
+
+def _integrated_rows(m: Material, nodes: tuple[np.ndarray, np.ndarray, np.ndarray],
+                     N: np.ndarray, V: np.ndarray, T: np.ndarray, rows: slice, precision: str
+                     ) -> tuple[np.ndarray | None, np.ndarray | None, np.ndarray, np.ndarray]:
+    """D and S integrated over one run's nodes (directions (n, k, 3), weights (n, k),
+    colour (n, 3)), the fragments ``rows`` of the group."""
     Lk, w, radiance = nodes
     n, k = w.shape
-    m = group.material
     flat = Lk.reshape(-1, 3)
     Nk, Vk, Tk = np.repeat(N, k, axis=0), np.repeat(V, k, axis=0), np.repeat(T, k, axis=0)
 
     def integral(term: Term | None) -> np.ndarray | None:
         if term is None:
             return None
-        params = {name: (np.repeat(v, k) if np.ndim(v) else v) for name, v in term.params.items()}
+        params = {name: (np.repeat(v, k) if np.ndim(v) else v)
+                  for name, v in _params_of(term, rows).items()}
         ref = reference_of(term.module)
         kd = np.asarray(m.colours["kd"], dtype=np.float64)
         value = ref(Nk, flat, Vk, options=dict(term.options), precision=precision,
