@@ -154,7 +154,11 @@ def extended(module: type) -> bool:
     return bool(getattr(module, "samples", 0) or getattr(module, "specular_to_light", None))
 
 
-def kinks(m: Material, N: np.ndarray, V: np.ndarray, rows: slice = slice(None)
+#: some of a group's fragments: a slice or their indices
+Rows = slice | np.ndarray
+
+
+def kinks(m: Material, N: np.ndarray, V: np.ndarray, rows: Rows = slice(None)
           ) -> list[tuple[np.ndarray, np.ndarray]]:
     """The planes c.L = value across which the material's terms are not smooth in L (a
     BRDF's optional ``kinks(N, V, **params)``), where an integral over L is cut; with
@@ -167,37 +171,48 @@ def kinks(m: Material, N: np.ndarray, V: np.ndarray, rows: slice = slice(None)
     return out
 
 
-#: quadrature nodes (fragments x nodes per fragment) an extended light's reference holds
-#: at once. At its peak it keeps a few dozen float64 arrays of that many values (the
-#: light's rule, then the BRDF's temporaries), so 2^20 nodes bound it near 1 GiB: a
-#: doubled rule over 64 fragments is 18 million nodes, 13 GiB at once
-#: (tests/test_rect_lights.py: test_reference_converges)
-NODES_AT_ONCE = 1 << 20
-
-
-def _params_of(term: Term, rows: slice) -> dict[str, Any]:
+def _params_of(term: Term, rows: Rows) -> dict[str, Any]:
     """A term's parameters at some of the fragments (a per-fragment array is cut)."""
     return {name: (np.asarray(v)[rows] if np.ndim(v) else v) for name, v in term.params.items()}
+
+
+#: quadrature nodes an extended light's reference integrates at once. At its peak the BRDF
+#: keeps some 130 float64 values per node (its temporaries), so 2^20 nodes bound it near
+#: 1 GiB. All 64 fragments of a group at a doubled rule were 18 million nodes, padded to
+#: the fragment with the most: 13 GiB (tests/test_rect_lights.py: test_reference_converges)
+NODES_AT_ONCE = 1 << 20
+
+Nodes = tuple[np.ndarray, np.ndarray, np.ndarray]
 
 
 def _integrated(group: Group, light: Light, N: np.ndarray, V: np.ndarray, T: np.ndarray,
                 precision: str
                 ) -> tuple[np.ndarray | None, np.ndarray | None, np.ndarray, np.ndarray]:
     """D and S integrated over an extended light's nodes, with the light's colour as the
-    radiance; L: the nodes' mean direction. The fragments go in runs of about
-    NODES_AT_ONCE nodes, each run's length set by the nodes per fragment of the last."""
+    radiance; L: the nodes' mean direction.
+
+    The light gives each fragment's nodes alone: a fragment's rule has as many pieces as
+    its own planes cut, where a group's is padded to its worst fragment's (12,800 to 1.5
+    million nodes per fragment at a doubled rule). The BRDF then takes them in batches of
+    at least NODES_AT_ONCE nodes (one fragment more at most)."""
     ref = reference_of(light.module)
     P = group.camera_positions()
     parts: list[tuple[np.ndarray | None, np.ndarray | None, np.ndarray, np.ndarray]] = []
-    start, run = 0, 1
-    while start < len(P):
-        rows = slice(start, min(start + run, len(P)))
+    batch: list[tuple[int, Nodes]] = []
+    held = 0
+    for i in range(len(P)):
+        rows = slice(i, i + 1)
         nodes = contract.call(light.module, "reference", ref, P[rows], light.params, N=N[rows],
                               planes=kinks(group.material, N[rows], V[rows], rows))
-        parts.append(_integrated_rows(group.material, nodes, N[rows], V[rows], T[rows],
-                                      rows, precision))
-        start = rows.stop
-        run = max(1, NODES_AT_ONCE // max(1, np.shape(nodes[1])[1]))
+        batch.append((i, nodes))
+        held += int(np.size(nodes[1]))
+        if held >= NODES_AT_ONCE or i == len(P) - 1:
+            parts.append(_integrated_batch(group.material, batch, N, V, T, precision))
+            batch, held = [], 0
+    if not parts:
+        return (None if group.material.diffuse is None else np.zeros(0),
+                None if group.material.specular is None else np.zeros(0),
+                np.zeros((0, 3)), np.zeros((0, 3)))
 
     def joined(i: int) -> np.ndarray | None:
         return None if parts[0][i] is None else np.concatenate([q[i] for q in parts])
@@ -206,30 +221,36 @@ def _integrated(group: Group, light: Light, N: np.ndarray, V: np.ndarray, T: np.
     return joined(0), joined(1), L, radiance
 
 
-def _integrated_rows(m: Material, nodes: tuple[np.ndarray, np.ndarray, np.ndarray],
-                     N: np.ndarray, V: np.ndarray, T: np.ndarray, rows: slice, precision: str
-                     ) -> tuple[np.ndarray | None, np.ndarray | None, np.ndarray, np.ndarray]:
-    """D and S integrated over one run's nodes (directions (n, k, 3), weights (n, k),
-    colour (n, 3)), the fragments ``rows`` of the group."""
-    Lk, w, radiance = nodes
-    n, k = w.shape
-    flat = Lk.reshape(-1, 3)
-    Nk, Vk, Tk = np.repeat(N, k, axis=0), np.repeat(V, k, axis=0), np.repeat(T, k, axis=0)
+def _integrated_batch(m: Material, batch: list[tuple[int, Nodes]], N: np.ndarray,
+                      V: np.ndarray, T: np.ndarray, precision: str
+                      ) -> tuple[np.ndarray | None, np.ndarray | None, np.ndarray, np.ndarray]:
+    """D and S integrated over some fragments' nodes (each fragment i's directions
+    (1, k_i, 3), weights (1, k_i), colour (1, 3)), as sums of w f(L) over each one's own."""
+    n = len(batch)
+    Lk = np.concatenate([nodes[0].reshape(-1, 3) for _, nodes in batch])
+    w = np.concatenate([nodes[1].reshape(-1) for _, nodes in batch])
+    owner = np.repeat(np.arange(n), [np.size(nodes[1]) for _, nodes in batch])
+    rows = np.array([i for i, _ in batch])[owner]  # each node's fragment in the group
+    radiance = np.concatenate([nodes[2] for _, nodes in batch])
+
+    def summed(values: np.ndarray) -> np.ndarray:
+        return np.bincount(owner, weights=w * values, minlength=n)
 
     def integral(term: Term | None) -> np.ndarray | None:
         if term is None:
             return None
-        params = {name: (np.repeat(v, k) if np.ndim(v) else v)
-                  for name, v in _params_of(term, rows).items()}
-        ref = reference_of(term.module)
+        params = _params_of(term, rows)
         kd = np.asarray(m.colours["kd"], dtype=np.float64)
-        value = ref(Nk, flat, Vk, options=dict(term.options), precision=precision,
-                    **tangent(term.module, Tk), **base_colour(term.module, kd, n * k), **params)
+        value = np.asarray(reference_of(term.module)(
+            N[rows], Lk, V[rows], options=dict(term.options), precision=precision,
+            **tangent(term.module, T[rows]), **base_colour(term.module, kd, len(w)), **params))
         if coloured(term.module):
-            return np.einsum("nk,nkc->nc", w, np.asarray(value).reshape(n, k, 3))
-        return np.einsum("nk,nk->n", w, np.asarray(value).reshape(n, k))
+            return np.stack([summed(value.reshape(-1, 3)[:, c]) for c in range(3)], axis=1)
+        return summed(value.reshape(-1))
 
-    return integral(m.diffuse), integral(m.specular), unit_or_zero(Lk.mean(axis=1)), radiance
+    L = unit_or_zero(np.stack([np.bincount(owner, weights=Lk[:, c], minlength=n)
+                               for c in range(3)], axis=1))
+    return integral(m.diffuse), integral(m.specular), L, radiance
 
 
 def lit(material: Material) -> bool:
